@@ -1,0 +1,341 @@
+//! The artificial potential field (Khatib 1986; the paper's formulas 1–3, DESIGN.md §1.4).
+//!
+//! With `rho = |q − q_goal|`, `D_j(q)` the distance to obstacle j and `n_j` its outward unit normal:
+//!
+//! ```text
+//! U(q)     = U_att(q) + Σ_j U_rep,j(q)                                        (1)
+//! U_att    = ½·ξ·rho²                  rho ≤ d*;   d*·ξ·rho − ½·ξ·d*²  beyond    (2, bounded pull)
+//! F_att    = −ξ·(q − q_goal)           rho ≤ d*;   −d*·ξ·(q − q_goal)/rho beyond
+//! U_rep,j  = ½·η·(1/D_j − 1/Q*)²       D_j ≤ Q*;   0 beyond                     (3)
+//! F_rep,j  = η·(1/D_j − 1/Q*)·(1/D_j²)·n_j
+//! ```
+//!
+//! Choices of ours, where the paper is silent:
+//! - `D_j` is measured from the AUV's hull: `D_j(q) = sd_j(q) − r_auv` with `sd_j` the signed distance
+//!   of the point q. A key point is where an AUV will be, so `D → 0` means contact. `D` is clamped
+//!   below at `d_min`, so the force stays finite; inside an obstacle the push is outward and bounded.
+//! - Ge & Cui's goal-aware repulsion (optional) multiplies `U_rep` by `(rho/d*)^n`; dividing by `d*^n`
+//!   keeps `η` meaning the same as in the classic field at `rho = d*`. Its force is
+//!   `(rho/d*)^n·F_rep + n·U_rep·rho^(n−2)/d*^n·(q_goal − q)`.
+//! - The vortex term (optional) adds `gain·s_j·perp(F_rep,j)`, with the sense `s_j = ±1` fixed when the
+//!   leader enters obstacle j's influence (towards the goal side) and released when it leaves.
+
+use crate::geometry::Vec2;
+use crate::obstacle::Prepared;
+use crate::params::Params;
+
+/// The attraction of formula (2) at `q`.
+pub fn attraction(q: Vec2, goal: Vec2, p: &Params) -> Vec2 {
+    let d = goal - q;
+    let rho = d.length();
+    if rho <= p.d_star {
+        d * p.xi
+    } else {
+        d * (p.d_star * p.xi / rho)
+    }
+}
+
+/// The attractive potential of formula (2) at `q`.
+pub fn attractive_potential(q: Vec2, goal: Vec2, p: &Params) -> f64 {
+    let rho = q.distance(goal);
+    if rho <= p.d_star {
+        0.5 * p.xi * rho * rho
+    } else {
+        p.d_star * p.xi * rho - 0.5 * p.xi * p.d_star * p.d_star
+    }
+}
+
+/// `D` clamped below at `d_min`.
+#[inline]
+fn clamped(d: f64, p: &Params) -> f64 {
+    if d > p.d_min {
+        d
+    } else {
+        p.d_min
+    }
+}
+
+/// Magnitude `η·(1/D − 1/Q*)/D²` of the repulsion at hull distance `d` (zero beyond `Q*`).
+#[inline]
+pub fn repulsion_magnitude(d: f64, p: &Params) -> f64 {
+    if d > p.influence_distance {
+        return 0.0;
+    }
+    let d = clamped(d, p);
+    p.eta * (1.0 / d - 1.0 / p.influence_distance) / (d * d)
+}
+
+/// The repulsive potential `½·η·(1/D − 1/Q*)²` of formula (3) at hull distance `d`.
+pub fn repulsive_potential(d: f64, p: &Params) -> f64 {
+    if d > p.influence_distance {
+        return 0.0;
+    }
+    let k = 1.0 / clamped(d, p) - 1.0 / p.influence_distance;
+    0.5 * p.eta * k * k
+}
+
+/// The hull distance `D(q) = sd(q) − r_auv` from an AUV at `q` to obstacle `o`, with its normal.
+#[inline]
+pub fn hull_probe(o: &Prepared, q: Vec2, p: &Params) -> Option<(f64, Vec2)> {
+    if o.distance_lower_bound(q) - p.auv_radius > p.influence_distance {
+        return None;
+    }
+    let pr = o.probe(q);
+    let d = pr.distance - p.auv_radius;
+    (d <= p.influence_distance).then_some((d, pr.normal))
+}
+
+/// The classic repulsion (formula 3) summed over all obstacles, for an AUV at `q`.
+#[inline]
+pub fn repulsion(obstacles: &[Prepared], q: Vec2, p: &Params) -> Vec2 {
+    let mut f = Vec2::ZERO;
+    for o in obstacles {
+        if let Some((d, n)) = hull_probe(o, q, p) {
+            f += n * repulsion_magnitude(d, p);
+        }
+    }
+    f
+}
+
+/// The nearest obstacle to an AUV at `q`, as `(index, hull distance)`; `None` without obstacles.
+pub fn nearest(obstacles: &[Prepared], q: Vec2, p: &Params) -> Option<(usize, f64)> {
+    let mut best: Option<(usize, f64)> = None;
+    for (j, o) in obstacles.iter().enumerate() {
+        if let Some((_, bd)) = best {
+            if o.distance_lower_bound(q) - p.auv_radius >= bd {
+                continue;
+            }
+        }
+        let d = o.distance(q) - p.auv_radius;
+        if best.is_none_or(|(_, bd)| d < bd) {
+            best = Some((j, d));
+        }
+    }
+    best
+}
+
+/// The no-penetration guard (ours): removes from a step `v` of an AUV at `x` the part that would take
+/// its hull closer than `d_min` to an obstacle, to first order. Outside a convex obstacle the signed
+/// distance is convex, so `D(x + v) ≥ D(x) + n·v ≥ d_min` holds exactly for circles, ellipses and
+/// rectangles; concave polygons get the first-order guarantee. Only the inward normal part is removed,
+/// so an AUV still slides along a wall. It never lengthens `v`.
+#[inline]
+pub fn guard(obstacles: &[Prepared], x: Vec2, v: Vec2, p: &Params) -> Vec2 {
+    let reach = v.length() + p.d_min;
+    let mut v = v;
+    for o in obstacles {
+        if o.distance_lower_bound(x) - p.auv_radius > reach {
+            continue;
+        }
+        let pr = o.probe(x);
+        let d = pr.distance - p.auv_radius;
+        if d > reach {
+            continue;
+        }
+        let inward = -v.dot(pr.normal);
+        let allowed = (d - p.d_min).max(0.0);
+        if inward > allowed {
+            v += pr.normal * (inward - allowed);
+        }
+    }
+    // Concave corners: check the step's end and shorten it until no hull comes closer than
+    // min(d_min, its distance now) to any obstacle.
+    for _ in 0..8 {
+        if v == Vec2::ZERO || !enters(obstacles, x, v, reach, p) {
+            return v;
+        }
+        v = v * 0.5;
+    }
+    Vec2::ZERO
+}
+
+fn enters(obstacles: &[Prepared], x: Vec2, v: Vec2, reach: f64, p: &Params) -> bool {
+    obstacles.iter().any(|o| {
+        if o.distance_lower_bound(x) - p.auv_radius > reach {
+            return false;
+        }
+        let now = o.distance(x) - p.auv_radius;
+        let after = o.distance(x + v) - p.auv_radius;
+        after < now && after < p.d_min
+    })
+}
+
+/// The field acting on the leader key point, term by term (the page shows each).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LeaderField {
+    /// `F_att`, formula (2).
+    pub attraction: Vec2,
+    /// `Σ F_rep,j` with the Ge–Cui factor when enabled.
+    pub repulsion: Vec2,
+    /// The vortex term (zero when disabled).
+    pub vortex: Vec2,
+    /// The sum.
+    pub total: Vec2,
+}
+
+/// The full field on the leader key point at `q` towards `goal`. `senses[j]` holds the vortex sense of
+/// obstacle j (0 while outside its influence) and is updated here.
+pub fn leader_field(
+    obstacles: &[Prepared],
+    q: Vec2,
+    goal: Vec2,
+    p: &Params,
+    senses: &mut [i8],
+) -> LeaderField {
+    let attraction = attraction(q, goal, p);
+    let to_goal = goal - q;
+    let rho = to_goal.length();
+    let ge = if p.ge_cui && p.ge_cui_n > 0.0 {
+        Some(libm::pow(rho / p.d_star, p.ge_cui_n))
+    } else {
+        None
+    };
+    let mut repulsion = Vec2::ZERO;
+    let mut vortex = Vec2::ZERO;
+    for (j, o) in obstacles.iter().enumerate() {
+        let Some((d, n)) = hull_probe(o, q, p) else {
+            if let Some(s) = senses.get_mut(j) {
+                *s = 0;
+            }
+            continue;
+        };
+        let mut f = n * repulsion_magnitude(d, p);
+        if let Some(scale) = ge {
+            let u = repulsive_potential(d, p);
+            let pull = if rho > 0.0 {
+                p.ge_cui_n * u * libm::pow(rho, p.ge_cui_n - 2.0) / libm::pow(p.d_star, p.ge_cui_n)
+            } else {
+                0.0
+            };
+            f = f * scale + to_goal * if pull.is_finite() { pull } else { 0.0 };
+        }
+        repulsion += f;
+        if p.vortex {
+            if let Some(s) = senses.get_mut(j) {
+                if *s == 0 {
+                    *s = if n.perp().dot(to_goal) >= 0.0 { 1 } else { -1 };
+                }
+                vortex += f.perp() * (p.vortex_gain * *s as f64);
+            }
+        }
+    }
+    LeaderField {
+        attraction,
+        repulsion,
+        vortex,
+        total: attraction + repulsion + vortex,
+    }
+}
+
+/// The total potential `U(q)` of formula (1) (the page's heat map).
+pub fn potential(obstacles: &[Prepared], q: Vec2, goal: Vec2, p: &Params) -> f64 {
+    let mut u = attractive_potential(q, goal, p);
+    let scale = if p.ge_cui {
+        libm::pow(q.distance(goal) / p.d_star, p.ge_cui_n)
+    } else {
+        1.0
+    };
+    for o in obstacles {
+        if let Some((d, _)) = hull_probe(o, q, p) {
+            u += repulsive_potential(d, p) * scale;
+        }
+    }
+    u
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::obstacle::Obstacle;
+
+    fn circle(x: f64, y: f64, r: f64) -> Prepared {
+        Prepared::new(&Obstacle::Circle {
+            center: Vec2::new(x, y),
+            radius: r,
+        })
+    }
+
+    #[test]
+    fn attraction_is_bounded_beyond_d_star() {
+        let p = Params::default();
+        let near = attraction(Vec2::new(5.0, 0.0), Vec2::ZERO, &p);
+        assert_eq!(near, Vec2::new(-5.0, 0.0));
+        let far = attraction(Vec2::new(100.0, 0.0), Vec2::ZERO, &p);
+        assert!((far.length() - p.d_star * p.xi).abs() < 1e-12);
+    }
+
+    #[test]
+    fn force_is_minus_the_gradient_of_the_potential() {
+        let p = Params::default();
+        let obs = [circle(10.0, 3.0, 2.0)];
+        let goal = Vec2::new(30.0, 0.0);
+        let mut senses = [0i8];
+        let q = Vec2::new(8.0, 0.5);
+        let f = leader_field(&obs, q, goal, &p, &mut senses).total;
+        let h = 1e-6;
+        let u = |q: Vec2| potential(&obs, q, goal, &p);
+        let g = Vec2::new(
+            (u(q + Vec2::new(h, 0.0)) - u(q - Vec2::new(h, 0.0))) / (2.0 * h),
+            (u(q + Vec2::new(0.0, h)) - u(q - Vec2::new(0.0, h))) / (2.0 * h),
+        );
+        assert!(
+            (f + g).length() < 1e-4 * f.length().max(1.0),
+            "{f:?} vs {g:?}"
+        );
+    }
+
+    #[test]
+    fn ge_cui_force_is_minus_its_gradient_too() {
+        let p = Params {
+            ge_cui: true,
+            ..Params::default()
+        };
+        let obs = [circle(10.0, 3.0, 2.0)];
+        let goal = Vec2::new(14.0, 0.0);
+        let mut senses = [0i8];
+        let q = Vec2::new(8.0, 0.5);
+        let f = leader_field(&obs, q, goal, &p, &mut senses).total;
+        let h = 1e-6;
+        let u = |q: Vec2| potential(&obs, q, goal, &p);
+        let g = Vec2::new(
+            (u(q + Vec2::new(h, 0.0)) - u(q - Vec2::new(h, 0.0))) / (2.0 * h),
+            (u(q + Vec2::new(0.0, h)) - u(q - Vec2::new(0.0, h))) / (2.0 * h),
+        );
+        assert!(
+            (f + g).length() < 1e-4 * f.length().max(1.0),
+            "{f:?} vs {g:?}"
+        );
+    }
+
+    #[test]
+    fn repulsion_stays_finite_inside_an_obstacle() {
+        let p = Params::default();
+        let obs = [circle(0.0, 0.0, 2.0)];
+        let f = repulsion(&obs, Vec2::new(0.5, 0.0), &p);
+        assert!(f.is_finite() && f.x > 0.0);
+        assert!(repulsion(&obs, Vec2::ZERO, &p).is_finite());
+    }
+
+    #[test]
+    fn vortex_sense_is_fixed_on_entry_and_released_on_exit() {
+        let p = Params {
+            vortex: true,
+            ..Params::default()
+        };
+        let obs = [circle(10.0, 0.0, 2.0)];
+        let mut s = [0i8];
+        leader_field(&obs, Vec2::new(4.0, 0.1), Vec2::new(30.0, 0.0), &p, &mut s);
+        let first = s[0];
+        assert_ne!(first, 0);
+        leader_field(&obs, Vec2::new(4.0, -0.1), Vec2::new(30.0, 0.0), &p, &mut s);
+        assert_eq!(s[0], first, "sense must not flip inside the influence");
+        leader_field(
+            &obs,
+            Vec2::new(-20.0, 0.0),
+            Vec2::new(30.0, 0.0),
+            &p,
+            &mut s,
+        );
+        assert_eq!(s[0], 0);
+    }
+}

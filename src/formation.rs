@@ -1,0 +1,424 @@
+//! The virtual formation (DESIGN.md §1.2): shapes as offsets in the leader's frame, and the rule by
+//! which each shape scales to any number of AUVs.
+//!
+//! A shape is a list of offsets `o_k` (+x ahead, +y to the left); key point 0 is the leader's and
+//! sits at the origin. Key point k is at `Tar_k = Tar_0 + R(psi)·o_k`. Every shape is built from one
+//! length, the `spacing` s. The rules, per shape, for N key points:
+//!
+//! | shape | rule |
+//! | --- | --- |
+//! | `rigid` | The paper's rigid framework, generalised as a triangle strip: key point k ≥ 1 sits in column `⌈k/2⌉` behind the leader (x = −⌈k/2⌉·s), odd k on the left (y = +0.8·s), even k on the right (y = −0.8·s). Edges join k to k+1 and k+2: 2N−3 edges, the smallest rigid framework (Henneberg). For N = 4 this is the paper's quadrilateral with one diagonal, five dashed lines. |
+//! | `triangle` | The outline of an equilateral triangle, apex at the leader, side m·s with m = ⌈N/3⌉, on 3m lattice points s apart. The corners come first, then the base from its middle outwards, then the sides from the back forwards. For N = 4: apex, two base corners, base middle (the paper's Fig. 5). |
+//! | `line` | A column behind the leader: o_k = (−k·s, 0). |
+//! | `wedge` | A V with the leader at its tip: arms at ±45° behind it, odd k left, even k right, neighbours s apart along each arm. |
+//! | `diamond` | The outline of a square turned 45° (a rhombus), front vertex at the leader, side m·s with m = ⌈N/4⌉, on 4m lattice points; corners first (front, left, right, back), then edge points from the back forwards. |
+//! | `square` | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). |
+//! | `echelon` | A diagonal behind and to the right: o_k = (−k, −k)·s/√2. |
+//! | `ring` | N points on a circle of radius max(s, N·s/2π) that passes through the leader, the circle's centre straight behind it. |
+//! | `custom` | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the rest extend a line behind the rearmost offset, s apart. |
+
+use crate::error::Error;
+use crate::geometry::Vec2;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};
+
+/// A formation shape.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    /// The paper's rigid shape (a triangle strip; see the module table).
+    #[default]
+    Rigid,
+    /// Triangle outline (the paper's Fig. 5).
+    Triangle,
+    /// A column behind the leader: the shape that passes a narrow gap.
+    Line,
+    /// V with the leader at the tip.
+    Wedge,
+    /// Rhombus outline.
+    Diamond,
+    /// Square grid.
+    Square,
+    /// Diagonal behind and to the right.
+    Echelon,
+    /// Circle through the leader.
+    Ring,
+    /// User-given offsets in the leader's frame, m.
+    Custom(Vec<Vec2>),
+}
+
+/// The names of the built-in shapes, in menu order.
+pub const SHAPE_NAMES: &[&str] = &[
+    "rigid", "triangle", "line", "wedge", "diamond", "square", "echelon", "ring",
+];
+
+/// Largest number of key points a shape is designed and tested for.
+pub const MAX_SHAPE_POINTS: usize = 64;
+
+const RIGID_HALF_WIDTH: f64 = 0.8;
+
+impl Shape {
+    /// A built-in shape by name.
+    pub fn from_name(name: &str) -> Result<Shape, Error> {
+        Ok(match name {
+            "rigid" => Shape::Rigid,
+            "triangle" => Shape::Triangle,
+            "line" => Shape::Line,
+            "wedge" => Shape::Wedge,
+            "diamond" => Shape::Diamond,
+            "square" => Shape::Square,
+            "echelon" => Shape::Echelon,
+            "ring" => Shape::Ring,
+            _ => return Err(Error::field(
+                "shape",
+                format!(
+                    "unknown shape {name:?}; expected one of {} (or {{\"custom\": [[x, y], …]}})",
+                    SHAPE_NAMES.join(", ")
+                ),
+            )),
+        })
+    }
+
+    /// The shape's name (`custom` for custom offsets).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Shape::Rigid => "rigid",
+            Shape::Triangle => "triangle",
+            Shape::Line => "line",
+            Shape::Wedge => "wedge",
+            Shape::Diamond => "diamond",
+            Shape::Square => "square",
+            Shape::Echelon => "echelon",
+            Shape::Ring => "ring",
+            Shape::Custom(_) => "custom",
+        }
+    }
+
+    /// Checks custom offsets.
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Shape::Custom(o) = self {
+            if o.is_empty() || o.len() > MAX_SHAPE_POINTS {
+                return Err(Error::field(
+                    "shape.custom",
+                    format!("must have 1 to {MAX_SHAPE_POINTS} offsets, got {}", o.len()),
+                ));
+            }
+            for (i, p) in o.iter().enumerate() {
+                if !p.is_finite() || p.x.abs() > 1e4 || p.y.abs() > 1e4 {
+                    return Err(Error::field(
+                        format!("shape.custom[{i}]"),
+                        format!(
+                            "each offset must be finite and within ±10000 m, got [{}, {}]",
+                            p.x, p.y
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes the `n` offsets of this shape for `spacing` into `out` (cleared first).
+    pub fn offsets_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) {
+        out.clear();
+        let s = spacing;
+        match self {
+            Shape::Rigid => {
+                for k in 0..n {
+                    out.push(rigid_offset(k, s));
+                }
+            }
+            Shape::Line => {
+                for k in 0..n {
+                    out.push(Vec2::new(-(k as f64) * s, 0.0));
+                }
+            }
+            Shape::Wedge => {
+                let d = s * std::f64::consts::FRAC_1_SQRT_2;
+                for k in 0..n {
+                    let c = k.div_ceil(2) as f64;
+                    let side = if k % 2 == 1 { 1.0 } else { -1.0 };
+                    out.push(Vec2::new(-c * d, side * c * d));
+                }
+            }
+            Shape::Echelon => {
+                let d = s * std::f64::consts::FRAC_1_SQRT_2;
+                for k in 0..n {
+                    out.push(Vec2::new(-(k as f64) * d, -(k as f64) * d));
+                }
+            }
+            Shape::Square => {
+                let c = ceil_sqrt(n);
+                let mid = ((c - 1) / 2) as f64;
+                for k in 0..n {
+                    let (row, col) = ((k / c) as f64, (k % c) as f64);
+                    out.push(Vec2::new(-row * s, (mid - col) * s));
+                }
+                // Move the leader (slot 0) to the middle of the front row.
+                let lead = ((c - 1) / 2).min(n - 1);
+                out.swap(0, lead);
+            }
+            Shape::Ring => {
+                let r = (n as f64 * s / std::f64::consts::TAU).max(s);
+                let centre = Vec2::new(-r, 0.0);
+                for k in 0..n {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    out.push(centre + Vec2::from_angle(a) * r);
+                }
+                // cos/sin round-off: the leader is exactly at the origin.
+                if let Some(first) = out.first_mut() {
+                    *first = Vec2::ZERO;
+                }
+            }
+            Shape::Triangle => polygon_outline(
+                n,
+                s,
+                &[
+                    Vec2::ZERO,
+                    Vec2::new(-0.866_025_403_784_438_6, 0.5),
+                    Vec2::new(-0.866_025_403_784_438_6, -0.5),
+                ],
+                1,
+                out,
+            ),
+            Shape::Diamond => polygon_outline(
+                n,
+                s,
+                &[
+                    Vec2::ZERO,
+                    Vec2::new(-FRAC_1_SQRT_2, FRAC_1_SQRT_2),
+                    Vec2::new(-SQRT_2, 0.0),
+                    Vec2::new(-FRAC_1_SQRT_2, -FRAC_1_SQRT_2),
+                ],
+                2,
+                out,
+            ),
+            Shape::Custom(o) => {
+                let base = o[0];
+                for p in o.iter().take(n) {
+                    out.push(*p - base);
+                }
+                let rear = out
+                    .iter()
+                    .copied()
+                    .fold(
+                        Vec2::new(f64::INFINITY, 0.0),
+                        |a, b| if b.x < a.x { b } else { a },
+                    );
+                let mut k = 1.0;
+                while out.len() < n {
+                    out.push(rear - Vec2::new(k * s, 0.0));
+                    k += 1.0;
+                }
+            }
+        }
+    }
+
+    /// The dashed lines drawn between key points (pairs of slots).
+    pub fn edges(&self, n: usize) -> Vec<(usize, usize)> {
+        let mut e = Vec::new();
+        match self {
+            Shape::Rigid => {
+                for k in 0..n {
+                    for d in [1, 2] {
+                        if k + d < n {
+                            e.push((k, k + d));
+                        }
+                    }
+                }
+            }
+            Shape::Line | Shape::Echelon | Shape::Custom(_) => {
+                for k in 1..n {
+                    e.push((k - 1, k));
+                }
+            }
+            Shape::Wedge => {
+                for k in 1..n {
+                    e.push((k.saturating_sub(2), k));
+                }
+            }
+            Shape::Square => {
+                // Grid neighbours: the pairs exactly one spacing apart.
+                let mut o = Vec::new();
+                self.offsets_into(n, 1.0, &mut o);
+                for i in 0..n {
+                    for j in i + 1..n {
+                        if (o[i].distance(o[j]) - 1.0).abs() < 1e-9 {
+                            e.push((i, j));
+                        }
+                    }
+                }
+            }
+            Shape::Ring | Shape::Triangle | Shape::Diamond => {
+                // The outline in perimeter order.
+                let mut offs = Vec::new();
+                self.offsets_into(n, 1.0, &mut offs);
+                let c = offs.iter().fold(Vec2::ZERO, |a, b| a + *b) / n.max(1) as f64;
+                let mut order: Vec<usize> = (0..n).collect();
+                let ang = |k: usize| {
+                    let a = (offs[k] - c).angle();
+                    // Start at the leader (angle 0 from the centroid) and go counter-clockwise.
+                    crate::geometry::wrap_angle(a - (offs[0] - c).angle())
+                        .rem_euclid(std::f64::consts::TAU)
+                };
+                order.sort_by(|&a, &b| ang(a).total_cmp(&ang(b)).then(a.cmp(&b)));
+                if n > 1 {
+                    for i in 0..n {
+                        let (a, b) = (order[i], order[(i + 1) % n]);
+                        if n > 2 || i == 0 {
+                            e.push((a.min(b), a.max(b)));
+                        }
+                    }
+                }
+            }
+        }
+        e
+    }
+}
+
+/// Offset of rigid-strip slot `k` for spacing `s`.
+fn rigid_offset(k: usize, s: f64) -> Vec2 {
+    if k == 0 {
+        return Vec2::ZERO;
+    }
+    let col = k.div_ceil(2) as f64;
+    let side = if k % 2 == 1 { 1.0 } else { -1.0 };
+    Vec2::new(-col * s, side * RIGID_HALF_WIDTH * s)
+}
+
+fn ceil_sqrt(n: usize) -> usize {
+    let mut c = 1;
+    while c * c < n {
+        c += 1;
+    }
+    c
+}
+
+/// Points on the outline of the polygon with unit-side `corners` (the first at the leader), side
+/// `m·s` with `m = ⌈n/len⌉`, on lattice points `s` apart. Corners first; then the lattice points of
+/// the edge starting at corner `mid_edge` from its middle outwards; then the other edges' points,
+/// the rear ones first, alternating sides.
+fn polygon_outline(n: usize, s: f64, corners: &[Vec2], mid_edge: usize, out: &mut Vec<Vec2>) {
+    let c = corners.len();
+    let m = n.div_ceil(c).max(1);
+    let side = m as f64 * s;
+    let corner = |i: usize| corners[i % c] * side;
+    for i in 0..c.min(n) {
+        out.push(corner(i));
+    }
+    if out.len() == n {
+        return;
+    }
+    // Candidate edge points: (edge, step along it), 1..m.
+    let mut cand: Vec<(f64, f64, Vec2)> = Vec::with_capacity(c * m);
+    for e in 0..c {
+        let (a, b) = (corner(e), corner(e + 1));
+        for j in 1..m {
+            let t = j as f64 / m as f64;
+            let p = a.lerp(b, t);
+            // Priority: the base edge first (by distance from its middle), then by how far back.
+            let prio = if e == mid_edge {
+                (0.0, (t - 0.5).abs())
+            } else {
+                (1.0, p.x)
+            };
+            cand.push((prio.0, prio.1, p));
+        }
+    }
+    cand.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then(a.1.total_cmp(&b.1))
+            .then(b.2.y.total_cmp(&a.2.y))
+    });
+    for (_, _, p) in cand {
+        if out.len() == n {
+            break;
+        }
+        out.push(p);
+    }
+}
+
+/// Lateral extent (max y − min y) of a set of offsets: the formation's width, m.
+pub fn width(offsets: &[Vec2]) -> f64 {
+    let (lo, hi) = offsets
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), o| {
+            (lo.min(o.y), hi.max(o.y))
+        });
+    if lo.is_finite() {
+        hi - lo
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn offs(shape: &Shape, n: usize) -> Vec<Vec2> {
+        let mut v = Vec::new();
+        shape.offsets_into(n, 4.0, &mut v);
+        v
+    }
+
+    #[test]
+    fn every_shape_has_n_distinct_points_with_the_leader_at_the_origin() {
+        let mut shapes: Vec<Shape> = SHAPE_NAMES
+            .iter()
+            .map(|n| Shape::from_name(n).unwrap())
+            .collect();
+        shapes.push(Shape::Custom(vec![
+            Vec2::new(1.0, 1.0),
+            Vec2::new(-3.0, 1.0),
+        ]));
+        for shape in &shapes {
+            for n in 1..=MAX_SHAPE_POINTS {
+                let o = offs(shape, n);
+                assert_eq!(o.len(), n, "{shape:?} n={n}");
+                assert_eq!(o[0], Vec2::ZERO, "{shape:?} n={n}");
+                for i in 0..n {
+                    for j in i + 1..n {
+                        assert!(
+                            o[i].distance(o[j]) > 0.5,
+                            "{shape:?} n={n}: slots {i} and {j} coincide"
+                        );
+                    }
+                }
+                for (a, b) in shape.edges(n) {
+                    assert!(a < n && b < n && a != b, "{shape:?} n={n}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rigid_four_is_the_papers_quadrilateral_with_one_diagonal() {
+        let e = Shape::Rigid.edges(4);
+        assert_eq!(e.len(), 5);
+        // 2N − 3 edges for every N: minimally rigid.
+        for n in 2..=64 {
+            assert_eq!(Shape::Rigid.edges(n).len(), 2 * n - 3);
+        }
+    }
+
+    #[test]
+    fn triangle_four_is_apex_corners_and_base_middle() {
+        let o = offs(&Shape::Triangle, 4);
+        let base_x = -0.866_025_403_784_438_6 * 8.0;
+        assert!((o[1].x - base_x).abs() < 1e-9 && (o[2].x - base_x).abs() < 1e-9);
+        assert!((o[3] - Vec2::new(base_x, 0.0)).length() < 1e-9);
+    }
+
+    #[test]
+    fn line_is_narrower_than_rigid() {
+        assert_eq!(width(&offs(&Shape::Line, 4)), 0.0);
+        assert!((width(&offs(&Shape::Rigid, 4)) - 6.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unknown_shape_lists_the_names() {
+        let e = Shape::from_name("blob").unwrap_err().to_string();
+        assert!(e.contains("rigid") && e.contains("ring"), "{e}");
+    }
+}

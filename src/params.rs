@@ -1,0 +1,360 @@
+//! Every tunable number of the method, as data with documented defaults and validated ranges.
+//!
+//! Units: metres, and ticks (one PSO iteration and one key-point update, formula 4). The defaults were
+//! chosen by measurement (`shoal trials` over 1,000 seeds of the `paper` preset; the table is in the
+//! README). Each field says which formula it belongs to; the ranges in [`Params::validate`] are the ones
+//! the property tests sample from (`tests/properties.rs`).
+
+use crate::error::{check_count, check_range, Error};
+use serde::{Deserialize, Serialize};
+
+/// How AUVs are matched to key points when the virtual formation changes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Assignment {
+    /// The paper: AUV i tracks slot i. On a change to the line, the leader keeps slot 0 and the
+    /// followers are ordered by how far back their previous slot was (DESIGN.md §1.2).
+    #[default]
+    Fixed,
+    /// The one-to-one assignment that minimises the sum of squared distances (Hungarian method),
+    /// the leader staying on slot 0.
+    Optimal,
+}
+
+/// All parameters of one run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    // --- Vehicles (§1.1)
+    /// Safety radius of an AUV, `r_auv`, m. A collision is an obstacle clearance below it.
+    pub auv_radius: f64,
+    /// Largest displacement of an AUV in one tick, `v_max`, m/tick. At least 1.5 × `step_len`.
+    pub v_max: f64,
+
+    // --- Virtual formation (§1.2, formula 4)
+    /// Distance between neighbouring key points, m. Every shape is built from it.
+    pub spacing: f64,
+    /// Distance the leader key point advances per tick, `step` of formula (4), m/tick.
+    pub step_len: f64,
+    /// Low-pass gain `a` of the formation heading: `psi += a·wrap(new − psi)`.
+    pub heading_gain: f64,
+    /// Ticks of the smooth morph between shapes; 0 switches at once (the paper).
+    pub morph_ticks: u32,
+    /// How AUVs are matched to key points on a shape change.
+    pub assignment: Assignment,
+    /// Put line followers on the leader key point's past path (at arc length k·spacing) instead of
+    /// at fixed offsets in the heading frame, so the line does not cut corners.
+    pub trail: bool,
+
+    // --- Improved PSO (§1.3)
+    /// Inertia weight `w`.
+    pub w: f64,
+    /// When set, `w` falls linearly from `w` to this value over `w_decay_ticks` of each phase.
+    pub w_final: Option<f64>,
+    /// Length of the linear decrease of `w`, ticks.
+    pub w_decay_ticks: u32,
+    /// Cognitive gain `c1` (pull towards the AUV's own best, `pbest`).
+    pub c1: f64,
+    /// Social gain `c2` (pull towards the AUV's key point, which replaces the global best).
+    pub c2: f64,
+    /// Convergence threshold as a fraction of `spacing`: converged when every AUV is within
+    /// `eps = eps_ratio·spacing` of its key point…
+    pub eps_ratio: f64,
+    /// …for this many consecutive ticks (`K`).
+    pub converge_ticks: u32,
+
+    // --- Artificial potential field (§1.4, formulas 1–3)
+    /// Attractive gain `xi` (ξ) of formula (2).
+    pub xi: f64,
+    /// Distance `d*` beyond which the attraction stops growing (bounded pull), m.
+    pub d_star: f64,
+    /// Repulsive gain `eta` (η) of formula (3).
+    pub eta: f64,
+    /// The obstacle-effect distance `Q*` of formula (3) and Algorithm 2, m.
+    pub influence_distance: f64,
+    /// Smallest distance used in the repulsion, so the force stays finite, m.
+    pub d_min: f64,
+    /// Gain of the repulsion every AUV feels (added to its PSO velocity), `k_rep`.
+    pub k_rep: f64,
+    /// Ge & Cui's goal-aware repulsion: `U_rep · (rho/d*)^n` (ours: normalised by `d*`).
+    pub ge_cui: bool,
+    /// The exponent `n` of the goal-aware repulsion.
+    pub ge_cui_n: f64,
+    /// Add a rotational (vortex) term to the repulsion, its sense fixed on entering each obstacle's
+    /// influence.
+    pub vortex: bool,
+    /// Gain of the vortex term relative to the repulsion.
+    pub vortex_gain: f64,
+    /// On a stall, try a virtual sub-goal to escape before giving up.
+    pub escape: bool,
+    /// Ticks over which the leader's goal distance must shrink, or the run is stalled.
+    pub stall_window: u32,
+    /// How much the goal distance must shrink over `stall_window`, m.
+    pub stall_progress: f64,
+    /// Sub-goal escapes tried before the run ends `stalled`.
+    pub max_escapes: u32,
+
+    // --- Mission (§1.5, Algorithm 2)
+    /// The leader must be farther than `Q* + hysteresis` from every obstacle to restore, m.
+    pub hysteresis: f64,
+    /// Collapse to the line only where the corridor ahead is narrower than the rigid formation.
+    pub width_aware: bool,
+    /// Margin added to the formation's width by the width-aware switch, m.
+    pub width_margin: f64,
+    /// The leader key point is at the goal within this distance, m.
+    pub goal_tolerance: f64,
+    /// A run that has not arrived by this tick ends as `timeout`.
+    pub max_ticks: u32,
+
+    // --- SOM baseline (§1.6)
+    /// SOM learning rate `beta`.
+    pub som_beta: f64,
+    /// SOM neighbourhood radius `r` around the winner, m.
+    pub som_radius: f64,
+    /// Ticks over which the SOM neighbourhood radius shrinks linearly to zero, from each phase's start
+    /// (the usual Kohonen schedule; without it neighbours drag each other for ever).
+    pub som_shrink_ticks: u32,
+    /// SOM neighbourhood width `G`, m: `h = exp(−d / ((1 − alpha)·G))`.
+    pub som_gain: f64,
+    /// SOM neighbourhood shrink `alpha` in [0, 1).
+    pub som_alpha: f64,
+    /// A SOM neuron within this distance of its input snaps onto it, m.
+    pub som_snap: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            auv_radius: 0.5,
+            v_max: 0.25,
+            spacing: 4.0,
+            step_len: 0.1,
+            heading_gain: 0.3,
+            morph_ticks: 0,
+            assignment: Assignment::Fixed,
+            trail: false,
+            w: 0.5,
+            w_final: None,
+            w_decay_ticks: 100,
+            c1: 0.5,
+            c2: 1.5,
+            eps_ratio: 0.05,
+            converge_ticks: 10,
+            xi: 1.0,
+            d_star: 10.0,
+            eta: 20.0,
+            influence_distance: 8.0,
+            d_min: 0.05,
+            k_rep: 0.01,
+            ge_cui: false,
+            ge_cui_n: 2.0,
+            vortex: false,
+            vortex_gain: 1.0,
+            escape: false,
+            stall_window: 300,
+            stall_progress: 0.5,
+            max_escapes: 3,
+            hysteresis: 1.0,
+            width_aware: false,
+            width_margin: 1.0,
+            goal_tolerance: 0.2,
+            max_ticks: 20_000,
+            som_beta: 0.2,
+            som_radius: 3.0,
+            som_shrink_ticks: 100,
+            som_gain: 4.0,
+            som_alpha: 0.5,
+            som_snap: 0.05,
+        }
+    }
+}
+
+/// The allowed range of each numeric field: `(field, lo, hi, unit)`. One table, read by
+/// [`Params::validate`], by the CLI's help and by the property tests.
+pub const RANGES: &[(&str, f64, f64, &str)] = &[
+    ("auv_radius", 0.01, 10.0, "m"),
+    ("v_max", 0.001, 10.0, "m/tick"),
+    ("spacing", 0.1, 100.0, "m"),
+    ("step_len", 0.001, 5.0, "m/tick"),
+    ("heading_gain", 0.01, 1.0, ""),
+    ("w", 0.0, 1.2, ""),
+    ("w_final", 0.0, 1.2, ""),
+    ("c1", 0.0, 4.0, ""),
+    ("c2", 0.05, 4.0, ""),
+    ("eps_ratio", 0.001, 1.0, ""),
+    ("xi", 0.001, 1000.0, ""),
+    ("d_star", 0.1, 10000.0, "m"),
+    ("eta", 0.0, 10000.0, ""),
+    ("influence_distance", 0.1, 1000.0, "m"),
+    ("d_min", 0.001, 1.0, "m"),
+    ("k_rep", 0.0, 10.0, ""),
+    ("ge_cui_n", 0.0, 4.0, ""),
+    ("vortex_gain", 0.0, 10.0, ""),
+    ("stall_progress", 0.0, 1000.0, "m"),
+    ("hysteresis", 0.0, 100.0, "m"),
+    ("width_margin", 0.0, 100.0, "m"),
+    ("goal_tolerance", 0.001, 100.0, "m"),
+    ("som_beta", 0.001, 1.0, ""),
+    ("som_radius", 0.0, 1000.0, "m"),
+    ("som_gain", 0.001, 1000.0, "m"),
+    ("som_alpha", 0.0, 0.99, ""),
+    ("som_snap", 0.0, 10.0, "m"),
+];
+
+/// The allowed range of each whole-number field: `(field, lo, hi)`.
+pub const COUNT_RANGES: &[(&str, u64, u64)] = &[
+    ("morph_ticks", 0, 10_000),
+    ("w_decay_ticks", 1, 1_000_000),
+    ("converge_ticks", 1, 10_000),
+    ("stall_window", 10, 1_000_000),
+    ("max_escapes", 0, 100),
+    ("max_ticks", 1, 100_000_000),
+    ("som_shrink_ticks", 1, 1_000_000),
+];
+
+/// `v_max` must be at least this multiple of `step_len`, or the AUVs cannot keep up (DESIGN.md §1.3).
+pub const MIN_VMAX_OVER_STEP: f64 = 1.5;
+
+impl Params {
+    /// The value of a numeric field by name (for the range table).
+    pub fn get(&self, field: &str) -> Option<f64> {
+        Some(match field {
+            "auv_radius" => self.auv_radius,
+            "v_max" => self.v_max,
+            "spacing" => self.spacing,
+            "step_len" => self.step_len,
+            "heading_gain" => self.heading_gain,
+            "w" => self.w,
+            "w_final" => self.w_final?,
+            "c1" => self.c1,
+            "c2" => self.c2,
+            "eps_ratio" => self.eps_ratio,
+            "xi" => self.xi,
+            "d_star" => self.d_star,
+            "eta" => self.eta,
+            "influence_distance" => self.influence_distance,
+            "d_min" => self.d_min,
+            "k_rep" => self.k_rep,
+            "ge_cui_n" => self.ge_cui_n,
+            "vortex_gain" => self.vortex_gain,
+            "stall_progress" => self.stall_progress,
+            "hysteresis" => self.hysteresis,
+            "width_margin" => self.width_margin,
+            "goal_tolerance" => self.goal_tolerance,
+            "som_beta" => self.som_beta,
+            "som_radius" => self.som_radius,
+            "som_gain" => self.som_gain,
+            "som_alpha" => self.som_alpha,
+            "som_snap" => self.som_snap,
+            _ => return None,
+        })
+    }
+
+    fn get_count(&self, field: &str) -> u64 {
+        match field {
+            "morph_ticks" => self.morph_ticks as u64,
+            "w_decay_ticks" => self.w_decay_ticks as u64,
+            "converge_ticks" => self.converge_ticks as u64,
+            "stall_window" => self.stall_window as u64,
+            "max_escapes" => self.max_escapes as u64,
+            "max_ticks" => self.max_ticks as u64,
+            "som_shrink_ticks" => self.som_shrink_ticks as u64,
+            _ => 0,
+        }
+    }
+
+    /// Checks every field against [`RANGES`] and the rules between fields. The message names the
+    /// field (as `params.NAME`) and the allowed range.
+    pub fn validate(&self) -> Result<(), Error> {
+        for &(field, lo, hi, unit) in RANGES {
+            if let Some(v) = self.get(field) {
+                check_range(&format!("params.{field}"), v, lo, hi, unit)?;
+            }
+        }
+        for &(field, lo, hi) in COUNT_RANGES {
+            check_count(&format!("params.{field}"), self.get_count(field), lo, hi)?;
+        }
+        if self.v_max < MIN_VMAX_OVER_STEP * self.step_len {
+            return Err(Error::field(
+                "params.v_max",
+                format!(
+                    "must be at least {MIN_VMAX_OVER_STEP} × step_len = {} m/tick so the AUVs can keep up \
+                     with the key points, got {}",
+                    MIN_VMAX_OVER_STEP * self.step_len,
+                    self.v_max
+                ),
+            ));
+        }
+        if self.d_min >= self.influence_distance {
+            return Err(Error::field(
+                "params.d_min",
+                format!(
+                    "must be smaller than influence_distance (Q* = {} m), got {}",
+                    self.influence_distance, self.d_min
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The convergence threshold `eps`, m.
+    pub fn eps(&self) -> f64 {
+        self.eps_ratio * self.spacing
+    }
+
+    /// The inertia weight `k` ticks into a phase.
+    pub fn inertia(&self, k: u64) -> f64 {
+        match self.w_final {
+            None => self.w,
+            Some(end) => {
+                let t = (k as f64 / self.w_decay_ticks.max(1) as f64).min(1.0);
+                self.w + (end - self.w) * t
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        Params::default().validate().unwrap();
+    }
+
+    #[test]
+    fn every_range_names_its_field() {
+        for &(field, lo, _, _) in RANGES {
+            let mut json = serde_json::to_value(Params::default()).unwrap();
+            json[field] = serde_json::json!(lo - 1.0);
+            let p: Params = serde_json::from_value(json).unwrap();
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field.as_deref(), Some(&*format!("params.{field}")), "{e}");
+        }
+    }
+
+    #[test]
+    fn v_max_below_step_is_refused() {
+        let p = Params {
+            v_max: 0.12,
+            ..Params::default()
+        };
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.starts_with("params.v_max"), "{e}");
+        assert!(e.contains("step_len"), "{e}");
+    }
+
+    #[test]
+    fn inertia_falls_linearly() {
+        let p = Params {
+            w: 0.9,
+            w_final: Some(0.4),
+            w_decay_ticks: 100,
+            ..Params::default()
+        };
+        assert_eq!(p.inertia(0), 0.9);
+        assert!((p.inertia(50) - 0.65).abs() < 1e-12);
+        assert!((p.inertia(1000) - 0.4).abs() < 1e-12);
+    }
+}

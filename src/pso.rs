@@ -1,0 +1,137 @@
+//! The improved particle swarm tracker (the paper's ref. [12], reconstructed; DESIGN.md §1.3).
+//!
+//! Each AUV is a particle. The swarm's global best is replaced by the AUV's own key point `Tar_i`:
+//!
+//! ```text
+//! v_i ← w·v_i + c1·r1 ⊙ (pbest_i − x_i) + c2·r2 ⊙ (Tar_i − x_i) + k_rep·F_rep(x_i)
+//! if |v_i| > v_max:  v_i ← v_max · v_i/|v_i|          (clamp by norm: keeps the heading)
+//! x_i ← x_i + v_i
+//! ```
+//!
+//! `r1, r2 ~ U(0,1)` per component from the run's seeded generator, drawn in a fixed order (AUV by
+//! AUV: r1.x, r1.y, r2.x, r2.y). The fitness is `f_i(x) = |x − Tar_i|`; the target moves, so each tick
+//! the stored `pbest_i` is re-scored against the current `Tar_i` and replaced when `x_i` is closer.
+//! The obstacle term is ours, after the paper's conclusion ("the effect of static obstacles on each
+//! AUV is regarded as the repulsion force"); it is bounded by `v_max` before the sum. After the clamp,
+//! [`apf::guard`] removes any part of the step that would take the hull into an obstacle.
+
+use crate::apf;
+use crate::geometry::Vec2;
+use crate::obstacle::Prepared;
+use crate::params::Params;
+use crate::rng::SimRng;
+
+/// The terms of one AUV's last velocity update (the page's "learn" panel).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Terms {
+    /// `w·v_i`.
+    pub inertia: Vec2,
+    /// `c1·r1 ⊙ (pbest_i − x_i)`.
+    pub cognitive: Vec2,
+    /// `c2·r2 ⊙ (Tar_i − x_i)`.
+    pub social: Vec2,
+    /// `k_rep·F_rep(x_i)`, bounded.
+    pub repulsion: Vec2,
+}
+
+/// The bounded obstacle term `k_rep·F_rep(x)`, at most `v_max` long.
+#[inline]
+pub fn obstacle_push(obstacles: &[Prepared], x: Vec2, p: &Params) -> Vec2 {
+    if p.k_rep == 0.0 || obstacles.is_empty() {
+        return Vec2::ZERO;
+    }
+    (apf::repulsion(obstacles, x, p) * p.k_rep).clamp_length(p.v_max)
+}
+
+/// One PSO iteration for every AUV. `targets[i]` is AUV i's key point. `watch` selects the AUV whose
+/// terms are written to `terms`. Returns how many AUVs were quarantined (a non-finite update is
+/// dropped: velocity zeroed, position kept).
+#[allow(clippy::too_many_arguments)]
+pub fn step(
+    positions: &mut [Vec2],
+    velocities: &mut [Vec2],
+    pbest: &mut [Vec2],
+    targets: &[Vec2],
+    obstacles: &[Prepared],
+    p: &Params,
+    w: f64,
+    rng: &mut SimRng,
+    watch: usize,
+    terms: &mut Terms,
+) -> usize {
+    let mut quarantined = 0;
+    let n = positions.len();
+    for i in 0..n {
+        let x = positions[i];
+        let t = targets[i];
+        if x.distance_sq(t) < pbest[i].distance_sq(t) {
+            pbest[i] = x;
+        }
+        let (r1x, r1y) = rng.uniform_pair();
+        let (r2x, r2y) = rng.uniform_pair();
+        let inertia = velocities[i] * w;
+        let cognitive = (pbest[i] - x).hadamard(Vec2::new(r1x, r1y)) * p.c1;
+        let social = (t - x).hadamard(Vec2::new(r2x, r2y)) * p.c2;
+        let repulsion = obstacle_push(obstacles, x, p);
+        let v = apf::guard(
+            obstacles,
+            x,
+            (inertia + cognitive + social + repulsion).clamp_length(p.v_max),
+            p,
+        );
+        let next = x + v;
+        if v.is_finite() && next.is_finite() {
+            velocities[i] = v;
+            positions[i] = next;
+        } else {
+            velocities[i] = Vec2::ZERO;
+            quarantined += 1;
+        }
+        if i == watch {
+            *terms = Terms {
+                inertia,
+                cognitive,
+                social,
+                repulsion,
+            };
+        }
+    }
+    quarantined
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn converges_onto_a_fixed_target_and_respects_v_max() {
+        let p = Params::default();
+        let mut x = vec![Vec2::new(0.0, 0.0), Vec2::new(10.0, -3.0)];
+        let mut v = vec![Vec2::ZERO; 2];
+        let mut pb = x.clone();
+        let t = vec![Vec2::new(5.0, 5.0), Vec2::new(-2.0, 1.0)];
+        let mut rng = SimRng::new(1);
+        let mut terms = Terms::default();
+        for _ in 0..400 {
+            let before = x.clone();
+            step(
+                &mut x,
+                &mut v,
+                &mut pb,
+                &t,
+                &[],
+                &p,
+                p.w,
+                &mut rng,
+                0,
+                &mut terms,
+            );
+            for i in 0..2 {
+                assert!(before[i].distance(x[i]) <= p.v_max + 1e-12);
+            }
+        }
+        for i in 0..2 {
+            assert!(x[i].distance(t[i]) < p.eps(), "AUV {i} at {:?}", x[i]);
+        }
+    }
+}

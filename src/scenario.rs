@@ -1,0 +1,452 @@
+//! Scenario files: everything a run needs (obstacles, start, goal, shape, N, tracker, parameters,
+//! seed) as one versioned JSON value, with validation, and the built-in presets.
+//!
+//! The format is [`Scenario`] as serde writes it; `shoal scenario --preset paper` prints an example.
+//! Unknown fields are refused (a typo must not pass silently); omitted parameters take their
+//! defaults. Floats are parsed with `float_roundtrip`, so a scenario written and read back is the
+//! same bits and gives the same run.
+
+use crate::error::{check_count, check_range, Error};
+use crate::formation::Shape;
+use crate::geometry::{Bounds, Vec2};
+use crate::obstacle::{Obstacle, Prepared, MAX_COORD};
+use crate::params::Params;
+use serde::{Deserialize, Serialize};
+
+/// The scenario format version this build reads and writes.
+pub const VERSION: u32 = 1;
+/// Most AUVs in one run (the shapes are designed for 1..=64; beyond that they scale by the same
+/// rules, for benchmarks and stress runs).
+pub const MAX_AGENTS: usize = 16_384;
+/// Most AUVs for the optimal (Hungarian, O(N³)) assignment.
+pub const MAX_OPTIMAL_AGENTS: usize = 512;
+/// Most obstacles in one scenario.
+pub const MAX_OBSTACLES: usize = 256;
+
+/// Which formation tracker drives the AUVs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Tracker {
+    /// The improved PSO (the paper's choice).
+    #[default]
+    Pso,
+    /// The SOM baseline, winners not exclusive (the paper's Fig. 4 failure).
+    Som,
+    /// The SOM baseline with exclusive winners (the fixed version).
+    SomExclusive,
+}
+
+impl Tracker {
+    /// The tracker by its CLI name.
+    pub fn from_name(s: &str) -> Result<Tracker, Error> {
+        match s {
+            "pso" => Ok(Tracker::Pso),
+            "som" => Ok(Tracker::Som),
+            "som-exclusive" => Ok(Tracker::SomExclusive),
+            _ => Err(Error::field(
+                "tracker",
+                format!("unknown tracker {s:?}; expected pso, som or som-exclusive"),
+            )),
+        }
+    }
+
+    /// The CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Tracker::Pso => "pso",
+            Tracker::Som => "som",
+            Tracker::SomExclusive => "som-exclusive",
+        }
+    }
+}
+
+/// Where the run starts.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Start {
+    /// The leader key point's start, m.
+    pub leader: Vec2,
+    /// Initial formation heading, rad; omitted: towards the goal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading: Option<f64>,
+    /// Centre of the box the AUVs start in at random, m.
+    pub area_center: Vec2,
+    /// Half width and half height of that box, m.
+    pub area_half: Vec2,
+    /// Explicit start positions, one per AUV, instead of random ones.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub positions: Option<Vec<Vec2>>,
+}
+
+/// A whole run, as a file holds it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Format version; must be [`VERSION`].
+    pub version: u32,
+    /// A short name.
+    #[serde(default)]
+    pub name: String,
+    /// What the scenario shows.
+    #[serde(default)]
+    pub description: String,
+    /// The seed of the run's generator (random starts and the PSO's r1, r2).
+    #[serde(default)]
+    pub seed: u64,
+    /// Number of AUVs, N.
+    pub agents: usize,
+    /// The formation shape (restored after the line).
+    #[serde(default)]
+    pub shape: Shape,
+    /// The tracker.
+    #[serde(default)]
+    pub tracker: Tracker,
+    /// The start.
+    pub start: Start,
+    /// The goal of the leader key point, m.
+    pub goal: Vec2,
+    /// The obstacles.
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// The world rectangle (drawing, and where obstacles and the goal may be placed).
+    pub bounds: Bounds,
+    /// Every parameter; omitted ones take their defaults.
+    #[serde(default)]
+    pub params: Params,
+}
+
+fn check_point(field: &str, p: Vec2) -> Result<(), Error> {
+    check_range(&format!("{field}[0]"), p.x, -MAX_COORD, MAX_COORD, "m")?;
+    check_range(&format!("{field}[1]"), p.y, -MAX_COORD, MAX_COORD, "m")
+}
+
+impl Scenario {
+    /// Parses and validates a scenario file. The message says where the JSON is wrong, or which field
+    /// is out of range.
+    pub fn from_json(text: &str) -> Result<Scenario, Error> {
+        let s: Scenario = serde_json::from_str(text).map_err(|e| {
+            Error::input(format!(
+                "scenario JSON: {e} (line {}, column {})",
+                e.line(),
+                e.column()
+            ))
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// The scenario as pretty JSON (the CLI's and the page's format).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Checks every field and the rules between them.
+    pub fn validate(&self) -> Result<(), Error> {
+        if self.version != VERSION {
+            return Err(Error::field(
+                "version",
+                format!("must be {VERSION}, got {}", self.version),
+            ));
+        }
+        check_count("agents", self.agents as u64, 1, MAX_AGENTS as u64)?;
+        self.params.validate()?;
+        self.shape.validate()?;
+        if self.params.assignment == crate::params::Assignment::Optimal
+            && self.agents > MAX_OPTIMAL_AGENTS
+        {
+            return Err(Error::field(
+                "params.assignment",
+                format!(
+                    "optimal assignment takes at most {MAX_OPTIMAL_AGENTS} AUVs, got {}",
+                    self.agents
+                ),
+            ));
+        }
+        let b = &self.bounds;
+        check_point("bounds.min", b.min)?;
+        check_point("bounds.max", b.max)?;
+        if !(b.max.x > b.min.x && b.max.y > b.min.y) {
+            return Err(Error::field(
+                "bounds",
+                "max must be above and to the right of min",
+            ));
+        }
+        check_point("goal", self.goal)?;
+        check_point("start.leader", self.start.leader)?;
+        check_point("start.area_center", self.start.area_center)?;
+        check_range("start.area_half[0]", self.start.area_half.x, 0.0, 1e5, "m")?;
+        check_range("start.area_half[1]", self.start.area_half.y, 0.0, 1e5, "m")?;
+        if let Some(h) = self.start.heading {
+            check_range("start.heading", h, -1e3, 1e3, "rad")?;
+        }
+        if let Some(ps) = &self.start.positions {
+            if ps.len() != self.agents {
+                return Err(Error::field(
+                    "start.positions",
+                    format!(
+                        "must have one position per AUV ({}), got {}",
+                        self.agents,
+                        ps.len()
+                    ),
+                ));
+            }
+            for (i, p) in ps.iter().enumerate() {
+                check_point(&format!("start.positions[{i}]"), *p)?;
+            }
+        }
+        if self.obstacles.len() > MAX_OBSTACLES {
+            return Err(Error::field(
+                "obstacles",
+                format!(
+                    "at most {MAX_OBSTACLES} obstacles, got {}",
+                    self.obstacles.len()
+                ),
+            ));
+        }
+        for (j, o) in self.obstacles.iter().enumerate() {
+            let path = format!("obstacles[{j}]");
+            o.validate(&path)?;
+            let prep = Prepared::new(o);
+            if prep.distance(self.goal) < self.params.auv_radius {
+                return Err(Error::field(
+                    path,
+                    format!(
+                        "covers the goal ({}, {}): the goal must be at least r_auv = {} m outside every obstacle",
+                        self.goal.x, self.goal.y, self.params.auv_radius
+                    ),
+                ));
+            }
+            if prep.distance(self.start.leader) < self.params.auv_radius {
+                return Err(Error::field(
+                    path,
+                    format!(
+                        "covers the leader's start ({}, {}): it must be at least r_auv = {} m outside every obstacle",
+                        self.start.leader.x, self.start.leader.y, self.params.auv_radius
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The built-in presets: `(name, what it shows)`.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("paper", "The paper's Figs. 1 and 3: four AUVs form the rigid shape, become a line to pass the gap between an ellipse and a rectangle, and restore the shape after it."),
+    ("triangle", "The paper's Fig. 5: the improved PSO forms the triangle from random starts; every error goes to zero."),
+    ("som-failure", "The paper's Fig. 4: with SOM on the rigid shape one AUV wins two key points and hangs between them; switch the tracker to pso to see all converge."),
+    ("local-minimum", "An APF trap: a cup-shaped obstacle faces the formation and the field has a minimum inside it. The run stalls; turn on escape (a virtual sub-goal) to get out."),
+    ("slalom", "Three gaps in a row, offset from one another: the formation collapses to the line and restores it at each, and the leader's APF path weaves."),
+    ("gnron", "Goal nearly touching an obstacle (GNRON): the classic repulsion keeps the leader from the goal; turn on Ge–Cui repulsion to reach it."),
+];
+
+/// The preset of that name.
+pub fn preset(name: &str) -> Result<Scenario, Error> {
+    let params = Params::default();
+    let base =
+        |name: &str, agents: usize, leader: Vec2, goal: Vec2, bounds: (Vec2, Vec2)| Scenario {
+            version: VERSION,
+            name: name.to_string(),
+            description: PRESETS
+                .iter()
+                .find(|p| p.0 == name)
+                .map(|p| p.1.to_string())
+                .unwrap_or_default(),
+            seed: 1,
+            agents,
+            shape: Shape::Rigid,
+            tracker: Tracker::Pso,
+            start: Start {
+                leader,
+                heading: None,
+                area_center: leader - Vec2::new(4.0, 0.0),
+                area_half: Vec2::new(6.0, 6.0),
+                positions: None,
+            },
+            goal,
+            obstacles: Vec::new(),
+            bounds: Bounds {
+                min: bounds.0,
+                max: bounds.1,
+            },
+            params: params.clone(),
+        };
+    let world = (Vec2::new(0.0, 0.0), Vec2::new(100.0, 60.0));
+    let s = match name {
+        "paper" => {
+            let mut s = base(name, 4, Vec2::new(14.0, 30.0), Vec2::new(90.0, 30.0), world);
+            // A 5 m gap at y = 27.5..32.5: narrower than the rigid shape (6.4 m between centres,
+            // 7.4 m with the hulls), wide enough for the line (1 m) with 2 m either side.
+            s.obstacles = vec![
+                Obstacle::Ellipse {
+                    center: Vec2::new(50.0, 38.5),
+                    semi_axes: Vec2::new(10.0, 6.0),
+                    angle: 0.0,
+                },
+                Obstacle::Rectangle {
+                    center: Vec2::new(50.0, 22.5),
+                    size: Vec2::new(16.0, 10.0),
+                    angle: 0.0,
+                },
+            ];
+            s
+        }
+        "triangle" => {
+            let mut s = base(
+                name,
+                4,
+                Vec2::new(20.0, 30.0),
+                Vec2::new(60.0, 30.0),
+                (Vec2::ZERO, Vec2::new(80.0, 60.0)),
+            );
+            s.shape = Shape::Triangle;
+            s.start.area_half = Vec2::new(8.0, 8.0);
+            s
+        }
+        "som-failure" => {
+            let mut s = base(
+                name,
+                4,
+                Vec2::new(20.0, 20.0),
+                Vec2::new(20.0, 20.0),
+                (Vec2::ZERO, Vec2::new(40.0, 40.0)),
+            );
+            s.tracker = Tracker::Som;
+            s.params.max_ticks = 600;
+            // A slow learning rate keeps the shared winner close enough to both of its inputs that it
+            // keeps winning both (at 0.2 the AUV on T1 would take T3 over).
+            s.params.som_beta = 0.05;
+            // Key points of the rigid shape (heading +x, s = 4): T0 (20, 20), T1 (16, 23.2),
+            // T2 (16, 16.8), T3 (12, 23.2). AUV 2 starts nearer to both T2 and T3 than any other AUV,
+            // so it wins both and hangs between them. AUV 3 starts beside AUV 0, inside its
+            // neighbourhood: it never wins, but is dragged onto T0 with it.
+            s.start.heading = Some(0.0);
+            s.start.positions = Some(vec![
+                Vec2::new(21.0, 20.5),
+                Vec2::new(17.0, 24.0),
+                Vec2::new(14.0, 20.0),
+                Vec2::new(22.5, 21.5),
+            ]);
+            s
+        }
+        "local-minimum" => {
+            let mut s = base(name, 4, Vec2::new(14.0, 30.0), Vec2::new(90.0, 30.0), world);
+            s.params.max_ticks = 6000;
+            // A cup opening towards the start: the goal's pull and the walls' push cancel inside.
+            s.obstacles = vec![Obstacle::Polygon {
+                vertices: vec![
+                    Vec2::new(44.0, 16.0),
+                    Vec2::new(60.0, 16.0),
+                    Vec2::new(60.0, 44.0),
+                    Vec2::new(44.0, 44.0),
+                    Vec2::new(44.0, 40.0),
+                    Vec2::new(56.0, 40.0),
+                    Vec2::new(56.0, 20.0),
+                    Vec2::new(44.0, 20.0),
+                ],
+            }];
+            s
+        }
+        "slalom" => {
+            let mut s = base(
+                name,
+                4,
+                Vec2::new(10.0, 30.0),
+                Vec2::new(140.0, 30.0),
+                (Vec2::ZERO, Vec2::new(150.0, 60.0)),
+            );
+            for (k, (x, y)) in [(40.0, 31.0), (75.0, 28.0), (110.0, 31.0)]
+                .iter()
+                .enumerate()
+            {
+                let (x, y): (f64, f64) = (*x, *y);
+                let gap = 5.0;
+                let top = if k % 2 == 0 {
+                    Obstacle::Ellipse {
+                        center: Vec2::new(x, y + gap / 2.0 + 5.0),
+                        semi_axes: Vec2::new(7.0, 5.0),
+                        angle: 0.0,
+                    }
+                } else {
+                    Obstacle::Rectangle {
+                        center: Vec2::new(x, y + gap / 2.0 + 5.0),
+                        size: Vec2::new(12.0, 10.0),
+                        angle: 0.0,
+                    }
+                };
+                let bottom = Obstacle::Circle {
+                    center: Vec2::new(x, y - gap / 2.0 - 5.0),
+                    radius: 5.0,
+                };
+                s.obstacles.push(top);
+                s.obstacles.push(bottom);
+            }
+            s
+        }
+        "gnron" => {
+            let mut s = base(
+                name,
+                4,
+                Vec2::new(14.0, 30.0),
+                Vec2::new(70.0, 30.0),
+                (Vec2::ZERO, Vec2::new(100.0, 60.0)),
+            );
+            s.params.max_ticks = 4000;
+            s.obstacles = vec![Obstacle::Circle {
+                center: Vec2::new(76.0, 30.0),
+                radius: 4.0,
+            }];
+            s
+        }
+        _ => {
+            return Err(Error::field(
+                "preset",
+                format!(
+                    "unknown preset {name:?}; expected one of {}",
+                    PRESETS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
+                ),
+            ))
+        }
+    };
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_is_valid_and_round_trips() {
+        for (name, _) in PRESETS {
+            let s = preset(name).unwrap();
+            s.validate().unwrap();
+            let back = Scenario::from_json(&s.to_json()).unwrap();
+            assert_eq!(back, s, "{name}");
+        }
+    }
+
+    #[test]
+    fn unknown_fields_are_refused_with_their_name() {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&preset("paper").unwrap().to_json()).unwrap();
+        v["params"]["v_maxx"] = serde_json::json!(1.0);
+        let e = Scenario::from_json(&v.to_string()).unwrap_err().to_string();
+        assert!(e.contains("v_maxx"), "{e}");
+        let mut v: serde_json::Value =
+            serde_json::from_str(&preset("paper").unwrap().to_json()).unwrap();
+        v["obstacles"][0]["radiuss"] = serde_json::json!(1.0);
+        let e = Scenario::from_json(&v.to_string()).unwrap_err().to_string();
+        assert!(e.contains("radiuss"), "{e}");
+    }
+
+    #[test]
+    fn negative_radius_names_the_obstacle_field() {
+        let mut s = preset("paper").unwrap();
+        s.obstacles.push(Obstacle::Circle {
+            center: Vec2::new(30.0, 50.0),
+            radius: -1.0,
+        });
+        let e = s.validate().unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("obstacles[2].radius"));
+    }
+}
