@@ -1,1 +1,255 @@
+//! `shoal`: the command-line face of the engine. Runs scenarios headless, prints summaries, runs
+//! batches of seeds, writes the paper's figures as SVG and measures the step cost.
+//!
+//! ```text
+//! shoal run --preset paper --seed 1 [--json]
+//! shoal run --scenario FILE.json [--tracker pso|som|som-exclusive] [--shape NAME] [--agents N]
+//! shoal scenario --preset NAME        # print a preset as a scenario file
+//! shoal presets                        # list the presets
+//! shoal figures --out DIR              # Figs. 1–5 as SVG
+//! shoal trials --preset paper --seeds 1000
+//! shoal bench --agents 64 --obstacles 20 --steps 2000
+//! ```
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use clap::{Args, Parser, Subcommand};
+    use shoal::mission::{Stepper, World};
+    use shoal::report::Summary;
+    use shoal::scenario::{preset, Scenario, Tracker, PRESETS};
+    use shoal::trials::{run_seed, Stats};
+    use shoal::{Error, Shape};
+    use std::io::{IsTerminal, Write};
+    use std::time::Instant;
+
+    #[derive(Parser)]
+    #[command(name = "shoal", version, about = "Formation tracking with improved PSO and APF (Yue Li, ICJE 2021)")]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
+    }
+
+    #[derive(Subcommand)]
+    enum Command {
+        /// Run one scenario to its end and print a summary.
+        Run {
+            #[command(flatten)]
+            pick: Pick,
+            /// Print one JSON object instead of text.
+            #[arg(long)]
+            json: bool,
+        },
+        /// Print a preset as a scenario file to start from.
+        Scenario {
+            /// The preset's name (see `shoal presets`).
+            #[arg(long, default_value = "paper")]
+            preset: String,
+        },
+        /// List the presets.
+        Presets,
+        /// Write the paper's Figs. 1–5 as SVG files.
+        Figures {
+            /// Output folder (created if missing).
+            #[arg(long, default_value = "figures")]
+            out: std::path::PathBuf,
+            /// Seed for the runs.
+            #[arg(long, default_value_t = 1)]
+            seed: u64,
+        },
+        /// Run many seeds and print the statistics.
+        Trials {
+            #[command(flatten)]
+            pick: Pick,
+            /// How many seeds, starting at `--first`.
+            #[arg(long, default_value_t = 100)]
+            seeds: u64,
+            /// The first seed.
+            #[arg(long, default_value_t = 1)]
+            first: u64,
+            /// Print one JSON object instead of text.
+            #[arg(long)]
+            json: bool,
+        },
+        /// Measure the engine's step cost in ns per AUV-step.
+        Bench {
+            /// Number of AUVs.
+            #[arg(long, default_value_t = 64)]
+            agents: usize,
+            /// Number of obstacles (the paper's two, then circles).
+            #[arg(long, default_value_t = 2)]
+            obstacles: usize,
+            /// Ticks to time.
+            #[arg(long, default_value_t = 2000)]
+            steps: u64,
+        },
+    }
+
+    #[derive(Args)]
+    struct Pick {
+        /// A built-in scenario (see `shoal presets`).
+        #[arg(long, conflicts_with = "scenario")]
+        preset: Option<String>,
+        /// A scenario file (JSON, the format `shoal scenario` prints).
+        #[arg(long)]
+        scenario: Option<std::path::PathBuf>,
+        /// Override the seed.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Override the tracker: pso, som or som-exclusive.
+        #[arg(long)]
+        tracker: Option<String>,
+        /// Override the shape: rigid, triangle, line, wedge, diamond, square, echelon, ring.
+        #[arg(long)]
+        shape: Option<String>,
+        /// Override the number of AUVs.
+        #[arg(long)]
+        agents: Option<usize>,
+    }
+
+    impl Pick {
+        fn load(&self) -> Result<Scenario, Error> {
+            let mut s = match (&self.preset, &self.scenario) {
+                (_, Some(path)) => {
+                    let text = std::fs::read_to_string(path).map_err(|e| {
+                        Error::input(format!("cannot read scenario file {}: {e}", path.display()))
+                    })?;
+                    Scenario::from_json(&text).map_err(|e| Error {
+                        field: e.field,
+                        message: format!("{}: {}", path.display(), e.message),
+                    })?
+                }
+                (Some(name), None) => preset(name)?,
+                (None, None) => preset("paper")?,
+            };
+            if let Some(seed) = self.seed {
+                s.seed = seed;
+            }
+            if let Some(t) = &self.tracker {
+                s.tracker = Tracker::from_name(t)?;
+            }
+            if let Some(name) = &self.shape {
+                s.shape = Shape::from_name(name)?;
+            }
+            if let Some(n) = self.agents {
+                s.agents = n;
+                s.start.positions = None;
+            }
+            s.validate()?;
+            Ok(s)
+        }
+    }
+
+    fn run() -> Result<(), Error> {
+        let cli = Cli::parse();
+        let out = std::io::stdout();
+        let mut out = out.lock();
+        let w = |out: &mut std::io::StdoutLock, s: &str| {
+            let _ = out.write_all(s.as_bytes());
+        };
+        match cli.command {
+            Command::Run { pick, json } => {
+                let s = pick.load()?;
+                let mut world = World::new(s)?;
+                Stepper::new().run_to_end(&mut world);
+                let sum = Summary::of(&world);
+                w(&mut out, &if json { sum.to_json() + "\n" } else { sum.to_text() });
+            }
+            Command::Scenario { preset: name } => {
+                w(&mut out, &(preset(&name)?.to_json() + "\n"));
+            }
+            Command::Presets => {
+                for (name, what) in PRESETS {
+                    w(&mut out, &format!("{name:<14} {what}\n"));
+                }
+            }
+            Command::Figures { out: dir, seed } => {
+                std::fs::create_dir_all(&dir).map_err(|e| {
+                    Error::input(format!("cannot create {}: {e}", dir.display()))
+                })?;
+                for (name, svg) in shoal::figures::all(seed)? {
+                    let path = dir.join(name);
+                    std::fs::write(&path, svg).map_err(|e| {
+                        Error::input(format!("cannot write {}: {e}", path.display()))
+                    })?;
+                    w(&mut out, &format!("wrote {}\n", path.display()));
+                }
+            }
+            Command::Trials {
+                pick,
+                seeds,
+                first,
+                json,
+            } => {
+                let s = pick.load()?;
+                let tty = std::io::stderr().is_terminal();
+                let mut stepper = Stepper::new();
+                let mut trials = Vec::with_capacity(seeds as usize);
+                let t0 = Instant::now();
+                for k in 0..seeds {
+                    trials.push(run_seed(&s, first + k, &mut stepper)?);
+                    let done = k + 1;
+                    if tty {
+                        eprint!("\r{done}/{seeds} seeds");
+                        if done == seeds {
+                            eprintln!();
+                        }
+                    } else if done % 1000 == 0 {
+                        eprintln!("{done}/{seeds} seeds");
+                    }
+                }
+                let stats = Stats::of(&trials);
+                if json {
+                    w(&mut out, &(serde_json::to_string_pretty(&stats).unwrap_or_default() + "\n"));
+                } else {
+                    w(&mut out, &format!(
+                        "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s\n",
+                        s.name, seeds, first, s.tracker.name(), s.shape.name(), s.agents,
+                        t0.elapsed().as_secs_f64()
+                    ));
+                    w(&mut out, &stats.to_text());
+                }
+            }
+            Command::Bench {
+                agents,
+                obstacles,
+                steps,
+            } => {
+                let s = shoal::scenario::bench_scenario(agents, obstacles)?;
+                let mut world = World::new(s)?;
+                let mut stepper = Stepper::new();
+                // Warm up the scratch buffers, then time.
+                for _ in 0..10 {
+                    stepper.step(&mut world);
+                }
+                let t0 = Instant::now();
+                for _ in 0..steps {
+                    stepper.step(&mut world);
+                }
+                let ns = t0.elapsed().as_nanos() as f64 / (steps as f64 * agents as f64);
+                w(&mut out, &format!(
+                    "{agents} AUVs, {obstacles} obstacles, {steps} steps: {ns:.2} ns per AUV-step ({} phase at the end)\n",
+                    world.phase.name()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn main() -> std::process::ExitCode {
+        match run() {
+            Ok(()) => std::process::ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("shoal: {e}");
+                std::process::ExitCode::from(2)
+            }
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    cli::main()
+}
+
+#[cfg(target_arch = "wasm32")]
 fn main() {}

@@ -133,6 +133,8 @@ pub struct Event {
     pub positions: Vec<Vec2>,
     /// Key points at that tick, by slot (the first [`TRACKED_AUVS`]).
     pub key_points: Vec<Vec2>,
+    /// The virtual formation's shape from that tick on.
+    pub shape: Shape,
 }
 
 /// Most events kept; later ones are counted in [`World::events_dropped`].
@@ -397,6 +399,7 @@ impl World {
             why,
             positions: self.positions[..k].to_vec(),
             key_points: self.key_points[..k].to_vec(),
+            shape: self.shape_now.clone(),
         });
     }
 

@@ -237,7 +237,8 @@ impl Obstacle {
     }
 }
 
-fn signed_area(vs: &[Vec2]) -> f64 {
+/// Signed area of a polygon: positive when its vertices run counter-clockwise.
+pub fn signed_area(vs: &[Vec2]) -> f64 {
     let n = vs.len();
     (0..n).map(|i| vs[i].cross(vs[(i + 1) % n])).sum::<f64>() * 0.5
 }

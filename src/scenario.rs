@@ -411,6 +411,31 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
     Ok(s)
 }
 
+/// A scenario for the step benchmark: the paper's world with N AUVs and M obstacles (the paper's
+/// ellipse and rectangle first, then circles on a grid away from the start).
+pub fn bench_scenario(agents: usize, obstacles: usize) -> Result<Scenario, Error> {
+    let mut s = preset("paper")?;
+    s.agents = agents;
+    s.shape = Shape::Rigid;
+    let side = (agents as f64).sqrt() * 1.5;
+    s.start.area_half = Vec2::new(side.max(6.0), side.max(6.0));
+    s.obstacles.truncate(obstacles);
+    let mut k = 0;
+    while s.obstacles.len() < obstacles {
+        let (i, j) = (k % 6, k / 6);
+        s.obstacles.push(Obstacle::Circle {
+            center: Vec2::new(62.0 + 6.0 * i as f64, 6.0 + 8.0 * j as f64),
+            radius: 1.5,
+        });
+        k += 1;
+    }
+    s.bounds.max = Vec2::new(s.bounds.max.x.max(100.0), s.bounds.max.y.max(60.0));
+    s.params.max_ticks = u32::MAX / 2;
+    s.validate()?;
+    Ok(s)
+}
+
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,220 @@
+//! The paper's figures, from the same scene and plot code the page uses.
+//!
+//! - `fig1-desired-path.svg`: the workspace of Fig. 1 — obstacles, AUVs at random starts, the
+//!   expected formation at the start, and the desired path with the formation drawn along it.
+//! - `fig2-shape-change.svg`: Fig. 2 — rigid → line → rigid.
+//! - `fig3-real-paths.svg`: Fig. 3 — the real paths through the obstacle area, with the Q* rings
+//!   and the formation at every phase change.
+//! - `fig4-som-errors.svg`: Fig. 4 — SOM tracking error per AUV against iteration on the rigid shape.
+//! - `fig5-pso-errors.svg`: Fig. 5 — improved-PSO tracking error per AUV on the triangle.
+
+use crate::error::Error;
+use crate::formation::Shape;
+use crate::geometry::Vec2;
+use crate::mission::{Stepper, World};
+use crate::plot::{line_plot, PlotSpec, Series};
+use crate::scenario::{preset, Scenario};
+use crate::scene::{self, palette, Anchor, Layer, Prim, Scene, Style, View};
+use crate::svg::to_svg;
+
+const W: f64 = 900.0;
+const H: f64 = 560.0;
+
+fn run(s: Scenario) -> Result<World, Error> {
+    let mut w = World::new(s)?;
+    Stepper::new().run_to_end(&mut w);
+    Ok(w)
+}
+
+fn key_points_at(shape: &Shape, n: usize, spacing: f64, leader: Vec2, heading: f64) -> Vec<Vec2> {
+    let mut o = Vec::new();
+    shape.offsets_into(n, spacing, &mut o);
+    o.iter().map(|o| leader + o.rotate(heading)).collect()
+}
+
+fn caption(s: &mut Scene, text: &str) {
+    s.text(Vec2::new(W / 2.0, H - 10.0), text, 13.0, Anchor::Middle);
+}
+
+/// Fig. 1: the workspace and the desired path.
+pub fn fig1(s: &Scenario) -> Result<String, Error> {
+    let w = World::new(s.clone())?;
+    let p = &s.params;
+    let mut sc = Scene::new(W, H);
+    let view = View::fit(s.bounds, W, H - 30.0, 16.0);
+    for o in &s.obstacles {
+        scene::push_obstacle(&mut sc, &view, o, false);
+    }
+    let (a, b) = (s.start.leader, s.goal);
+    sc.push(
+        Layer::Paths,
+        Prim::Segments {
+            points: vec![view.px(a), view.px(b)],
+        },
+        Style::stroke(palette::KEY.alpha(160), 1.5).dashed(8.0, 5.0),
+    );
+    let heading = (b - a).angle();
+    let dir = (b - a).normalize_or_zero();
+    // The formation along the desired path: rigid at the start, a line in the gap, rigid after.
+    let gap_x = s
+        .obstacles
+        .iter()
+        .map(|o| o.center().dot(dir))
+        .sum::<f64>()
+        / s.obstacles.len().max(1) as f64;
+    let along = |t: f64| a + dir * t;
+    let stops = [
+        (Shape::Rigid, 0.0),
+        (Shape::Line, gap_x - a.dot(dir) + 2.0 * p.spacing),
+        (Shape::Rigid, (b - a).length() - 2.0),
+    ];
+    for (shape, t) in stops {
+        let k = key_points_at(&shape, s.agents, p.spacing, along(t), heading);
+        scene::push_formation(&mut sc, &view, &shape, &k);
+    }
+    scene::push_vehicles(&mut sc, &view, &w.positions, None, p.auv_radius, true);
+    scene::push_goal(&mut sc, &view, b);
+    sc.text(view.px(b) + Vec2::new(0.0, -14.0), "goal", 12.0, Anchor::Middle);
+    caption(&mut sc, "Fig. 1  The formation's desired path: rigid shape at the start, a line through the gap, rigid again after it");
+    Ok(to_svg(&sc))
+}
+
+/// Fig. 2: the change of the formation shape.
+pub fn fig2(s: &Scenario) -> Result<String, Error> {
+    let p = &s.params;
+    let mut sc = Scene::new(W, 300.0);
+    let bounds = crate::geometry::Bounds {
+        min: Vec2::new(-3.0 * p.spacing * s.agents as f64 / 1.0 - 2.0, -2.0 * p.spacing),
+        max: Vec2::new(2.0, 2.0 * p.spacing),
+    };
+    let shapes = [(Shape::Rigid, "rigid"), (Shape::Line, "line"), (Shape::Rigid, "rigid again")];
+    for (k, (shape, label)) in shapes.iter().enumerate() {
+        let x0 = 20.0 + k as f64 * (W - 40.0) / 3.0;
+        let mut view = View::fit(bounds, (W - 40.0) / 3.0 - 30.0, 220.0, 10.0);
+        view.ox += x0;
+        view.oy += 20.0;
+        let kp = key_points_at(shape, s.agents, p.spacing, Vec2::ZERO, 0.0);
+        scene::push_formation(&mut sc, &view, shape, &kp);
+        scene::push_vehicles(&mut sc, &view, &kp, None, p.auv_radius, true);
+        sc.text(Vec2::new(x0 + (W - 40.0) / 6.0 - 15.0, 262.0), *label, 13.0, Anchor::Middle);
+        if k < 2 {
+            let ax = x0 + (W - 40.0) / 3.0 - 34.0;
+            sc.push(
+                Layer::Overlay,
+                Prim::Arrow {
+                    from: Vec2::new(ax, 130.0),
+                    to: Vec2::new(ax + 26.0, 130.0),
+                },
+                Style::stroke(palette::INK, 2.0),
+            );
+        }
+    }
+    sc.text(Vec2::new(W / 2.0, 292.0), "Fig. 2  The change of the formation shape (heading to the right)", 13.0, Anchor::Middle);
+    Ok(to_svg(&sc))
+}
+
+/// Fig. 3: the real paths through the obstacle area.
+pub fn fig3(s: &Scenario) -> Result<String, Error> {
+    let w = run(s.clone())?;
+    let p = &s.params;
+    let mut sc = Scene::new(W, H);
+    let view = View::fit(s.bounds, W, H - 30.0, 16.0);
+    for o in &s.obstacles {
+        scene::push_ring(&mut sc, &view, o, p.influence_distance + p.auv_radius);
+        scene::push_obstacle(&mut sc, &view, o, false);
+    }
+    scene::push_paths(&mut sc, &view, &w.history, usize::MAX);
+    for e in w.phase_changes() {
+        scene::push_formation(&mut sc, &view, &e.shape, &e.key_points);
+        scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);
+        if let Some(lead) = e.positions.first() {
+            sc.text(
+                view.px(*lead) + Vec2::new(0.0, -16.0),
+                format!("{} (t={})", e.phase.name(), e.tick),
+                10.0,
+                Anchor::Middle,
+            );
+        }
+    }
+    scene::push_goal(&mut sc, &view, s.goal);
+    caption(
+        &mut sc,
+        &format!(
+            "Fig. 3  Real paths (seed {}): {} after {} ticks, {} collisions, min clearance {:.2} m; dashed: Q* = {} m",
+            s.seed,
+            w.outcome().name(),
+            w.tick,
+            w.collisions,
+            w.min_clearance,
+            p.influence_distance
+        ),
+    );
+    Ok(to_svg(&sc))
+}
+
+/// Tracking error per AUV against iteration, from a finished run.
+pub fn error_plot(w: &World, title: &str) -> Scene {
+    let h = &w.history;
+    let series: Vec<Series> = h
+        .errors
+        .iter()
+        .enumerate()
+        .map(|(i, e)| Series {
+            label: format!("AUV {}", i + 1),
+            color: palette::auv(i),
+            points: h
+                .samples
+                .iter()
+                .zip(e)
+                .map(|(s, e)| (s.tick as f64, *e))
+                .collect(),
+        })
+        .collect();
+    line_plot(
+        &PlotSpec {
+            title: title.to_string(),
+            x_label: "iteration (tick)".into(),
+            y_label: "tracking error (m)".into(),
+            width: W,
+            height: 420.0,
+            y_range: None,
+            references: vec![(w.params().eps(), format!("eps = {:.2} m", w.params().eps()))],
+        },
+        &series,
+    )
+}
+
+/// Fig. 4: SOM on the rigid shape.
+pub fn fig4(s: &Scenario) -> Result<String, Error> {
+    let w = run(s.clone())?;
+    Ok(to_svg(&error_plot(
+        &w,
+        "Fig. 4  Formation error of each AUV, SOM forming the rigid shape",
+    )))
+}
+
+/// Fig. 5: improved PSO on the triangle.
+pub fn fig5(s: &Scenario) -> Result<String, Error> {
+    let w = run(s.clone())?;
+    Ok(to_svg(&error_plot(
+        &w,
+        "Fig. 5  Formation error of each AUV, improved PSO forming the triangle",
+    )))
+}
+
+/// Every figure as `(file name, SVG)`, with `seed` for the runs.
+pub fn all(seed: u64) -> Result<Vec<(&'static str, String)>, Error> {
+    let with_seed = |name: &str| -> Result<Scenario, Error> {
+        let mut s = preset(name)?;
+        s.seed = seed;
+        Ok(s)
+    };
+    let paper = with_seed("paper")?;
+    Ok(vec![
+        ("fig1-desired-path.svg", fig1(&paper)?),
+        ("fig2-shape-change.svg", fig2(&paper)?),
+        ("fig3-real-paths.svg", fig3(&paper)?),
+        ("fig4-som-errors.svg", fig4(&with_seed("som-failure")?)?),
+        ("fig5-pso-errors.svg", fig5(&with_seed("triangle")?)?),
+    ])
+}

@@ -1,0 +1,151 @@
+//! A finished (or running) world summarised: the CLI's text and JSON output.
+
+use crate::mission::World;
+use serde::Serialize;
+
+/// One phase change.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PhaseRecord {
+    /// The phase's name.
+    pub phase: String,
+    /// The tick it began.
+    pub step: u64,
+    /// Why.
+    pub why: String,
+}
+
+/// A note that is not a phase change (for example a sub-goal escape).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Note {
+    /// The tick.
+    pub step: u64,
+    /// What happened.
+    pub why: String,
+}
+
+/// What `shoal run --json` prints.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The seed.
+    pub seed: u64,
+    /// The tracker.
+    pub tracker: String,
+    /// The shape.
+    pub shape: String,
+    /// Number of AUVs.
+    pub agents: usize,
+    /// `"arrived"`, `"stalled"`, `"timeout"` (or `"running"`).
+    pub outcome: String,
+    /// Whether it arrived.
+    pub arrived: bool,
+    /// Ticks run.
+    pub steps: u64,
+    /// AUV-ticks with clearance below the AUV radius.
+    pub collisions: u64,
+    /// Smallest obstacle clearance, centre to surface, m (capped at Q* + r_auv).
+    pub min_clearance: f64,
+    /// Smallest distance between two AUVs, m (capped at the spacing).
+    pub min_separation: f64,
+    /// The phase changes in order.
+    pub phases: Vec<PhaseRecord>,
+    /// Other events (escapes).
+    pub notes: Vec<Note>,
+    /// Final tracking error per AUV, m.
+    pub final_errors: Vec<f64>,
+    /// Path length per AUV, m.
+    pub path_lengths: Vec<f64>,
+    /// Ticks spent in each phase, in order of the phase list.
+    pub phase_ticks: Vec<u64>,
+    /// Trajectory hash (hex).
+    pub hash: String,
+}
+
+impl Summary {
+    /// The summary of a world.
+    pub fn of(w: &World) -> Summary {
+        let phases: Vec<PhaseRecord> = w
+            .phase_changes()
+            .map(|e| PhaseRecord {
+                phase: e.phase.name().to_string(),
+                step: e.tick,
+                why: e.why.clone(),
+            })
+            .collect();
+        let mut phase_ticks: Vec<u64> = phases
+            .windows(2)
+            .map(|p| p[1].step - p[0].step)
+            .collect();
+        if let Some(last) = phases.last() {
+            phase_ticks.push(w.tick - last.step);
+        }
+        let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
+        Summary {
+            scenario: w.scenario.name.clone(),
+            seed: w.scenario.seed,
+            tracker: w.scenario.tracker.name().to_string(),
+            shape: w.scenario.shape.name().to_string(),
+            agents: w.agents(),
+            outcome: w.outcome().name().to_string(),
+            arrived: w.outcome() == crate::mission::Outcome::Arrived,
+            steps: w.tick,
+            collisions: w.collisions,
+            min_clearance: clean(w.min_clearance),
+            min_separation: clean(w.min_separation),
+            phases,
+            notes: w
+                .events
+                .iter()
+                .filter(|e| !e.change)
+                .map(|e| Note {
+                    step: e.tick,
+                    why: e.why.clone(),
+                })
+                .collect(),
+            final_errors: w.errors.clone(),
+            path_lengths: w.path_lengths.clone(),
+            phase_ticks,
+            hash: format!("{:016x}", w.hash),
+        }
+    }
+
+    /// The summary as one JSON object.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// The summary as readable text.
+    pub fn to_text(&self) -> String {
+        use std::fmt::Write;
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{} (seed {}, {}, {} shape, {} AUVs): {} after {} ticks",
+            if self.scenario.is_empty() { "scenario" } else { &self.scenario },
+            self.seed,
+            self.tracker,
+            self.shape,
+            self.agents,
+            self.outcome,
+            self.steps
+        );
+        let _ = writeln!(s, "phases:");
+        for (p, t) in self.phases.iter().zip(&self.phase_ticks) {
+            let _ = writeln!(s, "  {:>6}  {:<13} {:>5} ticks  {}", p.step, p.phase, t, p.why);
+        }
+        for n in &self.notes {
+            let _ = writeln!(s, "  {:>6}  note          {}", n.step, n.why);
+        }
+        let _ = writeln!(
+            s,
+            "collisions: {} AUV-ticks · min clearance {:.2} m · min separation {:.2} m",
+            self.collisions, self.min_clearance, self.min_separation
+        );
+        let list = |v: &[f64]| v.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" ");
+        let _ = writeln!(s, "final errors (m): {}", list(&self.final_errors));
+        let _ = writeln!(s, "path lengths (m): {}", list(&self.path_lengths));
+        let _ = writeln!(s, "trajectory hash: {}", self.hash);
+        s
+    }
+}
