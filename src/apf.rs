@@ -97,67 +97,187 @@ pub fn repulsion(obstacles: &[Prepared], q: Vec2, p: &Params) -> Vec2 {
     f
 }
 
-/// The nearest obstacle to an AUV at `q`, as `(index, hull distance)`; `None` without obstacles.
-pub fn nearest(obstacles: &[Prepared], q: Vec2, p: &Params) -> Option<(usize, f64)> {
+/// The nearest obstacle to an AUV at `q` within hull distance `limit`, as `(index, hull
+/// distance)`; `None` when none is that close (obstacles beyond are culled by their bounding circles
+/// without an exact distance).
+pub fn nearest(obstacles: &[Prepared], q: Vec2, p: &Params, limit: f64) -> Option<(usize, f64)> {
     let mut best: Option<(usize, f64)> = None;
     for (j, o) in obstacles.iter().enumerate() {
-        if let Some((_, bd)) = best {
-            if o.distance_lower_bound(q) - p.auv_radius >= bd {
-                continue;
-            }
+        let bound = best.map_or(limit, |(_, d)| d.min(limit));
+        if !o.within(q, bound + p.auv_radius) {
+            continue;
         }
         let d = o.distance(q) - p.auv_radius;
-        if best.is_none_or(|(_, bd)| d < bd) {
+        if d <= limit && best.is_none_or(|(_, bd)| d < bd) {
             best = Some((j, d));
         }
     }
     best
 }
 
-/// The no-penetration guard (ours): removes from a step `v` of an AUV at `x` the part that would take
-/// its hull closer than `d_min` to an obstacle, to first order. Outside a convex obstacle the signed
-/// distance is convex, so `D(x + v) ≥ D(x) + n·v ≥ d_min` holds exactly for circles, ellipses and
-/// rectangles; concave polygons get the first-order guarantee. Only the inward normal part is removed,
-/// so an AUV still slides along a wall. It never lengthens `v`.
-#[inline]
-pub fn guard(obstacles: &[Prepared], x: Vec2, v: Vec2, p: &Params) -> Vec2 {
-    let reach = v.length() + p.d_min;
-    let mut v = v;
-    for o in obstacles {
-        if o.distance_lower_bound(x) - p.auv_radius > reach {
-            continue;
-        }
-        let pr = o.probe(x);
-        let d = pr.distance - p.auv_radius;
-        if d > reach {
-            continue;
-        }
-        let inward = -v.dot(pr.normal);
-        let allowed = (d - p.d_min).max(0.0);
-        if inward > allowed {
-            v += pr.normal * (inward - allowed);
+/// Most obstacles [`Near`] holds; with more close to one AUV the slow path checks them all.
+pub const NEAR_MAX: usize = 8;
+
+/// The obstacles near one AUV this tick, each probed once and reused by the repulsion, the guard and
+/// the clearance measurement. "Near" is a hull distance within `Q* + v_max + d_min`: any obstacle
+/// left out cannot act on the AUV, be reached by its step, or come within the clearance cap.
+#[derive(Clone, Copy, Debug)]
+pub struct Near {
+    len: usize,
+    overflow: bool,
+    index: [usize; NEAR_MAX],
+    distance: [f64; NEAR_MAX],
+    normal: [Vec2; NEAR_MAX],
+}
+
+impl Default for Near {
+    fn default() -> Self {
+        Near {
+            len: 0,
+            overflow: false,
+            index: [0; NEAR_MAX],
+            distance: [0.0; NEAR_MAX],
+            normal: [Vec2::ZERO; NEAR_MAX],
         }
     }
-    // Concave corners: check the step's end and shorten it until no hull comes closer than
-    // min(d_min, its distance now) to any obstacle.
+}
+
+/// Hull distance within which an obstacle counts as near.
+#[inline]
+fn near_radius(p: &Params) -> f64 {
+    p.influence_distance + p.v_max + p.d_min
+}
+
+impl Near {
+    /// Probes the obstacles near `x` (culled by squared bounding-circle distance: no square root
+    /// for the far ones).
+    #[inline]
+    pub fn probe(obstacles: &[Prepared], x: Vec2, p: &Params) -> Near {
+        let mut n = Near::default();
+        let reach = near_radius(p) + p.auv_radius;
+        for (j, o) in obstacles.iter().enumerate() {
+            if !o.within(x, reach) {
+                continue;
+            }
+            let pr = o.probe(x);
+            let d = pr.distance - p.auv_radius;
+            if d > near_radius(p) {
+                continue;
+            }
+            if n.len == NEAR_MAX {
+                n.overflow = true;
+                continue;
+            }
+            n.index[n.len] = j;
+            n.distance[n.len] = d;
+            n.normal[n.len] = pr.normal;
+            n.len += 1;
+        }
+        n
+    }
+
+    /// The classic repulsion (formula 3) of the near obstacles.
+    #[inline]
+    pub fn repulsion(&self, obstacles: &[Prepared], x: Vec2, p: &Params) -> Vec2 {
+        if self.overflow {
+            return repulsion(obstacles, x, p);
+        }
+        let mut f = Vec2::ZERO;
+        for k in 0..self.len {
+            f += self.normal[k] * repulsion_magnitude(self.distance[k], p);
+        }
+        f
+    }
+}
+
+/// One AUV's obstacle-aware step (ours, after the paper's conclusion that every AUV feels the
+/// obstacles). From the tracker's raw step `raw` at `x`:
+///
+/// 1. add the bounded repulsion `k_rep·F_rep(x)` (at most `v_max` long) and clamp the sum to `v_max`;
+/// 2. the no-penetration guard: remove the part of the step that would bring the hull closer than
+///    `d_min` to an obstacle, to first order. Outside a convex obstacle the signed distance is convex,
+///    so `D(x + v) ≥ D(x) + n·v ≥ d_min` holds exactly for circles, ellipses and rectangles; only the
+///    inward normal part goes, so an AUV still slides along a wall;
+/// 3. check the end of the step (concave corners, several walls) and halve it until no hull ends
+///    closer than `min(d_min, its distance now)` to any obstacle.
+///
+/// Returns `(step, repulsion term, clearance after the step)`, the clearance (centre to surface) capped
+/// at `Q* + r_auv`.
+#[inline(always)]
+pub fn obstacle_step(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> (Vec2, Vec2, f64) {
+    let reach = near_radius(p) + p.auv_radius;
+    if !obstacles.iter().any(|o| o.within(x, reach)) {
+        // The common case, kept small enough to inline: nothing near.
+        return (
+            raw.clamp_length(p.v_max),
+            Vec2::ZERO,
+            p.influence_distance + p.auv_radius,
+        );
+    }
+    obstacle_step_near(obstacles, x, raw, p)
+}
+
+#[inline(never)]
+fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> (Vec2, Vec2, f64) {
+    let cap = p.influence_distance + p.auv_radius;
+    let near = Near::probe(obstacles, x, p);
+    let push = if p.k_rep == 0.0 {
+        Vec2::ZERO
+    } else {
+        (near.repulsion(obstacles, x, p) * p.k_rep).clamp_length(p.v_max)
+    };
+    let mut v = (raw + push).clamp_length(p.v_max);
+    if near.len == 0 && !near.overflow {
+        return (v, push, cap);
+    }
+    let guard_one = |v: &mut Vec2, d: f64, n: Vec2| {
+        let inward = -v.dot(n);
+        let allowed = (d - p.d_min).max(0.0);
+        if inward > allowed {
+            *v += n * (inward - allowed);
+        }
+    };
+    if near.overflow {
+        for o in obstacles {
+            if o.within(x, near_radius(p) + p.auv_radius) {
+                let pr = o.probe(x);
+                guard_one(&mut v, pr.distance - p.auv_radius, pr.normal);
+            }
+        }
+    } else {
+        for k in 0..near.len {
+            guard_one(&mut v, near.distance[k], near.normal[k]);
+        }
+    }
     for _ in 0..8 {
-        if v == Vec2::ZERO || !enters(obstacles, x, v, reach, p) {
-            return v;
+        let mut clearance = cap;
+        let mut enters = false;
+        let mut check = |o: &Prepared, now: f64| {
+            let after = o.distance(x + v);
+            clearance = clearance.min(after);
+            let after = after - p.auv_radius;
+            if after < now && after < p.d_min {
+                enters = true;
+            }
+        };
+        if near.overflow {
+            for o in obstacles {
+                if o.within(x, near_radius(p) + p.auv_radius) {
+                    check(o, o.distance(x) - p.auv_radius);
+                }
+            }
+        } else {
+            for k in 0..near.len {
+                check(&obstacles[near.index[k]], near.distance[k]);
+            }
+        }
+        if !enters {
+            return (v, push, clearance);
         }
         v = v * 0.5;
     }
-    Vec2::ZERO
-}
-
-fn enters(obstacles: &[Prepared], x: Vec2, v: Vec2, reach: f64, p: &Params) -> bool {
-    obstacles.iter().any(|o| {
-        if o.distance_lower_bound(x) - p.auv_radius > reach {
-            return false;
-        }
-        let now = o.distance(x) - p.auv_radius;
-        let after = o.distance(x + v) - p.auv_radius;
-        after < now && after < p.d_min
-    })
+    let clearance = obstacles.iter().map(|o| o.distance(x)).fold(cap, f64::min);
+    (Vec2::ZERO, push, clearance)
 }
 
 /// The field acting on the leader key point, term by term (the page shows each).

@@ -56,11 +56,7 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
     let heading = (b - a).angle();
     let dir = (b - a).normalize_or_zero();
     // The formation along the desired path: rigid at the start, a line in the gap, rigid after.
-    let gap_x = s
-        .obstacles
-        .iter()
-        .map(|o| o.center().dot(dir))
-        .sum::<f64>()
+    let gap_x = s.obstacles.iter().map(|o| o.center().dot(dir)).sum::<f64>()
         / s.obstacles.len().max(1) as f64;
     let along = |t: f64| a + dir * t;
     let stops = [
@@ -74,7 +70,12 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
     }
     scene::push_vehicles(&mut sc, &view, &w.positions, None, p.auv_radius, true);
     scene::push_goal(&mut sc, &view, b);
-    sc.text(view.px(b) + Vec2::new(0.0, -14.0), "goal", 12.0, Anchor::Middle);
+    sc.text(
+        view.px(b) + Vec2::new(0.0, -14.0),
+        "goal",
+        12.0,
+        Anchor::Middle,
+    );
     caption(&mut sc, "Fig. 1  The formation's desired path: rigid shape at the start, a line through the gap, rigid again after it");
     Ok(to_svg(&sc))
 }
@@ -84,10 +85,17 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
     let p = &s.params;
     let mut sc = Scene::new(W, 300.0);
     let bounds = crate::geometry::Bounds {
-        min: Vec2::new(-3.0 * p.spacing * s.agents as f64 / 1.0 - 2.0, -2.0 * p.spacing),
+        min: Vec2::new(
+            -3.0 * p.spacing * s.agents as f64 / 1.0 - 2.0,
+            -2.0 * p.spacing,
+        ),
         max: Vec2::new(2.0, 2.0 * p.spacing),
     };
-    let shapes = [(Shape::Rigid, "rigid"), (Shape::Line, "line"), (Shape::Rigid, "rigid again")];
+    let shapes = [
+        (Shape::Rigid, "rigid"),
+        (Shape::Line, "line"),
+        (Shape::Rigid, "rigid again"),
+    ];
     for (k, (shape, label)) in shapes.iter().enumerate() {
         let x0 = 20.0 + k as f64 * (W - 40.0) / 3.0;
         let mut view = View::fit(bounds, (W - 40.0) / 3.0 - 30.0, 220.0, 10.0);
@@ -96,7 +104,12 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
         let kp = key_points_at(shape, s.agents, p.spacing, Vec2::ZERO, 0.0);
         scene::push_formation(&mut sc, &view, shape, &kp);
         scene::push_vehicles(&mut sc, &view, &kp, None, p.auv_radius, true);
-        sc.text(Vec2::new(x0 + (W - 40.0) / 6.0 - 15.0, 262.0), *label, 13.0, Anchor::Middle);
+        sc.text(
+            Vec2::new(x0 + (W - 40.0) / 6.0 - 15.0, 262.0),
+            *label,
+            13.0,
+            Anchor::Middle,
+        );
         if k < 2 {
             let ax = x0 + (W - 40.0) / 3.0 - 34.0;
             sc.push(
@@ -109,7 +122,12 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
             );
         }
     }
-    sc.text(Vec2::new(W / 2.0, 292.0), "Fig. 2  The change of the formation shape (heading to the right)", 13.0, Anchor::Middle);
+    sc.text(
+        Vec2::new(W / 2.0, 292.0),
+        "Fig. 2  The change of the formation shape (heading to the right)",
+        13.0,
+        Anchor::Middle,
+    );
     Ok(to_svg(&sc))
 }
 

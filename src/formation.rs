@@ -69,13 +69,15 @@ impl Shape {
             "square" => Shape::Square,
             "echelon" => Shape::Echelon,
             "ring" => Shape::Ring,
-            _ => return Err(Error::field(
-                "shape",
-                format!(
+            _ => {
+                return Err(Error::field(
+                    "shape",
+                    format!(
                     "unknown shape {name:?}; expected one of {} (or {{\"custom\": [[x, y], …]}})",
                     SHAPE_NAMES.join(", ")
                 ),
-            )),
+                ))
+            }
         })
     }
 

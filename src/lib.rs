@@ -44,7 +44,7 @@ pub use params::Params;
 pub use scenario::{preset, Scenario, Tracker, PRESETS};
 pub mod figures;
 pub mod plot;
+pub mod report;
 pub mod scene;
 pub mod svg;
-pub mod report;
 pub mod trials;

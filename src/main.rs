@@ -23,7 +23,11 @@ mod cli {
     use std::time::Instant;
 
     #[derive(Parser)]
-    #[command(name = "shoal", version, about = "Formation tracking with improved PSO and APF (Yue Li, ICJE 2021)")]
+    #[command(
+        name = "shoal",
+        version,
+        about = "Formation tracking with improved PSO and APF (Yue Li, ICJE 2021)"
+    )]
     struct Cli {
         #[command(subcommand)]
         command: Command,
@@ -152,7 +156,14 @@ mod cli {
                 let mut world = World::new(s)?;
                 Stepper::new().run_to_end(&mut world);
                 let sum = Summary::of(&world);
-                w(&mut out, &if json { sum.to_json() + "\n" } else { sum.to_text() });
+                w(
+                    &mut out,
+                    &if json {
+                        sum.to_json() + "\n"
+                    } else {
+                        sum.to_text()
+                    },
+                );
             }
             Command::Scenario { preset: name } => {
                 w(&mut out, &(preset(&name)?.to_json() + "\n"));
@@ -163,9 +174,8 @@ mod cli {
                 }
             }
             Command::Figures { out: dir, seed } => {
-                std::fs::create_dir_all(&dir).map_err(|e| {
-                    Error::input(format!("cannot create {}: {e}", dir.display()))
-                })?;
+                std::fs::create_dir_all(&dir)
+                    .map_err(|e| Error::input(format!("cannot create {}: {e}", dir.display())))?;
                 for (name, svg) in shoal::figures::all(seed)? {
                     let path = dir.join(name);
                     std::fs::write(&path, svg).map_err(|e| {
@@ -199,13 +209,24 @@ mod cli {
                 }
                 let stats = Stats::of(&trials);
                 if json {
-                    w(&mut out, &(serde_json::to_string_pretty(&stats).unwrap_or_default() + "\n"));
+                    w(
+                        &mut out,
+                        &(serde_json::to_string_pretty(&stats).unwrap_or_default() + "\n"),
+                    );
                 } else {
-                    w(&mut out, &format!(
-                        "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s\n",
-                        s.name, seeds, first, s.tracker.name(), s.shape.name(), s.agents,
-                        t0.elapsed().as_secs_f64()
-                    ));
+                    w(
+                        &mut out,
+                        &format!(
+                            "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s\n",
+                            s.name,
+                            seeds,
+                            first,
+                            s.tracker.name(),
+                            s.shape.name(),
+                            s.agents,
+                            t0.elapsed().as_secs_f64()
+                        ),
+                    );
                     w(&mut out, &stats.to_text());
                 }
             }

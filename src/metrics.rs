@@ -8,7 +8,7 @@
 //! Two values are capped so their cost stays linear in N: clearance is exact below
 //! `Q* + r_auv` and reported as that cap beyond (no force acts there, so no collision can be near);
 //! separation is exact below one `spacing` and reported as `spacing` beyond (a uniform grid of that cell
-//! size finds every closer pair in O(N)).
+//! sort-and-sweep finds every closer pair in about O(N)).
 //!
 //! Memory is bounded: a [`History`] keeps at most [`HISTORY_CAPACITY`] samples. When it fills, every
 //! other sample is dropped and the sampling stride doubles, so a run of a million ticks keeps 1,024 to
@@ -143,18 +143,22 @@ pub fn formation_error(positions: &[Vec2], targets: &[Vec2]) -> f64 {
     (s / n as f64).sqrt()
 }
 
-/// Buffers for the O(N) minimum-separation search.
+/// Buffers for the minimum-separation search: a sort-and-sweep along the swarm's longer axis.
+///
+/// AUVs are kept sorted by their projection on that axis. They move at most `v_max` a tick, so last
+/// tick's order is nearly right and an insertion sort repairs it in about O(N) (beyond a budget of
+/// moves it falls back to a full sort). The sweep then compares each AUV only with those ahead of it
+/// on the axis by less than the best distance so far, which is at most the cap: a few neighbours in
+/// any formation. The order is a cache, not state: the answer does not depend on it.
 #[derive(Clone, Debug, Default)]
 pub struct SeparationGrid {
-    cell_of: Vec<u32>,
-    start: Vec<u32>,
     order: Vec<u32>,
+    keys: Vec<f64>,
+    axis_y: bool,
 }
 
 /// Below this many AUVs the pairs are checked directly.
-const BRUTE_FORCE_MAX: usize = 48;
-/// The grid has at most this many cells per AUV; a wider spread enlarges the cells.
-const CELLS_PER_AUV: usize = 4;
+const BRUTE_FORCE_MAX: usize = 24;
 
 impl SeparationGrid {
     /// The smallest distance between two of `positions`, capped at `cap`.
@@ -177,72 +181,75 @@ impl SeparationGrid {
             lo = Vec2::new(lo.x.min(p.x), lo.y.min(p.y));
             hi = Vec2::new(hi.x.max(p.x), hi.y.max(p.y));
         }
-        let mut cell = cap;
         let ext = hi - lo;
-        let max_cells = (CELLS_PER_AUV * n) as f64;
-        if (ext.x / cell + 1.0) * (ext.y / cell + 1.0) > max_cells {
-            cell = ((ext.x + cell) * (ext.y + cell) / max_cells)
-                .sqrt()
-                .max(cap);
+        // Change axis only when the other is clearly longer, so the order stays nearly sorted.
+        let flip = if self.axis_y {
+            ext.x > 1.5 * ext.y
+        } else {
+            ext.y > 1.5 * ext.x
+        };
+        if flip || self.order.len() != n {
+            self.axis_y = if self.order.len() != n {
+                ext.y > ext.x
+            } else {
+                !self.axis_y
+            };
+            self.order.clear();
+            self.order.extend(0..n as u32);
         }
-        let nx = (ext.x / cell) as usize + 1;
-        let ny = (ext.y / cell) as usize + 1;
-        let cells = nx * ny;
-        self.cell_of.clear();
-        self.start.clear();
-        self.start.resize(cells + 1, 0);
-        for p in positions {
-            let cx = (((p.x - lo.x) / cell) as usize).min(nx - 1);
-            let cy = (((p.y - lo.y) / cell) as usize).min(ny - 1);
-            let c = (cy * nx + cx) as u32;
-            self.cell_of.push(c);
-            self.start[c as usize + 1] += 1;
+        let key = |p: Vec2, y: bool| if y { p.y } else { p.x };
+        self.keys.clear();
+        for &i in &self.order {
+            self.keys.push(key(positions[i as usize], self.axis_y));
         }
-        for c in 0..cells {
-            self.start[c + 1] += self.start[c];
+        // Insertion sort with a budget of moves, then a full sort.
+        let mut moves = 0usize;
+        let budget = 8 * n;
+        let mut sorted = true;
+        'outer: for a in 1..n {
+            let (k, o) = (self.keys[a], self.order[a]);
+            let mut b = a;
+            while b > 0 && self.keys[b - 1] > k {
+                self.keys[b] = self.keys[b - 1];
+                self.order[b] = self.order[b - 1];
+                b -= 1;
+                moves += 1;
+                if moves > budget {
+                    self.keys[b] = k;
+                    self.order[b] = o;
+                    sorted = false;
+                    break 'outer;
+                }
+            }
+            self.keys[b] = k;
+            self.order[b] = o;
         }
-        self.order.clear();
-        self.order.resize(n, 0);
-        // Counting sort: fill each cell from its start, using `start[c]` as a cursor, then restore.
-        for (i, &c) in self.cell_of.iter().enumerate() {
-            let slot = &mut self.start[c as usize];
-            self.order[*slot as usize] = i as u32;
-            *slot += 1;
+        if !sorted {
+            let y = self.axis_y;
+            self.order.sort_unstable_by(|&a, &b| {
+                key(positions[a as usize], y).total_cmp(&key(positions[b as usize], y))
+            });
+            self.keys.clear();
+            for &i in &self.order {
+                self.keys.push(key(positions[i as usize], y));
+            }
         }
-        for c in (1..=cells).rev() {
-            self.start[c] = self.start[c - 1];
-        }
-        self.start[0] = 0;
-        for cy in 0..ny {
-            for cx in 0..nx {
-                let c = cy * nx + cx;
-                let (a0, a1) = (self.start[c] as usize, self.start[c + 1] as usize);
-                for ia in a0..a1 {
-                    let pa = positions[self.order[ia] as usize];
-                    // Same cell (later members) and the four forward neighbours.
-                    for ib in ia + 1..a1 {
-                        let d2 = pa.distance_sq(positions[self.order[ib] as usize]);
-                        if d2 < best2 {
-                            best2 = d2;
-                        }
-                    }
-                    for (dx, dy) in [(1i64, 0i64), (-1, 1), (0, 1), (1, 1)] {
-                        let (x, y) = (cx as i64 + dx, cy as i64 + dy);
-                        if x < 0 || x >= nx as i64 || y >= ny as i64 {
-                            continue;
-                        }
-                        let d = y as usize * nx + x as usize;
-                        for ib in self.start[d] as usize..self.start[d + 1] as usize {
-                            let d2 = pa.distance_sq(positions[self.order[ib] as usize]);
-                            if d2 < best2 {
-                                best2 = d2;
-                            }
-                        }
-                    }
+        let mut best = best2.sqrt();
+        for a in 0..n {
+            let pa = positions[self.order[a] as usize];
+            let ka = self.keys[a];
+            for b in a + 1..n {
+                if self.keys[b] - ka >= best {
+                    break;
+                }
+                let d2 = pa.distance_sq(positions[self.order[b] as usize]);
+                if d2 < best2 {
+                    best2 = d2;
+                    best = d2.sqrt();
                 }
             }
         }
-        best2.sqrt()
+        best
     }
 }
 
@@ -255,7 +262,7 @@ mod tests {
     fn grid_matches_brute_force() {
         let mut rng = SimRng::new(5);
         let mut g = SeparationGrid::default();
-        for n in [49usize, 100, 500] {
+        for n in [25usize, 100, 500] {
             for spread in [5.0, 50.0, 5000.0] {
                 let pts: Vec<Vec2> = (0..n)
                     .map(|_| Vec2::new(rng.range(0.0, spread), rng.range(0.0, spread * 0.3)))
@@ -268,6 +275,22 @@ mod tests {
                     }
                 }
                 assert_eq!(g.min_separation(&pts, cap), best, "n={n} spread={spread}");
+                // Again after a small shuffle: the cached order is nearly, not exactly, right.
+                let moved: Vec<Vec2> = pts
+                    .iter()
+                    .map(|p| *p + Vec2::new(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3)))
+                    .collect();
+                let mut want: f64 = cap;
+                for i in 0..n {
+                    for j in i + 1..n {
+                        want = want.min(moved[i].distance(moved[j]));
+                    }
+                }
+                assert_eq!(
+                    g.min_separation(&moved, cap),
+                    want,
+                    "n={n} spread={spread} moved"
+                );
             }
         }
     }

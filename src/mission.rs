@@ -195,6 +195,8 @@ pub struct World {
     pub watch: usize,
     /// Current tracking error per AUV, m.
     pub errors: Vec<f64>,
+    /// Current obstacle clearance per AUV (centre to surface, capped at `Q* + r_auv`), m.
+    pub clearance: Vec<f64>,
     /// Path length per AUV, m.
     pub path_lengths: Vec<f64>,
     /// AUV-ticks with clearance below `r_auv`.
@@ -295,6 +297,7 @@ impl World {
             terms: Terms::default(),
             watch: 0,
             errors: vec![0.0; n],
+            clearance: vec![0.0; n],
             path_lengths: vec![0.0; n],
             collisions: 0,
             min_clearance: f64::INFINITY,
@@ -322,7 +325,22 @@ impl World {
         };
         let mut st = Stepper::default();
         w.update_key_points(&mut st);
-        w.nearest = apf::nearest(&w.obstacles, w.leader_key, &w.scenario.params);
+        w.nearest = apf::nearest(
+            &w.obstacles,
+            w.leader_key,
+            &w.scenario.params,
+            nearest_limit(&w.scenario.params),
+        );
+        let cap = p.influence_distance + p.auv_radius;
+        for i in 0..n {
+            w.errors[i] = w.positions[i].distance(w.targets[i]);
+            w.clearance[i] = w
+                .obstacles
+                .iter()
+                .map(|o| o.distance(w.positions[i]))
+                .fold(cap, f64::min);
+        }
+        w.sample.min_separation = p.spacing;
         w.measure(&mut st);
         w.record_event(
             Phase::Forming,
@@ -760,25 +778,21 @@ impl World {
         let cap = p.influence_distance + p.auv_radius;
         let mut min_c = cap;
         let mut hits = 0u32;
-        for (i, x) in self.positions.iter().enumerate() {
+        for i in 0..self.positions.len() {
             let e = if som {
-                som::nearest_error(*x, &self.key_points)
+                let e = som::nearest_error(self.positions[i], &self.key_points);
+                self.errors[i] = e;
+                e
             } else {
-                x.distance(self.targets[i])
+                self.errors[i]
             };
-            self.errors[i] = e;
             max_e = max_e.max(e);
             sum_e += e;
-            let mut c_i = cap;
-            for o in &self.obstacles {
-                if o.distance_lower_bound(*x) < c_i {
-                    c_i = c_i.min(o.distance(*x));
-                }
-            }
-            if c_i < p.auv_radius {
+            let c = self.clearance[i];
+            if c < p.auv_radius {
                 hits += 1;
             }
-            min_c = min_c.min(c_i);
+            min_c = min_c.min(c);
         }
         let n = self.positions.len();
         let sep = st.grid.min_separation(&self.positions, p.spacing);
@@ -850,7 +864,7 @@ impl World {
                 self.push_trail(next);
             }
         }
-        self.nearest = apf::nearest(&self.obstacles, self.leader_key, &p);
+        self.nearest = apf::nearest(&self.obstacles, self.leader_key, &p, nearest_limit(&p));
         for (j, o) in self.obstacles.iter().enumerate() {
             if !self.encountered[j] && apf::hull_probe(o, self.leader_key, &p).is_some() {
                 self.encountered[j] = true;
@@ -1070,6 +1084,12 @@ impl World {
     }
 }
 
+/// How far the leader looks for its nearest obstacle: beyond twice `Q* + hysteresis` no switch can
+/// depend on it, and the banner just says "clear".
+fn nearest_limit(p: &Params) -> f64 {
+    2.0 * (p.influence_distance + p.hysteresis)
+}
+
 fn trail_need(n: usize, p: &Params) -> usize {
     if !p.trail {
         return 1;
@@ -1129,10 +1149,15 @@ impl Stepper {
         match w.scenario.tracker {
             Tracker::Pso => {
                 let inertia = p.inertia(w.tick - w.phase_start);
+                let swarm = pso::Swarm {
+                    positions: &mut w.positions,
+                    velocities: &mut w.velocities,
+                    pbest: &mut w.pbest,
+                    errors: &mut w.errors,
+                    clearance: &mut w.clearance,
+                };
                 w.quarantined += pso::step(
-                    &mut w.positions,
-                    &mut w.velocities,
-                    &mut w.pbest,
+                    swarm,
                     &w.targets,
                     &w.obstacles,
                     p,
@@ -1151,6 +1176,7 @@ impl Stepper {
                     &w.obstacles,
                     p,
                     &mut self.som,
+                    &mut w.clearance,
                 );
                 for (v, (x, x0)) in w
                     .velocities

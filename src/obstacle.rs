@@ -378,6 +378,13 @@ impl Prepared {
         q.distance(self.center) - self.bound_radius
     }
 
+    /// Whether `q` is within `extra` of the bounding circle (squared distances: no square root).
+    #[inline]
+    pub fn within(&self, q: Vec2, extra: f64) -> bool {
+        let r = self.bound_radius + extra;
+        q.distance_sq(self.center) <= r * r
+    }
+
     /// Signed distance and outward normal at `q`.
     pub fn probe(&self, q: Vec2) -> Probe {
         match &self.geom {
@@ -470,7 +477,8 @@ fn ellipse_closest_first_quadrant(e0: f64, e1: f64, y0: f64, y1: f64) -> Vec2 {
         if y0 > 0.0 {
             let (a2, b2) = (e0 * e0, e1 * e1);
             let (ey0, ey1) = (e0 * y0, e1 * y1);
-            let mut t = -b2 + ey1;
+            // Both −e1² + e1·y1 and −e0² + e0·y0 are lower bounds of the root with F ≥ 0 there.
+            let mut t = (-b2 + ey1).max(-a2 + ey0);
             for _ in 0..100 {
                 let r0 = ey0 / (t + a2);
                 let r1 = ey1 / (t + b2);

@@ -212,6 +212,25 @@ pub const COUNT_RANGES: &[(&str, u64, u64)] = &[
     ("som_shrink_ticks", 1, 1_000_000),
 ];
 
+/// The envelope within which the engine promises that no AUV ever comes closer than `r_auv` to an
+/// obstacle and that no state goes NaN or infinite, for any obstacle layout that leaves the start box
+/// and the goal free (`tests/properties.rs` samples exactly these ranges, with every option on or off,
+/// every shape and tracker, 1–12 AUVs and up to six obstacles of every kind). The guarantee comes from
+/// [`crate::apf::guard`], so it holds outside the envelope too; the envelope is what is tested.
+/// `(field, lo, hi)`; `v_max` is given as a multiple of `step_len`.
+pub const SAFE_ENVELOPE: &[(&str, f64, f64)] = &[
+    ("auv_radius", 0.3, 1.0),
+    ("spacing", 2.0, 6.0),
+    ("step_len", 0.05, 0.2),
+    ("v_max / step_len", 1.5, 4.0),
+    ("w", 0.3, 0.9),
+    ("c1", 0.0, 1.5),
+    ("c2", 0.5, 2.0),
+    ("eta", 1.0, 50.0),
+    ("influence_distance", 4.0, 12.0),
+    ("k_rep", 0.0, 0.05),
+];
+
 /// `v_max` must be at least this multiple of `step_len`, or the AUVs cannot keep up (DESIGN.md §1.3).
 pub const MIN_VMAX_OVER_STEP: f64 = 1.5;
 

@@ -87,8 +87,14 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
             }
         }
     }
-    let x_min = if x_min.is_finite() { x_min.min(0.0) } else { 0.0 };
-    let (y_lo, y_hi) = spec.y_range.unwrap_or((0.0, if y_max > 0.0 { y_max * 1.05 } else { 1.0 }));
+    let x_min = if x_min.is_finite() {
+        x_min.min(0.0)
+    } else {
+        0.0
+    };
+    let (y_lo, y_hi) = spec
+        .y_range
+        .unwrap_or((0.0, if y_max > 0.0 { y_max * 1.05 } else { 1.0 }));
     let xs = |x: f64| left + (x - x_min) / (x_max - x_min).max(1e-12) * pw;
     let ys = |y: f64| top + ph - (y.clamp(y_lo, y_hi) - y_lo) / (y_hi - y_lo).max(1e-12) * ph;
     // Grid and ticks.
@@ -98,16 +104,34 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
         let x = xs(t);
         grid.extend([Vec2::new(x, top), Vec2::new(x, top + ph)]);
         ticks.extend([Vec2::new(x, top + ph), Vec2::new(x, top + ph + 5.0)]);
-        s.text(Vec2::new(x, top + ph + 18.0), fmt_tick(t), 11.0, Anchor::Middle);
+        s.text(
+            Vec2::new(x, top + ph + 18.0),
+            fmt_tick(t),
+            11.0,
+            Anchor::Middle,
+        );
     }
     for t in nice_ticks(y_lo, y_hi, 6) {
         let y = ys(t);
         grid.extend([Vec2::new(left, y), Vec2::new(left + pw, y)]);
         ticks.extend([Vec2::new(left - 5.0, y), Vec2::new(left, y)]);
-        s.text(Vec2::new(left - 8.0, y + 4.0), fmt_tick(t), 11.0, Anchor::End);
+        s.text(
+            Vec2::new(left - 8.0, y + 4.0),
+            fmt_tick(t),
+            11.0,
+            Anchor::End,
+        );
     }
-    s.push(Layer::Background, Prim::Segments { points: grid }, Style::stroke(palette::GRID, 1.0));
-    s.push(Layer::Overlay, Prim::Segments { points: ticks }, Style::stroke(palette::INK, 1.0));
+    s.push(
+        Layer::Background,
+        Prim::Segments { points: grid },
+        Style::stroke(palette::GRID, 1.0),
+    );
+    s.push(
+        Layer::Overlay,
+        Prim::Segments { points: ticks },
+        Style::stroke(palette::INK, 1.0),
+    );
     s.push(
         Layer::Overlay,
         Prim::Path {
@@ -130,7 +154,12 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
                 },
                 Style::stroke(palette::GOAL, 1.0).dashed(4.0, 3.0),
             );
-            s.text(Vec2::new(left + pw - 4.0, yy - 4.0), label.clone(), 10.0, Anchor::End);
+            s.text(
+                Vec2::new(left + pw - 4.0, yy - 4.0),
+                label.clone(),
+                10.0,
+                Anchor::End,
+            );
         }
     }
     for se in series {
@@ -151,7 +180,12 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
             );
         }
     }
-    s.text(Vec2::new(spec.width / 2.0, 20.0), spec.title.clone(), 14.0, Anchor::Middle);
+    s.text(
+        Vec2::new(spec.width / 2.0, 20.0),
+        spec.title.clone(),
+        14.0,
+        Anchor::Middle,
+    );
     s.text(
         Vec2::new(left + pw / 2.0, top + ph + 36.0),
         spec.x_label.clone(),
@@ -179,7 +213,12 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
             },
             Style::stroke(se.color, 2.5),
         );
-        s.text(Vec2::new(x + 28.0, y + 4.0), se.label.clone(), 11.0, Anchor::Start);
+        s.text(
+            Vec2::new(x + 28.0, y + 4.0),
+            se.label.clone(),
+            11.0,
+            Anchor::Start,
+        );
     }
     s
 }
@@ -190,7 +229,10 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_cover_the_range() {
-        assert_eq!(nice_ticks(0.0, 10.0, 5), vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
+        assert_eq!(
+            nice_ticks(0.0, 10.0, 5),
+            vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
+        );
         let t = nice_ticks(0.0, 873.0, 8);
         assert_eq!(t[0], 0.0);
         assert!(*t.last().unwrap() <= 873.0 && *t.last().unwrap() >= 700.0);

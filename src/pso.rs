@@ -12,8 +12,8 @@
 //! AUV: r1.x, r1.y, r2.x, r2.y). The fitness is `f_i(x) = |x − Tar_i|`; the target moves, so each tick
 //! the stored `pbest_i` is re-scored against the current `Tar_i` and replaced when `x_i` is closer.
 //! The obstacle term is ours, after the paper's conclusion ("the effect of static obstacles on each
-//! AUV is regarded as the repulsion force"); it is bounded by `v_max` before the sum. After the clamp,
-//! [`apf::guard`] removes any part of the step that would take the hull into an obstacle.
+//! AUV is regarded as the repulsion force"); it is bounded by `v_max` before the sum, and
+//! [`apf::obstacle_step`] then guards the step against entering an obstacle.
 
 use crate::apf;
 use crate::geometry::Vec2;
@@ -34,13 +34,18 @@ pub struct Terms {
     pub repulsion: Vec2,
 }
 
-/// The bounded obstacle term `k_rep·F_rep(x)`, at most `v_max` long.
-#[inline]
-pub fn obstacle_push(obstacles: &[Prepared], x: Vec2, p: &Params) -> Vec2 {
-    if p.k_rep == 0.0 || obstacles.is_empty() {
-        return Vec2::ZERO;
-    }
-    (apf::repulsion(obstacles, x, p) * p.k_rep).clamp_length(p.v_max)
+/// The per-AUV state the PSO updates, and what it measures on the way.
+pub struct Swarm<'a> {
+    /// Positions `x_i`.
+    pub positions: &'a mut [Vec2],
+    /// Velocities `v_i`.
+    pub velocities: &'a mut [Vec2],
+    /// Personal bests `pbest_i`.
+    pub pbest: &'a mut [Vec2],
+    /// Written: each AUV's tracking error `|x_i − Tar_i|` after the step, m.
+    pub errors: &'a mut [f64],
+    /// Written: each AUV's obstacle clearance after the step (capped), m.
+    pub clearance: &'a mut [f64],
 }
 
 /// One PSO iteration for every AUV. `targets[i]` is AUV i's key point. `watch` selects the AUV whose
@@ -48,9 +53,7 @@ pub fn obstacle_push(obstacles: &[Prepared], x: Vec2, p: &Params) -> Vec2 {
 /// dropped: velocity zeroed, position kept).
 #[allow(clippy::too_many_arguments)]
 pub fn step(
-    positions: &mut [Vec2],
-    velocities: &mut [Vec2],
-    pbest: &mut [Vec2],
+    swarm: Swarm<'_>,
     targets: &[Vec2],
     obstacles: &[Prepared],
     p: &Params,
@@ -59,8 +62,22 @@ pub fn step(
     watch: usize,
     terms: &mut Terms,
 ) -> usize {
+    let Swarm {
+        positions,
+        velocities,
+        pbest,
+        errors,
+        clearance,
+    } = swarm;
     let mut quarantined = 0;
     let n = positions.len();
+    let (velocities, pbest, errors, clearance) = (
+        &mut velocities[..n],
+        &mut pbest[..n],
+        &mut errors[..n],
+        &mut clearance[..n],
+    );
+    let targets = &targets[..n];
     for i in 0..n {
         let x = positions[i];
         let t = targets[i];
@@ -72,21 +89,17 @@ pub fn step(
         let inertia = velocities[i] * w;
         let cognitive = (pbest[i] - x).hadamard(Vec2::new(r1x, r1y)) * p.c1;
         let social = (t - x).hadamard(Vec2::new(r2x, r2y)) * p.c2;
-        let repulsion = obstacle_push(obstacles, x, p);
-        let v = apf::guard(
-            obstacles,
-            x,
-            (inertia + cognitive + social + repulsion).clamp_length(p.v_max),
-            p,
-        );
+        let (v, repulsion, c) = apf::obstacle_step(obstacles, x, inertia + cognitive + social, p);
         let next = x + v;
         if v.is_finite() && next.is_finite() {
             velocities[i] = v;
             positions[i] = next;
+            clearance[i] = c;
         } else {
             velocities[i] = Vec2::ZERO;
             quarantined += 1;
         }
+        errors[i] = positions[i].distance(t);
         if i == watch {
             *terms = Terms {
                 inertia,
@@ -114,18 +127,15 @@ mod tests {
         let mut terms = Terms::default();
         for _ in 0..400 {
             let before = x.clone();
-            step(
-                &mut x,
-                &mut v,
-                &mut pb,
-                &t,
-                &[],
-                &p,
-                p.w,
-                &mut rng,
-                0,
-                &mut terms,
-            );
+            let (mut e, mut c) = ([0.0; 2], [0.0; 2]);
+            let swarm = Swarm {
+                positions: &mut x,
+                velocities: &mut v,
+                pbest: &mut pb,
+                errors: &mut e,
+                clearance: &mut c,
+            };
+            step(swarm, &t, &[], &p, p.w, &mut rng, 0, &mut terms);
             for i in 0..2 {
                 assert!(before[i].distance(x[i]) <= p.v_max + 1e-12);
             }

@@ -73,10 +73,7 @@ impl Summary {
                 why: e.why.clone(),
             })
             .collect();
-        let mut phase_ticks: Vec<u64> = phases
-            .windows(2)
-            .map(|p| p[1].step - p[0].step)
-            .collect();
+        let mut phase_ticks: Vec<u64> = phases.windows(2).map(|p| p[1].step - p[0].step).collect();
         if let Some(last) = phases.last() {
             phase_ticks.push(w.tick - last.step);
         }
@@ -122,7 +119,11 @@ impl Summary {
         let _ = writeln!(
             s,
             "{} (seed {}, {}, {} shape, {} AUVs): {} after {} ticks",
-            if self.scenario.is_empty() { "scenario" } else { &self.scenario },
+            if self.scenario.is_empty() {
+                "scenario"
+            } else {
+                &self.scenario
+            },
             self.seed,
             self.tracker,
             self.shape,
@@ -132,7 +133,11 @@ impl Summary {
         );
         let _ = writeln!(s, "phases:");
         for (p, t) in self.phases.iter().zip(&self.phase_ticks) {
-            let _ = writeln!(s, "  {:>6}  {:<13} {:>5} ticks  {}", p.step, p.phase, t, p.why);
+            let _ = writeln!(
+                s,
+                "  {:>6}  {:<13} {:>5} ticks  {}",
+                p.step, p.phase, t, p.why
+            );
         }
         for n in &self.notes {
             let _ = writeln!(s, "  {:>6}  note          {}", n.step, n.why);
@@ -142,7 +147,12 @@ impl Summary {
             "collisions: {} AUV-ticks · min clearance {:.2} m · min separation {:.2} m",
             self.collisions, self.min_clearance, self.min_separation
         );
-        let list = |v: &[f64]| v.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" ");
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:.3}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
         let _ = writeln!(s, "final errors (m): {}", list(&self.final_errors));
         let _ = writeln!(s, "path lengths (m): {}", list(&self.path_lengths));
         let _ = writeln!(s, "trajectory hash: {}", self.hash);

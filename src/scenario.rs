@@ -429,12 +429,12 @@ pub fn bench_scenario(agents: usize, obstacles: usize) -> Result<Scenario, Error
         });
         k += 1;
     }
-    s.bounds.max = Vec2::new(s.bounds.max.x.max(100.0), s.bounds.max.y.max(60.0));
-    s.params.max_ticks = u32::MAX / 2;
+    // A goal far beyond the obstacles: the run tracks for a million ticks instead of arriving.
+    s.goal = Vec2::new(1.0e5, 30.0);
+    s.params.max_ticks = 100_000_000;
     s.validate()?;
     Ok(s)
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -403,7 +403,10 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
 
 /// Adds an obstacle, filled, in world coordinates mapped by `view`.
 pub fn push_obstacle(scene: &mut Scene, view: &View, o: &Obstacle, highlight: bool) {
-    let pts: Vec<Vec2> = outline(o, 0.0, 96).into_iter().map(|p| view.px(p)).collect();
+    let pts: Vec<Vec2> = outline(o, 0.0, 96)
+        .into_iter()
+        .map(|p| view.px(p))
+        .collect();
     let pts = match o {
         Obstacle::Polygon { vertices } => vertices.iter().map(|p| view.px(*p)).collect(),
         _ => pts,
@@ -503,7 +506,12 @@ pub fn push_vehicles(
             }
         }
         if labels && positions.len() <= 64 {
-            scene.text(c + Vec2::new(r + 2.0, -r - 1.0), format!("{}", i + 1), 11.0, Anchor::Start);
+            scene.text(
+                c + Vec2::new(r + 2.0, -r - 1.0),
+                format!("{}", i + 1),
+                11.0,
+                Anchor::Start,
+            );
         }
     }
 }

@@ -11,8 +11,8 @@
 //! ```
 //!
 //! The radius `r(t)` shrinks linearly from `som_radius` to zero over `som_shrink_ticks` of a phase.
-//! After the sweep each AUV's displacement, plus the same bounded obstacle push the PSO uses, is
-//! clamped to `v_max`, so the two trackers move under the same limits. Without exclusivity one AUV
+//! After the sweep each AUV's displacement goes through the same [`crate::apf::obstacle_step`] as the
+//! PSO's (bounded repulsion, `v_max` clamp, no-penetration guard), so the two trackers move under the same limits. Without exclusivity one AUV
 //! can win two key points and settle between them while another never wins: the failure of the
 //! paper's Fig. 4. The tracking error of an AUV under SOM is its distance to the nearest key point
 //! (SOM has no fixed assignment).
@@ -20,7 +20,6 @@
 use crate::geometry::Vec2;
 use crate::obstacle::Prepared;
 use crate::params::Params;
-use crate::pso::obstacle_push;
 
 /// Reusable buffers for a sweep.
 #[derive(Clone, Debug, Default)]
@@ -39,6 +38,7 @@ pub fn step(
     obstacles: &[Prepared],
     p: &Params,
     scratch: &mut SomScratch,
+    clearance: &mut [f64],
 ) {
     let n = positions.len();
     scratch.start.clear();
@@ -78,11 +78,11 @@ pub fn step(
             }
         }
     }
-    for (x, s) in positions.iter_mut().zip(&scratch.start) {
-        let disp = (*x - *s + obstacle_push(obstacles, *s, p)).clamp_length(p.v_max);
-        let disp = crate::apf::guard(obstacles, *s, disp, p);
+    for (i, (x, s)) in positions.iter_mut().zip(&scratch.start).enumerate() {
+        let (disp, _, c) = crate::apf::obstacle_step(obstacles, *s, *x - *s, p);
         let next = *s + disp;
         *x = if next.is_finite() { next } else { *s };
+        clearance[i] = c;
     }
 }
 
@@ -117,7 +117,7 @@ mod tests {
         let mut x = vec![Vec2::new(1.0, 0.5), Vec2::new(50.0, 50.0)];
         let mut s = SomScratch::default();
         for _ in 0..2000 {
-            step(&mut x, &keys, false, 0, &[], &p, &mut s);
+            step(&mut x, &keys, false, 0, &[], &p, &mut s, &mut [0.0; 2]);
         }
         let e = nearest_error(x[0], &keys);
         assert!(
@@ -128,7 +128,7 @@ mod tests {
         // Exclusive winners fix it: each key point gets its own neuron.
         let mut x = vec![Vec2::new(1.0, 0.5), Vec2::new(50.0, 50.0)];
         for _ in 0..2000 {
-            step(&mut x, &keys, true, 0, &[], &p, &mut s);
+            step(&mut x, &keys, true, 0, &[], &p, &mut s, &mut [0.0; 2]);
         }
         assert_eq!(unmatched(&x, &keys, 0.2), 0);
     }

@@ -20,7 +20,12 @@ fn style_attrs(st: &Style) -> String {
         None => a.push_str(" fill=\"none\""),
     }
     if let Some(c) = st.stroke {
-        let _ = write!(a, " stroke=\"{}\" stroke-width=\"{:.2}\"", c.css(), st.width);
+        let _ = write!(
+            a,
+            " stroke=\"{}\" stroke-width=\"{:.2}\"",
+            c.css(),
+            st.width
+        );
         a.push_str(" stroke-linejoin=\"round\" stroke-linecap=\"round\"");
     }
     if let Some((on, off)) = st.dash {
@@ -129,7 +134,10 @@ pub fn arrow_head(from: Vec2, to: Vec2) -> (Vec2, Vec2) {
     let d = (to - from).normalize_or_zero();
     let size = 8.0_f64.min((to - from).length() * 0.5).max(3.0);
     let back = to - d * size;
-    (back + d.perp() * (size * 0.5), back - d.perp() * (size * 0.5))
+    (
+        back + d.perp() * (size * 0.5),
+        back - d.perp() * (size * 0.5),
+    )
 }
 
 #[cfg(test)]

@@ -59,7 +59,10 @@ fn check_gradient(o: &Prepared, q: Vec2) {
     }
     let n = o.probe(q).normal;
     assert!((n.length() - 1.0).abs() < 1e-9, "normal not unit at {q:?}");
-    assert!((n - fd).length() < 1e-3, "normal {n:?} vs finite difference {fd:?} at {q:?}");
+    assert!(
+        (n - fd).length() < 1e-3,
+        "normal {n:?} vs finite difference {fd:?} at {q:?}"
+    );
 }
 
 #[test]
@@ -71,7 +74,11 @@ fn ellipse_true_distance_up_to_ten_to_one() {
             let ax = Vec2::new(a, a / ratio);
             let c = Vec2::new(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
             let angle = rng.range(-3.0, 3.0);
-            let o = Obstacle::Ellipse { center: c, semi_axes: ax, angle };
+            let o = Obstacle::Ellipse {
+                center: c,
+                semi_axes: ax,
+                angle,
+            };
             let prep = Prepared::new(&o);
             let boundary = ellipse_boundary(c, ax, angle);
             for _ in 0..40 {
@@ -114,7 +121,11 @@ fn rotated_rectangles_against_sampling() {
         let size = Vec2::new(rng.range(0.5, 20.0), rng.range(0.5, 20.0));
         let c = Vec2::new(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
         let angle = rng.range(-3.0, 3.0);
-        let o = Obstacle::Rectangle { center: c, size, angle };
+        let o = Obstacle::Rectangle {
+            center: c,
+            size,
+            angle,
+        };
         let prep = Prepared::new(&o);
         let h = size * 0.5;
         let corners: Vec<Vec2> = [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
@@ -147,7 +158,9 @@ fn concave_polygons_against_sampling() {
                 c + Vec2::from_angle(a) * rng.range(2.0, 8.0)
             })
             .collect();
-        let o = Obstacle::Polygon { vertices: vs.clone() };
+        let o = Obstacle::Polygon {
+            vertices: vs.clone(),
+        };
         o.validate("p").unwrap();
         let prep = Prepared::new(&o);
         let boundary = polyline_boundary(vs.clone());
@@ -174,7 +187,10 @@ fn circles_against_sampling() {
     for _ in 0..20 {
         let r = rng.range(0.2, 10.0);
         let c = Vec2::new(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
-        let prep = Prepared::new(&Obstacle::Circle { center: c, radius: r });
+        let prep = Prepared::new(&Obstacle::Circle {
+            center: c,
+            radius: r,
+        });
         let boundary = ellipse_boundary(c, Vec2::new(r, r), 0.0);
         for _ in 0..20 {
             let q = c + Vec2::new(rng.range(-15.0, 15.0), rng.range(-15.0, 15.0));

@@ -28,8 +28,14 @@ fn paper_scenario_over_24_seeds() {
     let obstacles: Vec<Prepared> = base.obstacles.iter().map(Prepared::new).collect();
     let x = Vec2::new(1.0, 0.0);
     // The obstacle area along the goal direction (+x): from its leftmost to its rightmost point.
-    let area_start = obstacles.iter().map(|o| -o.support(-x)).fold(f64::INFINITY, f64::min);
-    let area_end = obstacles.iter().map(|o| o.support(x)).fold(f64::NEG_INFINITY, f64::max);
+    let area_start = obstacles
+        .iter()
+        .map(|o| -o.support(-x))
+        .fold(f64::INFINITY, f64::min);
+    let area_end = obstacles
+        .iter()
+        .map(|o| o.support(x))
+        .fold(f64::NEG_INFINITY, f64::max);
     let eps = base.params.eps();
     for seed in 1..=24 {
         let mut s = base.clone();
@@ -37,7 +43,15 @@ fn paper_scenario_over_24_seeds() {
         let w = run(s);
         assert_eq!(
             phases(&w),
-            vec![Forming, Tracking, Transforming, Line, Restoring, Tracking, Arrived],
+            vec![
+                Forming,
+                Tracking,
+                Transforming,
+                Line,
+                Restoring,
+                Tracking,
+                Arrived
+            ],
             "seed {seed}"
         );
         assert_eq!(w.outcome(), Outcome::Arrived, "seed {seed}");
@@ -47,24 +61,40 @@ fn paper_scenario_over_24_seeds() {
         let formed = event(&w, Tracking);
         assert!(formed.tick > 0);
         for (x, k) in formed.positions.iter().zip(&formed.key_points) {
-            assert!(x.distance(*k) < eps, "seed {seed}: not formed at tick {}", formed.tick);
+            assert!(
+                x.distance(*k) < eps,
+                "seed {seed}: not formed at tick {}",
+                formed.tick
+            );
         }
         // The line begins, and has formed, before the gap.
         for p in [Transforming, Line] {
             let e = event(&w, p);
             assert_eq!(e.shape, Shape::Line);
             for x in &e.positions {
-                assert!(x.x < area_start, "seed {seed}: {p:?} began at x = {} in the gap", x.x);
+                assert!(
+                    x.x < area_start,
+                    "seed {seed}: {p:?} began at x = {} in the gap",
+                    x.x
+                );
             }
         }
         // Restoring begins after the obstacle area: every AUV past it.
         let r = event(&w, Restoring);
         assert_eq!(r.shape, Shape::Rigid);
         for x in &r.positions {
-            assert!(x.x - base.params.auv_radius > area_end, "seed {seed}: restored at {}", x.x);
+            assert!(
+                x.x - base.params.auv_radius > area_end,
+                "seed {seed}: restored at {}",
+                x.x
+            );
         }
         // Every final error is below eps.
-        assert!(w.errors.iter().all(|e| *e < eps), "seed {seed}: {:?}", w.errors);
+        assert!(
+            w.errors.iter().all(|e| *e < eps),
+            "seed {seed}: {:?}",
+            w.errors
+        );
     }
 }
 
@@ -75,19 +105,31 @@ fn the_gap_is_narrower_than_the_rigid_shape_and_wide_enough_for_the_line() {
     let obstacles: Vec<Prepared> = s.obstacles.iter().map(Prepared::new).collect();
     // Free width at the gap's narrowest point, x = 50.
     let mut lo = 30.0;
-    while obstacles.iter().all(|o| o.distance(Vec2::new(50.0, lo)) > 0.0) {
+    while obstacles
+        .iter()
+        .all(|o| o.distance(Vec2::new(50.0, lo)) > 0.0)
+    {
         lo -= 0.001;
     }
     let mut hi = 30.0;
-    while obstacles.iter().all(|o| o.distance(Vec2::new(50.0, hi)) > 0.0) {
+    while obstacles
+        .iter()
+        .all(|o| o.distance(Vec2::new(50.0, hi)) > 0.0)
+    {
         hi += 0.001;
     }
     let gap = hi - lo;
     let mut rigid = Vec::new();
     Shape::Rigid.offsets_into(4, s.params.spacing, &mut rigid);
     let rigid_width = shoal::formation::width(&rigid) + 2.0 * s.params.auv_radius;
-    assert!(gap < rigid_width, "gap {gap} m must be narrower than the rigid shape {rigid_width} m");
-    assert!(gap > 2.0 * s.params.auv_radius + 2.0, "gap {gap} m must leave room for the line");
+    assert!(
+        gap < rigid_width,
+        "gap {gap} m must be narrower than the rigid shape {rigid_width} m"
+    );
+    assert!(
+        gap > 2.0 * s.params.auv_radius + 2.0,
+        "gap {gap} m must leave room for the line"
+    );
     assert!(w.corridor_width() > 0.0);
 }
 
@@ -97,9 +139,18 @@ fn som_fails_on_the_rigid_shape_where_pso_converges() {
     let eps = s.params.eps();
     let som = run(s.clone());
     let worst = som.errors.iter().copied().fold(0.0, f64::max);
-    assert!(worst > 10.0 * eps, "SOM should leave an AUV far off: {:?}", som.errors);
+    assert!(
+        worst > 10.0 * eps,
+        "SOM should leave an AUV far off: {:?}",
+        som.errors
+    );
     // The paper's Fig. 4: three errors converge, one does not.
-    assert_eq!(som.errors.iter().filter(|e| **e < eps).count(), 3, "{:?}", som.errors);
+    assert_eq!(
+        som.errors.iter().filter(|e| **e < eps).count(),
+        3,
+        "{:?}",
+        som.errors
+    );
     assert_eq!(som.outcome(), Outcome::Timeout);
     assert!(som.sample.unmatched >= 1);
 
@@ -112,7 +163,12 @@ fn som_fails_on_the_rigid_shape_where_pso_converges() {
     let mut fixed = s;
     fixed.tracker = Tracker::SomExclusive;
     let fixed = run(fixed);
-    assert_eq!(fixed.outcome(), Outcome::Arrived, "exclusive winners fix SOM: {:?}", fixed.errors);
+    assert_eq!(
+        fixed.outcome(),
+        Outcome::Arrived,
+        "exclusive winners fix SOM: {:?}",
+        fixed.errors
+    );
 }
 
 #[test]
@@ -137,14 +193,25 @@ fn local_minimum_stalls_with_a_reason_and_escape_gets_out() {
     let stuck = run(s.clone());
     assert_eq!(stuck.outcome(), Outcome::Stalled);
     let why = &stuck.phase_changes().last().unwrap().why;
-    assert!(why.contains("did not fall") && why.contains("escape is off"), "{why}");
+    assert!(
+        why.contains("did not fall") && why.contains("escape is off"),
+        "{why}"
+    );
     assert_eq!(stuck.collisions, 0);
 
     let mut s = s;
     s.params.escape = true;
     let out = run(s);
-    assert_eq!(out.outcome(), Outcome::Arrived, "{:?}", out.events.iter().map(|e| &e.why).collect::<Vec<_>>());
-    assert!(out.events.iter().any(|e| !e.change && e.why.contains("sub-goal")));
+    assert_eq!(
+        out.outcome(),
+        Outcome::Arrived,
+        "{:?}",
+        out.events.iter().map(|e| &e.why).collect::<Vec<_>>()
+    );
+    assert!(out
+        .events
+        .iter()
+        .any(|e| !e.change && e.why.contains("sub-goal")));
     assert_eq!(out.collisions, 0);
 }
 
@@ -166,7 +233,10 @@ fn slalom_collapses_and_restores_more_than_once() {
     assert_eq!(w.outcome(), Outcome::Arrived);
     assert_eq!(w.collisions, 0);
     let lines = phases(&w).iter().filter(|p| **p == Phase::Line).count();
-    let restores = phases(&w).iter().filter(|p| **p == Phase::Restoring).count();
+    let restores = phases(&w)
+        .iter()
+        .filter(|p| **p == Phase::Restoring)
+        .count();
     assert!(lines >= 2 && restores >= 2, "{:?}", phases(&w));
 }
 
@@ -174,7 +244,9 @@ fn slalom_collapses_and_restores_more_than_once() {
 fn options_keep_the_story_intact() {
     let edits: [(&str, fn(&mut Scenario)); 6] = [
         ("smooth morph", |s| s.params.morph_ticks = 40),
-        ("optimal assignment", |s| s.params.assignment = shoal::params::Assignment::Optimal),
+        ("optimal assignment", |s| {
+            s.params.assignment = shoal::params::Assignment::Optimal
+        }),
         ("trail", |s| s.params.trail = true),
         ("vortex", |s| s.params.vortex = true),
         ("Clerc-Kennedy", |s| {
@@ -231,7 +303,12 @@ fn every_shape_forms_for_many_sizes() {
             s.goal = s.start.leader;
             s.params.max_ticks = 3000;
             let w = run(s);
-            assert_eq!(w.outcome(), Outcome::Arrived, "{name} with {n} AUVs: {:?}", w.errors);
+            assert_eq!(
+                w.outcome(),
+                Outcome::Arrived,
+                "{name} with {n} AUVs: {:?}",
+                w.errors
+            );
         }
     }
 }

@@ -1,0 +1,230 @@
+//! The `shoal` command as a user runs it: outputs, files, and refusals with messages that name the
+//! field at fault.
+
+use std::process::{Command, Output};
+
+fn shoal(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shoal"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("shoal-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn run_prints_a_readable_summary() {
+    let o = shoal(&["run", "--preset", "paper", "--seed", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for want in [
+        "arrived",
+        "forming",
+        "tracking",
+        "transforming",
+        "line",
+        "restoring",
+        "Q* = 8 m",
+        "collisions: 0",
+    ] {
+        assert!(text.contains(want), "missing {want:?} in\n{text}");
+    }
+}
+
+#[test]
+fn run_json_has_the_documented_fields() {
+    let o = shoal(&["run", "--preset", "paper", "--seed", "3", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["outcome"], "arrived");
+    assert_eq!(v["arrived"], true);
+    assert!(v["steps"].as_u64().unwrap() > 100);
+    assert_eq!(v["collisions"], 0);
+    assert!(v["min_clearance"].as_f64().unwrap() >= 0.5);
+    assert!(v["min_separation"].as_f64().is_some());
+    let phases: Vec<&str> = v["phases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["phase"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        phases,
+        [
+            "forming",
+            "tracking",
+            "transforming",
+            "line",
+            "restoring",
+            "tracking",
+            "arrived"
+        ]
+    );
+    for p in v["phases"].as_array().unwrap() {
+        assert!(p["step"].is_u64() && p["why"].as_str().is_some_and(|w| !w.is_empty()));
+    }
+    assert_eq!(v["final_errors"].as_array().unwrap().len(), 4);
+    assert_eq!(v["path_lengths"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn overrides_apply() {
+    let o = shoal(&[
+        "run",
+        "--preset",
+        "triangle",
+        "--tracker",
+        "som-exclusive",
+        "--shape",
+        "ring",
+        "--agents",
+        "6",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["tracker"], "som-exclusive");
+    assert_eq!(v["shape"], "ring");
+    assert_eq!(v["agents"], 6);
+    assert_eq!(v["final_errors"].as_array().unwrap().len(), 6);
+}
+
+#[test]
+fn a_printed_preset_runs_from_a_file_with_the_same_result() {
+    let o = shoal(&["scenario", "--preset", "slalom"]);
+    assert!(o.status.success());
+    let path = tmp("slalom.json");
+    std::fs::write(&path, stdout(&o)).unwrap();
+    let a = shoal(&["run", "--scenario", path.to_str().unwrap(), "--json"]);
+    let b = shoal(&["run", "--preset", "slalom", "--json"]);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(stdout(&a), stdout(&b));
+}
+
+#[test]
+fn presets_lists_every_preset() {
+    let text = stdout(&shoal(&["presets"]));
+    for (name, _) in shoal::PRESETS {
+        assert!(text.contains(name), "{name}");
+    }
+}
+
+fn refused(json: &str, want: &[&str]) {
+    let path = tmp(&format!(
+        "bad-{}.json",
+        want[0].replace(['[', ']', '.'], "_")
+    ));
+    std::fs::write(&path, json).unwrap();
+    let o = shoal(&["run", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "should be refused: {json}");
+    let msg = stderr(&o);
+    for w in want {
+        assert!(msg.contains(w), "message {msg:?} should contain {w:?}");
+    }
+    assert!(!msg.contains("panicked"), "{msg}");
+}
+
+fn paper_json() -> serde_json::Value {
+    serde_json::from_str(&stdout(&shoal(&["scenario", "--preset", "paper"]))).unwrap()
+}
+
+#[test]
+fn bad_scenarios_are_refused_with_the_field_named() {
+    refused(
+        "{\"version\": 1, \"agents\": 4,",
+        &["scenario JSON", "line 1"],
+    );
+    let mut v = paper_json();
+    v["params"]["v_maxx"] = serde_json::json!(0.3);
+    refused(&v.to_string(), &["unknown field", "v_maxx"]);
+    let mut v = paper_json();
+    v["obstacles"][0] = serde_json::json!({"kind": "circle", "center": [30, 50], "radius": -2});
+    refused(&v.to_string(), &["obstacles[0].radius", "(0, 10000]"]);
+    let mut v = paper_json();
+    v["params"]["v_max"] = serde_json::json!(0.1);
+    refused(&v.to_string(), &["params.v_max", "step_len"]);
+    let mut v = paper_json();
+    v["agents"] = serde_json::json!(0);
+    refused(&v.to_string(), &["agents", "[1, 16384]"]);
+    let mut v = paper_json();
+    v["version"] = serde_json::json!(7);
+    refused(&v.to_string(), &["version", "must be 1"]);
+}
+
+#[test]
+fn bad_flags_are_refused() {
+    let o = shoal(&["run", "--preset", "nope"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown preset") && stderr(&o).contains("paper"));
+    let o = shoal(&["run", "--tracker", "ga"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("pso, som or som-exclusive"));
+    let o = shoal(&["run", "--shape", "blob"]);
+    assert!(stderr(&o).contains("unknown shape"));
+    let o = shoal(&["run", "--scenario", "/nonexistent/x.json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cannot read"));
+}
+
+#[test]
+fn figures_are_written_as_svg() {
+    let dir = tmp("figs");
+    let o = shoal(&["figures", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "fig1-desired-path.svg",
+        "fig2-shape-change.svg",
+        "fig3-real-paths.svg",
+        "fig4-som-errors.svg",
+        "fig5-pso-errors.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{f}"
+        );
+        assert!(svg.contains("<text"), "{f} has no labels");
+    }
+    let fig4 = std::fs::read_to_string(dir.join("fig4-som-errors.svg")).unwrap();
+    assert!(fig4.contains("tracking error (m)") && fig4.contains("AUV 4"));
+}
+
+#[test]
+fn trials_report_the_statistics() {
+    let o = shoal(&["trials", "--preset", "paper", "--seeds", "30"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("arrived 30 (100.0%)"), "{text}");
+    assert!(text.contains("median") && text.contains("p95") && text.contains("min clearance"));
+    let o = shoal(&["trials", "--preset", "paper", "--seeds", "10", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["runs"], 10);
+    assert_eq!(v["success_rate"], 1.0);
+}
+
+#[test]
+fn bench_prints_ns_per_auv_step() {
+    let o = shoal(&[
+        "bench",
+        "--agents",
+        "16",
+        "--obstacles",
+        "20",
+        "--steps",
+        "50",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("ns per AUV-step"));
+}

@@ -1,0 +1,78 @@
+//! Determinism (DESIGN.md §3): a trajectory hash per preset, pinned; the same seed twice gives the same
+//! hash; different seeds differ. The same pins are checked in the browser build (the wasm tests), so a
+//! platform that computes differently fails here or there.
+
+use shoal::mission::{Stepper, World};
+use shoal::scenario::{preset, Scenario, PRESETS};
+
+fn hash(s: Scenario) -> (u64, u64) {
+    let mut w = World::new(s).unwrap();
+    Stepper::new().run_to_end(&mut w);
+    (w.hash, w.tick)
+}
+
+/// `(preset, seed 1 trajectory hash)`. A change here is a change of behaviour: say why in the commit.
+pub const PINNED: &[(&str, u64)] = &[
+    ("paper", 0x72f383a3fa1ef9d0),
+    ("triangle", 0xc77253abd434b795),
+    ("som-failure", 0x8fcb39aa8276d935),
+    ("local-minimum", 0x841c74ffe99ad6fa),
+    ("slalom", 0x254a398d360c7a97),
+    ("gnron", 0xe8c4c79636033835),
+];
+
+#[test]
+fn every_preset_has_a_pinned_hash() {
+    assert_eq!(PINNED.len(), PRESETS.len());
+    for (name, want) in PINNED {
+        let (got, ticks) = hash(preset(name).unwrap());
+        assert_eq!(
+            got, *want,
+            "{name}: hash {got:016x} after {ticks} ticks, pinned {want:016x}"
+        );
+    }
+}
+
+#[test]
+fn same_seed_same_run_different_seed_different_run() {
+    for (name, _) in PRESETS {
+        let s = preset(name).unwrap();
+        assert_eq!(hash(s.clone()), hash(s.clone()), "{name}");
+        if s.start.positions.is_some() && s.tracker != shoal::Tracker::Pso {
+            // Given starts and SOM (which draws no random numbers): the seed has nothing to change.
+            continue;
+        }
+        let mut other = s.clone();
+        other.seed = 2;
+        assert_ne!(
+            hash(s).0,
+            hash(other).0,
+            "{name}: seeds 1 and 2 gave the same run"
+        );
+    }
+}
+
+#[test]
+fn a_scenario_written_and_read_back_runs_the_same() {
+    for (name, _) in PRESETS {
+        let s = preset(name).unwrap();
+        let back = Scenario::from_json(&s.to_json()).unwrap();
+        assert_eq!(hash(s), hash(back), "{name}");
+    }
+}
+
+#[test]
+fn stepping_in_pieces_equals_stepping_through() {
+    let s = preset("paper").unwrap();
+    let mut a = World::new(s.clone()).unwrap();
+    let mut st = Stepper::new();
+    st.run_to_end(&mut a);
+    // A fresh stepper midway (scratch is not state) and a cloned world must not change the run.
+    let mut b = World::new(s).unwrap();
+    for _ in 0..300 {
+        Stepper::new().step(&mut b);
+    }
+    let mut c = b.clone();
+    st.run_to_end(&mut c);
+    assert_eq!(a.hash, c.hash);
+}

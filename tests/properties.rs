@@ -1,0 +1,172 @@
+//! Property tests over random scenarios: valid ones never panic, never produce NaN or Inf, and never
+//! bring an AUV closer than `r_auv` to an obstacle, within `params::SAFE_ENVELOPE`; invalid ones are
+//! refused with a message that names the field.
+
+use proptest::prelude::*;
+use shoal::mission::{Stepper, World};
+use shoal::params::{Assignment, RANGES, SAFE_ENVELOPE};
+use shoal::scenario::{preset, Scenario, Tracker};
+use shoal::{Obstacle, Shape, Vec2};
+
+fn envelope(field: &str) -> (f64, f64) {
+    let e = SAFE_ENVELOPE.iter().find(|e| e.0 == field).unwrap();
+    (e.1, e.2)
+}
+
+fn in_envelope(field: &'static str) -> impl Strategy<Value = f64> {
+    let (lo, hi) = envelope(field);
+    lo..=hi
+}
+
+fn obstacle() -> impl Strategy<Value = Obstacle> {
+    let centre = (30.0..80.0f64, 5.0..55.0f64).prop_map(|(x, y)| Vec2::new(x, y));
+    prop_oneof![
+        (centre.clone(), 1.0..6.0f64)
+            .prop_map(|(center, radius)| Obstacle::Circle { center, radius }),
+        (centre.clone(), 1.0..8.0f64, 1.0..6.0f64, -3.2..3.2f64).prop_map(
+            |(center, a, ratio, angle)| {
+                Obstacle::Ellipse {
+                    center,
+                    semi_axes: Vec2::new(a, a / ratio),
+                    angle,
+                }
+            }
+        ),
+        (centre.clone(), 1.0..10.0f64, 1.0..10.0f64, -3.2..3.2f64).prop_map(
+            |(center, w, h, angle)| {
+                Obstacle::Rectangle {
+                    center,
+                    size: Vec2::new(w, h),
+                    angle,
+                }
+            }
+        ),
+        (centre, proptest::collection::vec(2.0..7.0f64, 5..10)).prop_map(|(c, radii)| {
+            let n = radii.len();
+            Obstacle::Polygon {
+                vertices: radii
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| {
+                        c + Vec2::from_angle(std::f64::consts::TAU * k as f64 / n as f64) * *r
+                    })
+                    .collect(),
+            }
+        }),
+    ]
+}
+
+prop_compose! {
+    fn scenario()(
+        seed in any::<u64>(),
+        agents in 1usize..=12,
+        shape in 0usize..8,
+        tracker in 0usize..3,
+        obstacles in proptest::collection::vec(obstacle(), 0..=6),
+        auv_radius in in_envelope("auv_radius"),
+        spacing in in_envelope("spacing"),
+        step_len in in_envelope("step_len"),
+        vmax_ratio in in_envelope("v_max / step_len"),
+        w in in_envelope("w"),
+        c1 in in_envelope("c1"),
+        c2 in in_envelope("c2"),
+        eta in in_envelope("eta"),
+        q in in_envelope("influence_distance"),
+        k_rep in in_envelope("k_rep"),
+        flags in any::<[bool; 8]>(),
+    ) -> Scenario {
+        let mut s = preset("paper").unwrap();
+        s.seed = seed;
+        s.agents = agents;
+        s.shape = Shape::from_name(shoal::formation::SHAPE_NAMES[shape]).unwrap();
+        s.tracker = [Tracker::Pso, Tracker::Som, Tracker::SomExclusive][tracker];
+        s.obstacles = obstacles;
+        let p = &mut s.params;
+        p.auv_radius = auv_radius;
+        p.spacing = spacing;
+        p.step_len = step_len;
+        p.v_max = vmax_ratio * step_len;
+        p.w = w;
+        p.c1 = c1;
+        p.c2 = c2;
+        p.eta = eta;
+        p.influence_distance = q;
+        p.k_rep = k_rep;
+        p.ge_cui = flags[0];
+        p.vortex = flags[1];
+        p.escape = flags[2];
+        p.trail = flags[3];
+        p.morph_ticks = if flags[4] { 30 } else { 0 };
+        p.width_aware = flags[5];
+        p.assignment = if flags[6] { Assignment::Optimal } else { Assignment::Fixed };
+        p.w_final = flags[7].then_some(0.4);
+        p.max_ticks = 2500;
+        s
+    }
+}
+
+fn all_finite(w: &World) -> bool {
+    w.positions
+        .iter()
+        .chain(&w.velocities)
+        .chain(&w.pbest)
+        .chain(&w.key_points)
+        .all(|v| v.is_finite())
+        && w.leader_key.is_finite()
+        && w.heading.is_finite()
+        && w.errors.iter().all(|e| e.is_finite())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+    #[test]
+    fn valid_scenarios_stay_finite_and_clear(s in scenario()) {
+        // Layouts that cover the goal or the start are refused, not run: that is validation's job.
+        prop_assume!(s.validate().is_ok());
+        let r = s.params.auv_radius;
+        let mut w = World::new(s).unwrap();
+        let mut st = Stepper::new();
+        prop_assert!(all_finite(&w));
+        while !w.is_done() {
+            st.step(&mut w);
+            prop_assert!(all_finite(&w), "non-finite state at tick {}", w.tick);
+            prop_assert_eq!(w.sample.collisions, 0, "collision at tick {}, clearance {}", w.tick, w.sample.min_clearance);
+        }
+        prop_assert!(w.min_clearance >= r);
+        prop_assert_eq!(w.quarantined, 0);
+    }
+
+    #[test]
+    fn out_of_range_parameters_are_refused_by_name(k in 0usize..RANGES.len(), below in any::<bool>(), by in 0.001..1000.0f64) {
+        let (field, lo, hi, _) = RANGES[k];
+        let mut v = serde_json::to_value(preset("paper").unwrap()).unwrap();
+        let bad = if below { lo - by } else { hi + by };
+        v["params"][field] = serde_json::json!(bad);
+        let e = Scenario::from_json(&v.to_string()).unwrap_err();
+        prop_assert_eq!(e.field.as_deref(), Some(&*format!("params.{field}")), "{}", e);
+    }
+
+    #[test]
+    fn broken_obstacles_are_refused_by_name(which in 0usize..4, value in -100.0..0.0f64) {
+        let mut s = preset("paper").unwrap();
+        let (o, field) = match which {
+            0 => (Obstacle::Circle { center: Vec2::new(30.0, 50.0), radius: value }, "radius"),
+            1 => (Obstacle::Ellipse { center: Vec2::new(30.0, 50.0), semi_axes: Vec2::new(2.0, value), angle: 0.0 }, "semi_axes[1]"),
+            2 => (Obstacle::Rectangle { center: Vec2::new(30.0, 50.0), size: Vec2::new(value, 1.0), angle: 0.0 }, "size[0]"),
+            _ => (Obstacle::Polygon { vertices: vec![Vec2::new(30.0, 50.0), Vec2::new(31.0, 50.0 + value * 0.0)] }, "vertices"),
+        };
+        s.obstacles.push(o);
+        let e = Scenario::from_json(&s.to_json()).unwrap_err();
+        let want = format!("obstacles[2].{field}");
+        prop_assert_eq!(e.field.as_deref(), Some(&*want), "{}", e);
+    }
+
+    #[test]
+    fn garbage_json_is_refused_with_a_position(cut in 1usize..400) {
+        let text = preset("paper").unwrap().to_json();
+        let cut = cut.min(text.len() - 1);
+        let e = Scenario::from_json(&text[..cut]).unwrap_err().to_string();
+        prop_assert!(e.contains("line") && e.contains("column"), "{}", e);
+    }
+}
