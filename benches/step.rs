@@ -1,1 +1,55 @@
-fn main() {}
+//! The engine's step cost (DESIGN.md §4): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
+//! 20 obstacles, and the paper scenario from start to arrival. Run with `cargo bench`; criterion
+//! reports time per step and, through the element throughput, AUV-steps per second.
+#![allow(missing_docs)] // criterion's macros generate undocumented functions
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use shoal::mission::{Stepper, World};
+use shoal::scenario::{bench_scenario, preset};
+use std::time::Duration;
+
+fn step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("step");
+    g.measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
+    for obstacles in [2usize, 20] {
+        for agents in [4usize, 64, 1024, 16384] {
+            let fresh = World::new(bench_scenario(agents, obstacles).unwrap()).unwrap();
+            let mut world = fresh.clone();
+            let mut stepper = Stepper::new();
+            for _ in 0..10 {
+                stepper.step(&mut world);
+            }
+            g.throughput(Throughput::Elements(agents as u64));
+            g.bench_with_input(
+                BenchmarkId::new(format!("{obstacles} obstacles"), agents),
+                &agents,
+                |b, _| {
+                    b.iter(|| {
+                        // A run that reaches its far goal starts again, so every timed step works.
+                        if world.is_done() {
+                            world = fresh.clone();
+                        }
+                        stepper.step(&mut world)
+                    })
+                },
+            );
+        }
+    }
+    g.finish();
+}
+
+fn paper(c: &mut Criterion) {
+    let s = preset("paper").unwrap();
+    c.bench_function("paper scenario, start to arrival", |b| {
+        b.iter(|| {
+            let mut w = World::new(s.clone()).unwrap();
+            Stepper::new().run_to_end(&mut w);
+            assert!(w.is_done());
+            w.tick
+        })
+    });
+}
+
+criterion_group!(benches, step, paper);
+criterion_main!(benches);

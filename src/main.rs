@@ -17,7 +17,7 @@ mod cli {
     use shoal::mission::{Stepper, World};
     use shoal::report::Summary;
     use shoal::scenario::{preset, Scenario, Tracker, PRESETS};
-    use shoal::trials::{run_seed, Stats};
+    use shoal::trials::{run_batch, Stats};
     use shoal::{Error, Shape};
     use std::io::{IsTerminal, Write};
     use std::time::Instant;
@@ -108,6 +108,10 @@ mod cli {
         /// Override the number of AUVs.
         #[arg(long)]
         agents: Option<usize>,
+        /// Override a parameter, e.g. `--param w=0.7298 --param vortex=true` (repeatable; names as
+        /// in the scenario file's `params`).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
     }
 
     impl Pick {
@@ -137,6 +141,26 @@ mod cli {
             if let Some(n) = self.agents {
                 s.agents = n;
                 s.start.positions = None;
+            }
+            if !self.params.is_empty() {
+                let mut v =
+                    serde_json::to_value(&s.params).map_err(|e| Error::input(e.to_string()))?;
+                for kv in &self.params {
+                    let (k, val) = kv.split_once('=').ok_or_else(|| {
+                        Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
+                    })?;
+                    if v.get(k).is_none() {
+                        return Err(Error::field(
+                            format!("params.{k}"),
+                            "no such parameter (see `shoal scenario` for the list)",
+                        ));
+                    }
+                    let parsed: serde_json::Value = serde_json::from_str(val)
+                        .unwrap_or_else(|_| serde_json::Value::String(val.to_string()));
+                    v[k] = parsed;
+                }
+                s.params = serde_json::from_value(v)
+                    .map_err(|e| Error::field("--param", e.to_string()))?;
             }
             s.validate()?;
             Ok(s)
@@ -192,21 +216,22 @@ mod cli {
             } => {
                 let s = pick.load()?;
                 let tty = std::io::stderr().is_terminal();
-                let mut stepper = Stepper::new();
-                let mut trials = Vec::with_capacity(seeds as usize);
+                let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
                 let t0 = Instant::now();
-                for k in 0..seeds {
-                    trials.push(run_seed(&s, first + k, &mut stepper)?);
-                    let done = k + 1;
+                let mut printed = 0;
+                let trials = run_batch(&s, first, seeds, threads, |done| {
                     if tty {
                         eprint!("\r{done}/{seeds} seeds");
                         if done == seeds {
                             eprintln!();
                         }
-                    } else if done % 1000 == 0 {
-                        eprintln!("{done}/{seeds} seeds");
+                    } else {
+                        while printed + 1000 <= done {
+                            printed += 1000;
+                            eprintln!("{printed}/{seeds} seeds");
+                        }
                     }
-                }
+                })?;
                 let stats = Stats::of(&trials);
                 if json {
                     w(
@@ -217,14 +242,15 @@ mod cli {
                     w(
                         &mut out,
                         &format!(
-                            "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s\n",
+                            "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s on {} threads\n",
                             s.name,
                             seeds,
                             first,
                             s.tracker.name(),
                             s.shape.name(),
                             s.agents,
-                            t0.elapsed().as_secs_f64()
+                            t0.elapsed().as_secs_f64(),
+                            threads
                         ),
                     );
                     w(&mut out, &stats.to_text());

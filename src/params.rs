@@ -216,7 +216,7 @@ pub const COUNT_RANGES: &[(&str, u64, u64)] = &[
 /// obstacle and that no state goes NaN or infinite, for any obstacle layout that leaves the start box
 /// and the goal free (`tests/properties.rs` samples exactly these ranges, with every option on or off,
 /// every shape and tracker, 1–12 AUVs and up to six obstacles of every kind). The guarantee comes from
-/// [`crate::apf::guard`], so it holds outside the envelope too; the envelope is what is tested.
+/// [`crate::apf::obstacle_step`], so it holds outside the envelope too; the envelope is what is tested.
 /// `(field, lo, hi)`; `v_max` is given as a multiple of `step_len`.
 pub const SAFE_ENVELOPE: &[(&str, f64, f64)] = &[
     ("auv_radius", 0.3, 1.0),

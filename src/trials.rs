@@ -20,6 +20,10 @@ pub struct Trial {
     pub min_clearance: f64,
     /// Largest final tracking error, m.
     pub max_final_error: f64,
+    /// Ticks the forming phase took (to converge onto the shape from random starts).
+    pub form_ticks: u64,
+    /// Mean tracking error over the run (time average of the per-tick mean), m.
+    pub mean_error: f64,
 }
 
 /// Runs `scenario` with its seed replaced by `seed`.
@@ -35,7 +39,74 @@ pub fn run_seed(scenario: &Scenario, seed: u64, stepper: &mut Stepper) -> Result
         collisions: w.collisions,
         min_clearance: w.min_clearance,
         max_final_error: w.errors.iter().copied().fold(0.0, f64::max),
+        form_ticks: {
+            let formed = w.phase_changes().nth(1).map(|e| e.tick);
+            formed.unwrap_or(w.tick)
+        },
+        mean_error: {
+            let s = &w.history.samples;
+            s.iter().map(|x| x.mean_error).sum::<f64>() / s.len().max(1) as f64
+        },
     })
+}
+
+/// Runs seeds `first..first + count` on up to `threads` threads (scoped, no pool), calling
+/// `progress(done)` from the calling thread as they finish. The result is in seed order and does not
+/// depend on the thread count: each seed's run is independent and deterministic.
+pub fn run_batch(
+    scenario: &Scenario,
+    first: u64,
+    count: u64,
+    threads: usize,
+    mut progress: impl FnMut(u64),
+) -> Result<Vec<Trial>, Error> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    let threads = threads.clamp(1, 64).min(count.max(1) as usize);
+    let done = AtomicU64::new(0);
+    let chunk = count.div_ceil(threads as u64);
+    let results: Vec<Result<Vec<Trial>, Error>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads as u64)
+            .map(|t| {
+                let done = &done;
+                scope.spawn(move || {
+                    let mut stepper = Stepper::new();
+                    let lo = first + t * chunk;
+                    let hi = (lo + chunk).min(first + count);
+                    let mut out = Vec::with_capacity((hi - lo) as usize);
+                    for seed in lo..hi {
+                        out.push(run_seed(scenario, seed, &mut stepper)?);
+                        done.fetch_add(1, Ordering::Relaxed);
+                    }
+                    Ok(out)
+                })
+            })
+            .collect();
+        let mut last = 0;
+        while handles.iter().any(|h| !h.is_finished()) {
+            let d = done.load(Ordering::Relaxed);
+            if d != last {
+                progress(d);
+                last = d;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let d = done.load(Ordering::Relaxed);
+        if d != last {
+            progress(d);
+        }
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err(Error::input("a trial thread panicked")))
+            })
+            .collect()
+    });
+    let mut all = Vec::with_capacity(count as usize);
+    for r in results {
+        all.extend(r?);
+    }
+    Ok(all)
 }
 
 /// The statistics of a batch.
@@ -55,6 +126,10 @@ pub struct Stats {
     pub ticks_median: u64,
     /// 95th percentile of ticks to arrive (arrived runs).
     pub ticks_p95: u64,
+    /// Median ticks of the forming phase.
+    pub form_ticks_median: u64,
+    /// Mean over runs of the time-averaged mean tracking error, m.
+    pub mean_tracking_error: f64,
     /// AUV-ticks in collision, summed.
     pub collisions: u64,
     /// Runs with at least one collision.
@@ -106,6 +181,12 @@ impl Stats {
             success_rate: arrived as f64 / trials.len().max(1) as f64,
             ticks_median: percentile_u(&mut ticks, 0.5),
             ticks_p95: percentile_u(&mut ticks, 0.95),
+            form_ticks_median: percentile_u(
+                &mut trials.iter().map(|t| t.form_ticks).collect::<Vec<_>>(),
+                0.5,
+            ),
+            mean_tracking_error: trials.iter().map(|t| t.mean_error).sum::<f64>()
+                / trials.len().max(1) as f64,
             collisions: trials.iter().map(|t| t.collisions).sum(),
             runs_with_collisions: trials.iter().filter(|t| t.collisions > 0).count(),
             clearance_min: percentile_f(&mut clear, 0.0),
@@ -119,7 +200,8 @@ impl Stats {
     pub fn to_text(&self) -> String {
         format!(
             "runs {}: arrived {} ({:.1}%), stalled {}, timeout {}\n\
-             ticks to arrive: median {}, p95 {}\n\
+             ticks to arrive: median {}, p95 {}; forming: median {} ticks\n\
+             mean tracking error: {:.3} m\n\
              collisions: {} AUV-ticks in {} runs\n\
              min clearance (m): min {:.3}, p5 {:.3}, median {:.3}, max {:.3}\n",
             self.runs,
@@ -129,6 +211,8 @@ impl Stats {
             self.timeout,
             self.ticks_median,
             self.ticks_p95,
+            self.form_ticks_median,
+            self.mean_tracking_error,
             self.collisions,
             self.runs_with_collisions,
             self.clearance_min,

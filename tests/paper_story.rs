@@ -242,7 +242,8 @@ fn slalom_collapses_and_restores_more_than_once() {
 
 #[test]
 fn options_keep_the_story_intact() {
-    let edits: [(&str, fn(&mut Scenario)); 6] = [
+    type Edit = (&'static str, fn(&mut Scenario));
+    let edits: [Edit; 6] = [
         ("smooth morph", |s| s.params.morph_ticks = 40),
         ("optimal assignment", |s| {
             s.params.assignment = shoal::params::Assignment::Optimal
