@@ -215,7 +215,8 @@ pub struct World {
     pub events_dropped: u64,
     /// AUV updates dropped as non-finite.
     pub quarantined: u64,
-    /// Hash of the trajectory so far (FNV-1a over the bits of every position at every tick).
+    /// Hash of the trajectory so far: FNV-1a over the bits of every position at every tick (two lanes,
+    /// x and y, folded together each tick).
     pub hash: u64,
     converged_run: u32,
     clear_run: u32,
@@ -821,11 +822,13 @@ impl World {
         }
         self.history
             .record(self.sample, &self.errors, &self.positions, self.leader_key);
-        let mut h = fnv(self.hash, self.tick);
+        // Two independent FNV lanes (x bits, y bits) so the multiplies do not wait on each other.
+        let (mut hx, mut hy) = (fnv(self.hash, self.tick), FNV_OFFSET);
         for x in &self.positions {
-            h = fnv(fnv(h, x.x.to_bits()), x.y.to_bits());
+            hx = fnv(hx, x.x.to_bits());
+            hy = fnv(hy, x.y.to_bits());
         }
-        self.hash = h;
+        self.hash = fnv(hx, hy);
     }
 
     fn converged(&self) -> bool {

@@ -13,12 +13,12 @@ fn hash(s: Scenario) -> (u64, u64) {
 
 /// `(preset, seed 1 trajectory hash)`. A change here is a change of behaviour: say why in the commit.
 pub const PINNED: &[(&str, u64)] = &[
-    ("paper", 0x72f383a3fa1ef9d0),
-    ("triangle", 0xc77253abd434b795),
-    ("som-failure", 0x8fcb39aa8276d935),
-    ("local-minimum", 0x841c74ffe99ad6fa),
-    ("slalom", 0x254a398d360c7a97),
-    ("gnron", 0xe8c4c79636033835),
+    ("paper", 0xbac312964da5d21d),
+    ("triangle", 0x805af6a1883ab1c0),
+    ("som-failure", 0xfd345e4a6f320e0c),
+    ("local-minimum", 0x9e8084929c5ca2ab),
+    ("slalom", 0x52a0b1b50a6cadf2),
+    ("gnron", 0xa8b3e68320798139),
 ];
 
 #[test]
