@@ -39,6 +39,51 @@ fn step(c: &mut Criterion) {
     g.finish();
 }
 
+/// The PSO update alone (with the obstacle step), without metrics or the mission: the floor of a tick.
+fn pso_alone(c: &mut Criterion) {
+    let mut g = c.benchmark_group("pso::step alone");
+    g.measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
+    for obstacles in [2usize, 20] {
+        for agents in [64usize, 16384] {
+            let w = World::new(bench_scenario(agents, obstacles).unwrap()).unwrap();
+            let (mut x, mut v, mut pb) =
+                (w.positions.clone(), w.velocities.clone(), w.pbest.clone());
+            let (mut e, mut cl) = (vec![0.0; agents], vec![0.0; agents]);
+            let targets = w.targets.clone();
+            let p = w.params().clone();
+            let mut rng = shoal::rng::SimRng::new(1);
+            let mut terms = shoal::pso::Terms::default();
+            g.throughput(Throughput::Elements(agents as u64));
+            g.bench_function(
+                BenchmarkId::new(format!("{obstacles} obstacles"), agents),
+                |b| {
+                    b.iter(|| {
+                        let swarm = shoal::pso::Swarm {
+                            positions: &mut x,
+                            velocities: &mut v,
+                            pbest: &mut pb,
+                            errors: &mut e,
+                            clearance: &mut cl,
+                        };
+                        shoal::pso::step(
+                            swarm,
+                            &targets,
+                            &w.obstacles,
+                            &p,
+                            p.w,
+                            &mut rng,
+                            0,
+                            &mut terms,
+                        )
+                    })
+                },
+            );
+        }
+    }
+    g.finish();
+}
+
 fn paper(c: &mut Criterion) {
     let s = preset("paper").unwrap();
     c.bench_function("paper scenario, start to arrival", |b| {
@@ -51,5 +96,5 @@ fn paper(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, step, paper);
+criterion_group!(benches, step, pso_alone, paper);
 criterion_main!(benches);

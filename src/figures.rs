@@ -32,6 +32,14 @@ fn key_points_at(shape: &Shape, n: usize, spacing: f64, leader: Vec2, heading: f
     o.iter().map(|o| leader + o.rotate(heading)).collect()
 }
 
+/// The view of a scenario's world with room for the axes and the caption.
+fn map_view(s: &Scenario) -> View {
+    let mut v = View::fit(s.bounds, W - 50.0, H - 70.0, 10.0);
+    v.ox += 50.0;
+    v.oy += 6.0;
+    v
+}
+
 fn caption(s: &mut Scene, text: &str) {
     s.text(Vec2::new(W / 2.0, H - 10.0), text, 13.0, Anchor::Middle);
 }
@@ -41,7 +49,8 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
     let w = World::new(s.clone())?;
     let p = &s.params;
     let mut sc = Scene::new(W, H);
-    let view = View::fit(s.bounds, W, H - 30.0, 16.0);
+    let view = map_view(s);
+    scene::push_axes(&mut sc, &view);
     for o in &s.obstacles {
         scene::push_obstacle(&mut sc, &view, o, false);
     }
@@ -136,18 +145,27 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
     let w = run(s.clone())?;
     let p = &s.params;
     let mut sc = Scene::new(W, H);
-    let view = View::fit(s.bounds, W, H - 30.0, 16.0);
+    let view = map_view(s);
+    scene::push_axes(&mut sc, &view);
     for o in &s.obstacles {
         scene::push_ring(&mut sc, &view, o, p.influence_distance + p.auv_radius);
         scene::push_obstacle(&mut sc, &view, o, false);
     }
     scene::push_paths(&mut sc, &view, &w.history, usize::MAX);
-    for e in w.phase_changes() {
+    for (k, e) in w.phase_changes().enumerate() {
         scene::push_formation(&mut sc, &view, &e.shape, &e.key_points);
         scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);
         if let Some(lead) = e.positions.first() {
+            // Labels alternate above and below the formation so neighbours do not overlap.
+            let (lo, hi) = e
+                .positions
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                    (lo.min(x.y), hi.max(x.y))
+                });
+            let (y, dy) = if k % 2 == 0 { (hi, -12.0) } else { (lo, 20.0) };
             sc.text(
-                view.px(*lead) + Vec2::new(0.0, -16.0),
+                view.px(Vec2::new(lead.x, y)) + Vec2::new(0.0, dy),
                 format!("{} (t={})", e.phase.name(), e.tick),
                 10.0,
                 Anchor::Middle,

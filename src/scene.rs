@@ -533,6 +533,64 @@ pub fn push_paths(scene: &mut Scene, view: &View, history: &History, upto: usize
     }
 }
 
+/// Adds a metre scale around a map view: a frame on the world bounds, ticks and labels on its bottom
+/// and left edges, and the axis names.
+pub fn push_axes(scene: &mut Scene, view: &View) {
+    let b = view.bounds;
+    let (bl, tr) = (view.px(b.min), view.px(b.max));
+    scene.push(
+        Layer::Overlay,
+        Prim::Path {
+            points: vec![bl, Vec2::new(tr.x, bl.y), tr, Vec2::new(bl.x, tr.y)],
+            closed: true,
+        },
+        Style::stroke(palette::INK, 1.0),
+    );
+    let mut ticks = Vec::new();
+    for t in crate::plot::nice_ticks(b.min.x, b.max.x, 10) {
+        let x = view.px(Vec2::new(t, b.min.y)).x;
+        ticks.extend([Vec2::new(x, bl.y), Vec2::new(x, bl.y + 5.0)]);
+        scene.text(
+            Vec2::new(x, bl.y + 17.0),
+            format!("{t:.0}"),
+            10.0,
+            Anchor::Middle,
+        );
+    }
+    for t in crate::plot::nice_ticks(b.min.y, b.max.y, 6) {
+        let y = view.px(Vec2::new(b.min.x, t)).y;
+        ticks.extend([Vec2::new(bl.x - 5.0, y), Vec2::new(bl.x, y)]);
+        scene.text(
+            Vec2::new(bl.x - 8.0, y + 3.5),
+            format!("{t:.0}"),
+            10.0,
+            Anchor::End,
+        );
+    }
+    scene.push(
+        Layer::Overlay,
+        Prim::Segments { points: ticks },
+        Style::stroke(palette::INK, 1.0),
+    );
+    scene.text(
+        Vec2::new((bl.x + tr.x) / 2.0, bl.y + 32.0),
+        "x (m)",
+        11.0,
+        Anchor::Middle,
+    );
+    scene.push(
+        Layer::Labels,
+        Prim::Text {
+            at: Vec2::new(bl.x - 34.0, (bl.y + tr.y) / 2.0),
+            text: "y (m)".into(),
+            size: 11.0,
+            anchor: Anchor::Middle,
+            vertical: true,
+        },
+        Style::fill(palette::INK),
+    );
+}
+
 /// Adds the goal marker.
 pub fn push_goal(scene: &mut Scene, view: &View, goal: Vec2) {
     let g = view.px(goal);
