@@ -384,16 +384,14 @@ mod tests {
         assert!((far.length() - p.d_star * p.xi).abs() < 1e-12);
     }
 
-    #[test]
-    fn force_is_minus_the_gradient_of_the_potential() {
-        let p = Params::default();
+    /// The leader's force against a central finite difference of the potential at `q`.
+    fn check_gradient(p: &Params, goal: Vec2) {
         let obs = [circle(10.0, 3.0, 2.0)];
-        let goal = Vec2::new(30.0, 0.0);
         let mut senses = [0i8];
         let q = Vec2::new(8.0, 0.5);
-        let f = leader_field(&obs, q, goal, &p, &mut senses).total;
+        let f = leader_field(&obs, q, goal, p, &mut senses).total;
         let h = 1e-6;
-        let u = |q: Vec2| potential(&obs, q, goal, &p);
+        let u = |q: Vec2| potential(&obs, q, goal, p);
         let g = Vec2::new(
             (u(q + Vec2::new(h, 0.0)) - u(q - Vec2::new(h, 0.0))) / (2.0 * h),
             (u(q + Vec2::new(0.0, h)) - u(q - Vec2::new(0.0, h))) / (2.0 * h),
@@ -405,26 +403,17 @@ mod tests {
     }
 
     #[test]
+    fn force_is_minus_the_gradient_of_the_potential() {
+        check_gradient(&Params::default(), Vec2::new(30.0, 0.0));
+    }
+
+    #[test]
     fn ge_cui_force_is_minus_its_gradient_too() {
         let p = Params {
             ge_cui: true,
             ..Params::default()
         };
-        let obs = [circle(10.0, 3.0, 2.0)];
-        let goal = Vec2::new(14.0, 0.0);
-        let mut senses = [0i8];
-        let q = Vec2::new(8.0, 0.5);
-        let f = leader_field(&obs, q, goal, &p, &mut senses).total;
-        let h = 1e-6;
-        let u = |q: Vec2| potential(&obs, q, goal, &p);
-        let g = Vec2::new(
-            (u(q + Vec2::new(h, 0.0)) - u(q - Vec2::new(h, 0.0))) / (2.0 * h),
-            (u(q + Vec2::new(0.0, h)) - u(q - Vec2::new(0.0, h))) / (2.0 * h),
-        );
-        assert!(
-            (f + g).length() < 1e-4 * f.length().max(1.0),
-            "{f:?} vs {g:?}"
-        );
+        check_gradient(&p, Vec2::new(14.0, 0.0));
     }
 
     #[test]

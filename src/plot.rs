@@ -192,17 +192,7 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
         12.0,
         Anchor::Middle,
     );
-    s.push(
-        Layer::Labels,
-        Prim::Text {
-            at: Vec2::new(16.0, top + ph / 2.0),
-            text: spec.y_label.clone(),
-            size: 12.0,
-            anchor: Anchor::Middle,
-            vertical: true,
-        },
-        Style::fill(palette::INK),
-    );
+    s.vertical_text(Vec2::new(16.0, top + ph / 2.0), spec.y_label.clone(), 12.0);
     for (k, se) in series.iter().enumerate() {
         let x = left + (k % 4) as f64 * (pw / 4.0);
         let y = spec.height - legend_h + 18.0 * (k / 4) as f64 + 4.0;

@@ -258,6 +258,21 @@ impl Scene {
         );
     }
 
+    /// Adds text rotated by −90° (an axis name on the left).
+    pub fn vertical_text(&mut self, at: Vec2, text: impl Into<String>, size: f64) {
+        self.push(
+            Layer::Labels,
+            Prim::Text {
+                at,
+                text: text.into(),
+                size,
+                anchor: Anchor::Middle,
+                vertical: true,
+            },
+            Style::fill(palette::INK),
+        );
+    }
+
     /// The items in drawing order (by layer, stable).
     pub fn ordered(&self) -> Vec<&Item> {
         let mut v: Vec<&Item> = self.items.iter().collect();
@@ -578,17 +593,7 @@ pub fn push_axes(scene: &mut Scene, view: &View) {
         11.0,
         Anchor::Middle,
     );
-    scene.push(
-        Layer::Labels,
-        Prim::Text {
-            at: Vec2::new(bl.x - 34.0, (bl.y + tr.y) / 2.0),
-            text: "y (m)".into(),
-            size: 11.0,
-            anchor: Anchor::Middle,
-            vertical: true,
-        },
-        Style::fill(palette::INK),
-    );
+    scene.vertical_text(Vec2::new(bl.x - 34.0, (bl.y + tr.y) / 2.0), "y (m)", 11.0);
 }
 
 /// Adds the goal marker.
