@@ -188,8 +188,8 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
     Ok(to_svg(&sc))
 }
 
-/// Tracking error per AUV against iteration, from a finished run.
-pub fn error_plot(w: &World, title: &str) -> Scene {
+/// Tracking error per AUV against iteration, from a run (finished or not), `width × height` px.
+pub fn error_plot(w: &World, title: &str, width: f64, height: f64) -> Scene {
     let h = &w.history;
     let series: Vec<Series> = h
         .errors
@@ -211,8 +211,8 @@ pub fn error_plot(w: &World, title: &str) -> Scene {
             title: title.to_string(),
             x_label: "iteration (tick)".into(),
             y_label: "tracking error (m)".into(),
-            width: W,
-            height: 420.0,
+            width,
+            height,
             y_range: None,
             references: vec![(w.params().eps(), format!("eps = {:.2} m", w.params().eps()))],
         },
@@ -226,6 +226,8 @@ pub fn fig4(s: &Scenario) -> Result<String, Error> {
     Ok(to_svg(&error_plot(
         &w,
         "Fig. 4  Formation error of each AUV, SOM forming the rigid shape",
+        W,
+        420.0,
     )))
 }
 
@@ -235,6 +237,8 @@ pub fn fig5(s: &Scenario) -> Result<String, Error> {
     Ok(to_svg(&error_plot(
         &w,
         "Fig. 5  Formation error of each AUV, improved PSO forming the triangle",
+        W,
+        420.0,
     )))
 }
 

@@ -48,3 +48,5 @@ pub mod report;
 pub mod scene;
 pub mod svg;
 pub mod trials;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

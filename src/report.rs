@@ -159,3 +159,51 @@ impl Summary {
         s
     }
 }
+
+/// The decimated metrics history as CSV: one row per kept sample, with each tracked AUV's error.
+pub fn history_csv(w: &World) -> String {
+    use std::fmt::Write;
+    let h = &w.history;
+    let mut s = String::from(
+        "tick,max_error_m,mean_error_m,formation_error_m,min_clearance_m,min_separation_m,collisions,unmatched",
+    );
+    for i in 0..h.errors.len() {
+        let _ = write!(s, ",error_auv{}_m", i + 1);
+    }
+    s.push('\n');
+    for (k, x) in h.samples.iter().enumerate() {
+        let _ = write!(
+            s,
+            "{},{},{},{},{},{},{},{}",
+            x.tick,
+            x.max_error,
+            x.mean_error,
+            x.formation_error,
+            x.min_clearance,
+            x.min_separation,
+            x.collisions,
+            x.unmatched
+        );
+        for e in &h.errors {
+            let _ = write!(s, ",{}", e[k]);
+        }
+        s.push('\n');
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_has_a_header_and_a_row_per_sample() {
+        let mut w = World::new(crate::preset("triangle").unwrap()).unwrap();
+        crate::Stepper::new().run_to_end(&mut w);
+        let csv = history_csv(&w);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert!(lines[0].starts_with("tick,max_error_m") && lines[0].ends_with("error_auv4_m"));
+        assert_eq!(lines.len(), w.history.samples.len() + 1);
+        assert_eq!(lines[1].split(',').count(), lines[0].split(',').count());
+    }
+}

@@ -1,0 +1,110 @@
+//! The Canvas 2D backend: draws a [`Scene`] on a `CanvasRenderingContext2d`.
+
+use crate::scene::{Anchor, Prim, Scene, Style};
+use crate::svg::arrow_head;
+use wasm_bindgen::JsValue;
+use web_sys::CanvasRenderingContext2d as Ctx;
+
+fn apply(ctx: &Ctx, st: &Style) {
+    if let Some(c) = st.fill {
+        ctx.set_fill_style_str(&c.css());
+    }
+    if let Some(c) = st.stroke {
+        ctx.set_stroke_style_str(&c.css());
+        ctx.set_line_width(st.width);
+    }
+    let dash = js_sys::Array::new();
+    if let Some((on, off)) = st.dash {
+        dash.push(&JsValue::from_f64(on));
+        dash.push(&JsValue::from_f64(off));
+    }
+    let _ = ctx.set_line_dash(&dash);
+}
+
+fn finish(ctx: &Ctx, st: &Style) {
+    if st.fill.is_some() {
+        ctx.fill();
+    }
+    if st.stroke.is_some() {
+        ctx.stroke();
+    }
+}
+
+/// Draws `scene` with the context's current transform (the caller scales for the device pixel ratio).
+pub fn draw(ctx: &Ctx, scene: &Scene) {
+    if let Some(bg) = scene.background {
+        ctx.set_fill_style_str(&bg.css());
+        ctx.fill_rect(0.0, 0.0, scene.width, scene.height);
+    }
+    ctx.set_line_cap("round");
+    ctx.set_line_join("round");
+    for item in scene.ordered() {
+        let st = &item.style;
+        apply(ctx, st);
+        match &item.prim {
+            Prim::Circle { center, radius } => {
+                ctx.begin_path();
+                let _ = ctx.arc(center.x, center.y, *radius, 0.0, std::f64::consts::TAU);
+                finish(ctx, st);
+            }
+            Prim::Path { points, closed } => {
+                if points.len() < 2 {
+                    continue;
+                }
+                ctx.begin_path();
+                ctx.move_to(points[0].x, points[0].y);
+                for p in &points[1..] {
+                    ctx.line_to(p.x, p.y);
+                }
+                if *closed {
+                    ctx.close_path();
+                }
+                finish(ctx, st);
+            }
+            Prim::Segments { points } => {
+                ctx.begin_path();
+                for pair in points.chunks_exact(2) {
+                    ctx.move_to(pair[0].x, pair[0].y);
+                    ctx.line_to(pair[1].x, pair[1].y);
+                }
+                if st.stroke.is_some() {
+                    ctx.stroke();
+                }
+            }
+            Prim::Arrow { from, to } => {
+                let (l, r) = arrow_head(*from, *to);
+                ctx.begin_path();
+                ctx.move_to(from.x, from.y);
+                ctx.line_to(to.x, to.y);
+                ctx.move_to(l.x, l.y);
+                ctx.line_to(to.x, to.y);
+                ctx.line_to(r.x, r.y);
+                ctx.stroke();
+            }
+            Prim::Text {
+                at,
+                text,
+                size,
+                anchor,
+                vertical,
+            } => {
+                ctx.set_font(&format!("{size:.0}px system-ui, sans-serif"));
+                ctx.set_text_align(match anchor {
+                    Anchor::Start => "start",
+                    Anchor::Middle => "center",
+                    Anchor::End => "end",
+                });
+                if *vertical {
+                    ctx.save();
+                    let _ = ctx.translate(at.x, at.y);
+                    let _ = ctx.rotate(-std::f64::consts::FRAC_PI_2);
+                    let _ = ctx.fill_text(text, 0.0, 0.0);
+                    ctx.restore();
+                } else {
+                    let _ = ctx.fill_text(text, at.x, at.y);
+                }
+            }
+        }
+    }
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
+}
