@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every check, as people and CI run it: formatting, lints (warnings denied), docs, and all tests.
+# The native checks: formatting, lints (warnings denied), docs, and every native test.
+# `cargo xtask test` runs this first, then the wasm tests in Chromium and the page tests.
 # Usage: bash scripts/check.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,7 @@ step "cargo fmt --check"
 cargo fmt --all -- --check
 
 step "cargo clippy (all targets, warnings denied)"
-cargo clippy --all-targets --locked -- -D warnings
+cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked

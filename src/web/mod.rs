@@ -239,8 +239,7 @@ impl Playground {
     /// Sets the seed (a whole number from 0 to 2^53) and restarts.
     #[wasm_bindgen(js_name = setSeed)]
     pub fn set_seed(&mut self, seed: f64) -> Result<(), JsError> {
-        if !((0.0..=9_007_199_254_740_992.0).contains(&seed) && seed.fract() == 0.0)
-        {
+        if !((0.0..=9_007_199_254_740_992.0).contains(&seed) && seed.fract() == 0.0) {
             return Err(JsError::new(&format!(
                 "seed: must be a whole number from 0 to 9007199254740992, got {seed}"
             )));

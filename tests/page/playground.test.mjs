@@ -1,0 +1,188 @@
+// Page tests: the served playground in Debian's Chromium, driven by playwright-core as a user would.
+// Run by `cargo xtask test`, which builds and serves the site and sets SHOAL_URL. Screenshots go to
+// target/page-shots/ for a person to look at.
+import { test, before, after, beforeEach, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync } from 'node:fs';
+import { chromium } from 'playwright-core';
+
+const URL = process.env.SHOAL_URL || 'http://127.0.0.1:8000/';
+const SHOTS = new globalThis.URL('../../target/page-shots/', import.meta.url).pathname;
+mkdirSync(SHOTS, { recursive: true });
+
+let browser;
+let page;
+let problems;
+
+before(async () => {
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+});
+after(async () => { await browser?.close(); });
+
+async function open(url = URL, viewport = { width: 1400, height: 1000 }) {
+  const p = await browser.newPage({ viewport });
+  p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
+  p.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  await p.goto(url);
+  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
+  return p;
+}
+
+beforeEach(async () => { problems = []; page = await open(); });
+afterEach(async () => {
+  await page.close();
+  assert.deepEqual(problems, [], 'the page logged errors');
+});
+
+/** The running scenario, as the URL carries it. */
+async function sharedScenario(p = page) {
+  return p.evaluate(() => {
+    const s = location.hash.slice(3).replaceAll('-', '+').replaceAll('_', '/');
+    const bin = atob(s + '='.repeat((4 - (s.length % 4)) % 4));
+    return JSON.parse(new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0))));
+  });
+}
+
+/** World metres → page pixels, the engine's View::fit with its 12 px margin. */
+async function toPage(p, scenario, x, y) {
+  const box = await p.locator('#world').boundingBox();
+  const b = scenario.bounds;
+  const [w, h] = [b.max[0] - b.min[0], b.max[1] - b.min[1]];
+  const scale = Math.min((box.width - 24) / w, (box.height - 24) / h);
+  const ox = (box.width - w * scale) / 2;
+  const oy = (box.height - h * scale) / 2;
+  return { x: box.x + ox + (x - b.min[0]) * scale, y: box.y + oy + (b.max[1] - y) * scale, scale };
+}
+
+function centre(o) {
+  if (o.center) return o.center;
+  const n = o.vertices.length;
+  return o.vertices.reduce((a, v) => [a[0] + v[0] / n, a[1] + v[1] / n], [0, 0]);
+}
+
+test('loads the paper scenario and plays it, with no console error', async () => {
+  await page.waitForFunction(() => Number(document.querySelector('#metrics dd')?.textContent.split(' ')[0]) > 30);
+  const s = await sharedScenario();
+  assert.equal(s.name, 'paper');
+  assert.equal(s.obstacles.length, 2);
+  assert.equal(await page.getByRole('button', { name: 'Pause' }).count(), 1);
+  await page.screenshot({ path: `${SHOTS}paper-start.png` });
+});
+
+test('a shape is picked through its label', async () => {
+  await page.getByLabel('Formation', { exact: true }).selectOption('wedge');
+  assert.equal((await sharedScenario()).shape, 'wedge');
+  await page.getByLabel('Tracker', { exact: true }).selectOption('som');
+  assert.equal((await sharedScenario()).tracker, 'som');
+  await page.getByLabel('AUVs', { exact: true }).fill('9');
+  await page.getByLabel('AUVs', { exact: true }).press('Enter');
+  assert.equal((await sharedScenario()).agents, 9);
+  await page.screenshot({ path: `${SHOTS}wedge-som-9.png` });
+});
+
+test('an obstacle dragged with the mouse moves', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const s = await sharedScenario();
+  const [cx, cy] = centre(s.obstacles[1]);
+  const from = await toPage(page, s, cx, cy);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(from.x + 6 * k, from.y + 3 * k);
+  await page.mouse.up();
+  const moved = await sharedScenario();
+  const [mx, my] = centre(moved.obstacles[1]);
+  assert.ok(Math.abs(mx - cx - 60 / from.scale) < 0.05, `x moved ${mx - cx} m`);
+  assert.ok(Math.abs(my - cy + 30 / from.scale) < 0.05, `y moved ${my - cy} m`);
+  assert.deepEqual(moved.obstacles[0], s.obstacles[0]);
+  await page.screenshot({ path: `${SHOTS}dragged.png` });
+});
+
+test('keyboard: Tab selects, arrows move, Delete removes', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const s = await sharedScenario();
+  await page.locator('#world').focus();
+  await page.keyboard.press('Tab');
+  assert.equal(await page.locator('#selection').textContent(), 'obstacle 0 (ellipse)');
+  await page.keyboard.press('Shift+ArrowUp');
+  const up = await sharedScenario();
+  assert.ok(Math.abs(up.obstacles[0].center[1] - s.obstacles[0].center[1] - 5) < 1e-9);
+  await page.keyboard.press('Delete');
+  assert.equal((await sharedScenario()).obstacles.length, 1);
+});
+
+test('the paper preset at top speed goes through line and back', async () => {
+  await page.getByLabel('Speed', { exact: true }).selectOption('16');
+  const seen = await page.evaluate(() => new Promise((resolve) => {
+    const b = document.getElementById('banner');
+    const phases = [b.dataset.phase];
+    new MutationObserver(() => {
+      if (phases[phases.length - 1] !== b.dataset.phase) phases.push(b.dataset.phase);
+      if (b.dataset.phase === 'arrived' || b.dataset.phase === 'stalled') resolve(phases);
+    }).observe(b, { attributes: true });
+    setTimeout(() => resolve(phases), 20000);
+  }));
+  const i = seen.indexOf('line');
+  assert.ok(i > 0, `no line phase in ${seen}`);
+  assert.ok(seen.indexOf('restoring', i) > i, `no restoring after the line in ${seen}`);
+  assert.equal(seen[seen.length - 1], 'arrived', `${seen}`);
+  const log = await page.locator('#log').textContent();
+  assert.match(log, /≤ Q\* = 8 m → line/);
+  await page.screenshot({ path: `${SHOTS}paper-arrived.png`, fullPage: true });
+});
+
+test('a shared URL reopens the same scenario', async () => {
+  await page.getByLabel('Seed', { exact: true }).fill('7');
+  await page.getByLabel('Seed', { exact: true }).press('Enter');
+  await page.getByLabel('Formation', { exact: true }).selectOption('ring');
+  await page.getByLabel(/Q\*/).first().fill('9.5');
+  await page.getByLabel(/Q\*/).first().press('Enter');
+  const url = page.url();
+  const s = await sharedScenario();
+  assert.equal(s.seed, 7);
+  assert.equal(s.params.influence_distance, 9.5);
+  const again = await open(url);
+  assert.deepEqual(await sharedScenario(again), s);
+  assert.equal(await again.getByLabel('Formation', { exact: true }).inputValue(), 'ring');
+  assert.equal(await again.getByLabel('Seed', { exact: true }).inputValue(), '7');
+  await again.close();
+});
+
+test('a bad scenario import shows a message and keeps the running scenario', async () => {
+  const s = await sharedScenario();
+  const bad = { ...s, params: { ...s.params, v_max: 0.01 } };
+  await page.locator('#import-json').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
+  await page.waitForFunction(() => document.getElementById('message').textContent.length > 0);
+  assert.match(await page.locator('#message').textContent(), /params\.v_max/);
+  await page.locator('#import-json').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"version": 1,') });
+  await page.waitForFunction(() => /JSON/.test(document.getElementById('message').textContent));
+  assert.deepEqual(await sharedScenario(), s);
+});
+
+test('a bad parameter is refused beside its field and the run goes on', async () => {
+  const field = page.getByLabel(/v_max/).first();
+  await field.fill('0.05');
+  await field.press('Enter');
+  const err = page.locator('.param-error').filter({ hasText: 'params.v_max' });
+  assert.equal(await err.count(), 1);
+  assert.equal((await sharedScenario()).params.v_max, 0.25);
+  assert.equal(await field.inputValue(), '0.25');
+});
+
+test('a broken shared link falls back with a message', async () => {
+  const p = await open(`${URL}#s=not-base64-json`);
+  assert.match(await p.locator('#message').textContent(), /refused/);
+  assert.equal((await sharedScenario(p)).name, 'paper');
+  await p.close();
+});
+
+test('a phone-sized screen gets a usable layout', async () => {
+  const p = await open(URL, { width: 390, height: 844 });
+  const box = await p.locator('#world').boundingBox();
+  assert.ok(box.width <= 390 && box.width > 300, `canvas ${box.width} px wide`);
+  await p.screenshot({ path: `${SHOTS}phone.png`, fullPage: false });
+  await p.close();
+});
