@@ -85,6 +85,10 @@ mod cli {
             /// Ticks to time.
             #[arg(long, default_value_t = 2000)]
             steps: u64,
+            /// Time a preset (with `--agents` AUVs) instead of the benchmark world, e.g. to compare
+            /// with the browser build.
+            #[arg(long)]
+            preset: Option<String>,
         },
     }
 
@@ -260,8 +264,19 @@ mod cli {
                 agents,
                 obstacles,
                 steps,
+                preset: name,
             } => {
-                let s = shoal::scenario::bench_scenario(agents, obstacles)?;
+                let s = match name {
+                    Some(name) => {
+                        let mut s = preset(&name)?;
+                        s.agents = agents;
+                        s.start.positions = None;
+                        s.validate()?;
+                        s
+                    }
+                    None => shoal::scenario::bench_scenario(agents, obstacles)?,
+                };
+                let obstacles = s.obstacles.len();
                 let mut world = World::new(s)?;
                 let mut stepper = Stepper::new();
                 // Warm up the scratch buffers, then time.

@@ -240,6 +240,32 @@ function wire() {
   window.addEventListener('resize', layout);
 }
 
+// `?bench` exposes timing hooks for benches/page.mjs (frame cost, step cost); nothing else uses them.
+function installBench() {
+  globalThis.shoalBench = {
+    // Average ms of one frame's work (one tick, the world drawn, the plot drawn every 6th frame).
+    frame(agents, frames) {
+      pg.setAgents(agents);
+      pg.step(300);
+      const t0 = performance.now();
+      for (let k = 0; k < frames; k++) {
+        pg.step(1);
+        draw(k % 6 === 0);
+        updatePanels();
+      }
+      return (performance.now() - t0) / frames;
+    },
+    // ns per AUV-step of the engine alone in wasm, after a 10-tick warm-up.
+    step(agents, steps) {
+      pg.setAgents(agents);
+      pg.step(10);
+      const t0 = performance.now();
+      const ran = pg.step(steps);
+      return ((performance.now() - t0) * 1e6) / (ran * agents);
+    },
+  };
+}
+
 let randomSeedFn;
 function wasmRandomSeed() { return randomSeedFn(); }
 
@@ -268,7 +294,8 @@ async function main() {
     wire();
     syncControls();
     layout();
-    setPlaying(!reducedMotion);
+    if (new URLSearchParams(location.search).has('bench')) installBench();
+    setPlaying(!reducedMotion && !new URLSearchParams(location.search).has('bench'));
     last = performance.now();
     requestAnimationFrame(tick);
   } catch (e) {

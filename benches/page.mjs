@@ -1,0 +1,31 @@
+// Page benchmarks (DESIGN.md §4), not tests: frame time at the paper's scale and with 256 AUVs, the
+// wasm step cost, and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
+//   node benches/page.mjs [http://127.0.0.1:8000/]
+import { chromium } from 'playwright-core';
+import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+
+const url = process.argv[2] || 'http://127.0.0.1:8000/';
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+const t0 = Date.now();
+await page.goto(`${url}?bench`);
+await page.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading' && globalThis.shoalBench);
+const firstFrameMs = Date.now() - t0;
+const r = await page.evaluate(() => ({
+  frame4: globalThis.shoalBench.frame(4, 300),
+  frame256: globalThis.shoalBench.frame(256, 100),
+  step4: globalThis.shoalBench.step(4, 700),
+  step256: globalThis.shoalBench.step(256, 2000),
+}));
+await browser.close();
+const gz = (f) => gzipSync(readFileSync(new URL(`../www/pkg/${f}`, import.meta.url)), { level: 9 }).length;
+console.log(`first frame (load to banner): ${firstFrameMs} ms`);
+console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.toFixed(2)} ms`);
+console.log(`frame, 256 AUVs (all overlays): ${r.frame256.toFixed(2)} ms`);
+console.log(`wasm step, paper preset: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
+console.log(`gzipped: wasm ${(gz('shoal_bg.wasm') / 1024).toFixed(1)} KiB + glue ${(gz('shoal.js') / 1024).toFixed(1)} KiB`);
