@@ -16,16 +16,17 @@ const t0 = Date.now();
 await page.goto(`${url}?bench`);
 await page.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading' && globalThis.shoalBench);
 const firstFrameMs = Date.now() - t0;
-const r = await page.evaluate(() => ({
-  frame4: globalThis.shoalBench.frame(4, 300),
-  frame256: globalThis.shoalBench.frame(256, 100),
+const r = await page.evaluate(async () => ({
+  frame4: await globalThis.shoalBench.frame(4, 300),
+  frame256: await globalThis.shoalBench.frame(256, 120),
   step4: globalThis.shoalBench.step(4, 700),
   step256: globalThis.shoalBench.step(256, 2000),
 }));
 await browser.close();
 const gz = (f) => gzipSync(readFileSync(new URL(`../www/pkg/${f}`, import.meta.url)), { level: 9 }).length;
 console.log(`first frame (load to banner): ${firstFrameMs} ms`);
-console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.toFixed(2)} ms`);
-console.log(`frame, 256 AUVs (all overlays): ${r.frame256.toFixed(2)} ms`);
+const parts = (f) => Object.entries(f.parts).map(([k, v]) => `${k} ${v.toFixed(2)}`).join(', ');
+console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.total.toFixed(2)} ms (${parts(r.frame4)})`);
+console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (${parts(r.frame256)})`);
 console.log(`wasm step, paper preset: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
 console.log(`gzipped: wasm ${(gz('shoal_bg.wasm') / 1024).toFixed(1)} KiB + glue ${(gz('shoal.js') / 1024).toFixed(1)} KiB`);

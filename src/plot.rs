@@ -162,10 +162,15 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
             );
         }
     }
+    // About two points per pixel of width is all a line can show.
+    let max_points = (2.0 * pw).max(16.0) as usize;
     for se in series {
+        let stride = se.points.len().div_ceil(max_points).max(1);
         let pts: Vec<Vec2> = se
             .points
             .iter()
+            .step_by(stride)
+            .chain(se.points.last().filter(|_| stride > 1))
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .map(|&(x, y)| Vec2::new(xs(x), ys(y)))
             .collect();

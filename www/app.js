@@ -120,12 +120,11 @@ function updatePanels() {
     ['min separation now / run', `${fmt(s[S.SEPARATION])} / ${fmt(s[S.RUN_SEPARATION])} m`],
     ['collisions', `${s[S.COLLISIONS]} AUV-ticks`],
   ];
-  const dl = $('metrics');
-  dl.replaceChildren(...m.flatMap(([k, v]) => {
-    const dt = document.createElement('dt'); dt.textContent = k;
-    const dd = document.createElement('dd'); dd.textContent = v;
-    return [dt, dd];
-  }));
+  fill($('metrics'), m, (dl) => {
+    const dt = document.createElement('dt');
+    const dd = document.createElement('dd');
+    dl.append(dt, dd);
+  }, (dl, k, [name, v]) => { dl.children[2 * k].textContent = name; dl.children[2 * k + 1].textContent = v; });
   const d = s[S.NEAREST_D];
   const q = s[S.Q_STAR];
   const w = s[S.WATCH];
@@ -137,7 +136,17 @@ function updatePanels() {
     `(1) F = F_att + F_rep = ${vec(s, S.F)};  (4) Tar_k(n) = Tar_k(n−1) + step·F/|F|`,
     `PSO, AUV ${w + 1} (hover an AUV): v ← w·v ${vec(s, S.TERMS)} + c1·r1⊙(pbest − x) ${vec(s, S.TERMS + 2)} + c2·r2⊙(Tar − x) ${vec(s, S.TERMS + 4)} + k_rep·F_rep ${vec(s, S.TERMS + 6)}`,
   ];
-  $('learn').replaceChildren(...lines.map((t) => { const p = document.createElement('p'); p.textContent = t; return p; }));
+  fill($('learn'), lines, (box) => box.append(document.createElement('p')),
+    (box, k, t) => { box.children[k].textContent = t; });
+}
+
+// Updates a panel's text in place (nodes made once), touching only what changed.
+function fill(box, rows, make, set) {
+  while (box.children.length < rows.length * (box.tagName === 'DL' ? 2 : 1)) make(box);
+  rows.forEach((row, k) => {
+    const key = JSON.stringify(row);
+    if (box.dataset[`r${k}`] !== key) { set(box, k, row); box.dataset[`r${k}`] = key; }
+  });
 }
 
 function tick(now) {
@@ -153,7 +162,8 @@ function tick(now) {
     }
     frame++;
     draw(frame % 6 === 0 || !playing);
-    updatePanels();
+    // Text panels at 10 Hz: enough to read, and no layout work in most frames.
+    if (frame % 6 === 0 || !playing) updatePanels();
   } catch (e) {
     fatal(e);
     return;
@@ -243,17 +253,31 @@ function wire() {
 // `?bench` exposes timing hooks for benches/page.mjs (frame cost, step cost); nothing else uses them.
 function installBench() {
   globalThis.shoalBench = {
-    // Average ms of one frame's work (one tick, the world drawn, the plot drawn every 6th frame).
-    frame(agents, frames) {
+    // Average ms of one frame's work as the loop does it: one tick, the world drawn, the plot and the
+    // text panels every 6th frame; with the split by part.
+    // Frames are real animation frames, so the canvas is presented between them as in use.
+    async frame(agents, frames, off = []) {
       pg.setAgents(agents);
+      for (const o of ['trails', 'formation', 'rings', 'field', 'labels', 'heat', 'forces', 'pso']) pg.setOverlay(o, !off.includes(o));
       pg.step(300);
-      const t0 = performance.now();
+      const parts = { step: 0, world: 0, plot: 0, panels: 0 };
+      let total = 0;
       for (let k = 0; k < frames; k++) {
+        await new Promise((r) => requestAnimationFrame(r));
+        const t0 = performance.now();
+        let t = t0;
         pg.step(1);
-        draw(k % 6 === 0);
-        updatePanels();
+        parts.step += performance.now() - t; t = performance.now();
+        pg.draw(worldCtx);
+        parts.world += performance.now() - t; t = performance.now();
+        if (k % 6 === 0) pg.drawPlot(plotCtx, plotW, plotH);
+        parts.plot += performance.now() - t; t = performance.now();
+        if (k % 6 === 0) updatePanels();
+        parts.panels += performance.now() - t;
+        total += performance.now() - t0;
       }
-      return (performance.now() - t0) / frames;
+      for (const key of Object.keys(parts)) parts[key] /= frames;
+      return { total: total / frames, parts };
     },
     // ns per AUV-step of the engine alone in wasm, after a 10-tick warm-up.
     step(agents, steps) {

@@ -5,20 +5,39 @@ use crate::svg::arrow_head;
 use wasm_bindgen::JsValue;
 use web_sys::CanvasRenderingContext2d as Ctx;
 
-fn apply(ctx: &Ctx, st: &Style) {
+/// The context's style as last set, so a run of items in one style crosses into JS once, not per item.
+#[derive(Default)]
+struct Current {
+    fill: Option<crate::scene::Color>,
+    stroke: Option<(crate::scene::Color, u64)>,
+    dash: Option<Option<(u64, u64)>>,
+}
+
+fn apply(ctx: &Ctx, st: &Style, cur: &mut Current) {
     if let Some(c) = st.fill {
-        ctx.set_fill_style_str(&c.css());
+        if cur.fill != Some(c) {
+            ctx.set_fill_style_str(&c.css());
+            cur.fill = Some(c);
+        }
     }
     if let Some(c) = st.stroke {
-        ctx.set_stroke_style_str(&c.css());
-        ctx.set_line_width(st.width);
+        let key = (c, st.width.to_bits());
+        if cur.stroke != Some(key) {
+            ctx.set_stroke_style_str(&c.css());
+            ctx.set_line_width(st.width);
+            cur.stroke = Some(key);
+        }
     }
-    let dash = js_sys::Array::new();
-    if let Some((on, off)) = st.dash {
-        dash.push(&JsValue::from_f64(on));
-        dash.push(&JsValue::from_f64(off));
+    let dash = st.dash.map(|(a, b)| (a.to_bits(), b.to_bits()));
+    if cur.dash != Some(dash) {
+        let arr = js_sys::Array::new();
+        if let Some((on, off)) = st.dash {
+            arr.push(&JsValue::from_f64(on));
+            arr.push(&JsValue::from_f64(off));
+        }
+        let _ = ctx.set_line_dash(&arr);
+        cur.dash = Some(dash);
     }
-    let _ = ctx.set_line_dash(&dash);
 }
 
 fn finish(ctx: &Ctx, st: &Style) {
@@ -32,15 +51,21 @@ fn finish(ctx: &Ctx, st: &Style) {
 
 /// Draws `scene` with the context's current transform (the caller scales for the device pixel ratio).
 pub fn draw(ctx: &Ctx, scene: &Scene) {
+    draw_layers(ctx, scene, |_| true);
+}
+
+/// Draws the scene's background and the items whose layer passes `keep`.
+pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) -> bool) {
     if let Some(bg) = scene.background {
         ctx.set_fill_style_str(&bg.css());
         ctx.fill_rect(0.0, 0.0, scene.width, scene.height);
     }
     ctx.set_line_cap("round");
     ctx.set_line_join("round");
-    for item in scene.ordered() {
+    let mut cur = Current::default();
+    for item in scene.ordered().into_iter().filter(|i| keep(i.layer)) {
         let st = &item.style;
-        apply(ctx, st);
+        apply(ctx, st, &mut cur);
         match &item.prim {
             Prim::Circle { center, radius } => {
                 ctx.begin_path();
@@ -88,6 +113,8 @@ pub fn draw(ctx: &Ctx, scene: &Scene) {
                 anchor,
                 vertical,
             } => {
+                cur.fill = None; // text sets its own font; keep the fill honest after a save/restore
+                ctx.set_fill_style_str(&st.fill.map(|c| c.css()).unwrap_or_else(|| "#222".into()));
                 ctx.set_font(&format!("{size:.0}px system-ui, sans-serif"));
                 ctx.set_text_align(match anchor {
                     Anchor::Start => "start",

@@ -16,6 +16,7 @@ use crate::scene::{self, Overlays, Scene, View};
 use crate::{apf, Shape};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 use web_sys::CanvasRenderingContext2d;
 
 thread_local! {
@@ -148,6 +149,19 @@ pub struct Playground {
     drag: Option<(Pick, Vec2)>,
     state: Vec<f64>,
     scene: Scene,
+    /// The heat map, drawn once into an offscreen canvas and reused until the field changes.
+    heat: Option<(HeatKey, web_sys::HtmlCanvasElement)>,
+    /// Bumped by every edit that changes the potential field.
+    field_version: u64,
+}
+
+/// What the heat map depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct HeatKey {
+    version: u64,
+    goal: Vec2,
+    width: f64,
+    height: f64,
 }
 
 fn js_err(e: crate::Error) -> JsError {
@@ -185,6 +199,8 @@ impl Playground {
             drag: None,
             state: vec![0.0; slot::LEN],
             scene: Scene::default(),
+            heat: None,
+            field_version: 0,
         };
         p.update_state();
         Ok(p)
@@ -194,6 +210,7 @@ impl Playground {
         let world = World::new(s.clone()).map_err(js_err)?;
         self.world = world;
         self.initial = s;
+        self.field_version += 1;
         self.selected = None;
         self.drag = None;
         self.update_state();
@@ -323,6 +340,7 @@ impl Playground {
             serde_json::from_value(v).map_err(|e| JsError::new(&format!("params.{name}: {e}")))?;
         self.world.set_params(p.clone()).map_err(js_err)?;
         self.initial.params = p;
+        self.field_version += 1;
         self.update_state();
         Ok(())
     }
@@ -335,6 +353,7 @@ impl Playground {
             .unwrap_or_default();
         self.world.set_params(p.clone()).map_err(js_err)?;
         self.initial.params = p;
+        self.field_version += 1;
         Ok(())
     }
 
@@ -457,10 +476,11 @@ impl Playground {
         if width.is_finite() && height.is_finite() && width >= 50.0 && height >= 50.0 {
             self.width = width;
             self.height = height;
+            self.field_version += 1;
         }
     }
 
-    /// Switches an overlay: `trails`, `formation`, `rings`, `field`, `labels`.
+    /// Switches an overlay: `trails`, `formation`, `rings`, `field`, `labels`, `heat`, `forces`, `pso`.
     #[wasm_bindgen(js_name = setOverlay)]
     pub fn set_overlay(&mut self, name: &str, on: bool) -> Result<(), JsError> {
         let o = &mut self.overlays;
@@ -470,6 +490,9 @@ impl Playground {
             "rings" => o.rings = on,
             "field" => o.field_direction = on,
             "labels" => o.labels = on,
+            "heat" => o.heat_map = on,
+            "forces" => o.forces = on,
+            "pso" => o.pso_terms = on,
             _ => return Err(JsError::new(&format!("unknown overlay {name:?}"))),
         }
         Ok(())
@@ -482,18 +505,63 @@ impl Playground {
     /// Draws the world on a 2D context whose transform already maps CSS pixels (the page scales it
     /// for the device pixel ratio).
     pub fn draw(&mut self, ctx: &CanvasRenderingContext2d) {
+        use crate::scene::Layer;
         let view = self.view();
         let mut scene = std::mem::take(&mut self.scene);
         scene.items.clear();
         scene.width = self.width;
         scene.height = self.height;
         scene.background = Some(crate::scene::Color::rgb(255, 255, 255));
-        scene::draw_world(&mut scene, &view, &self.world, self.overlays);
+        let heat = self.overlays.heat_map;
+        let ov = Overlays {
+            heat_map: false,
+            ..self.overlays
+        };
+        scene::draw_world(&mut scene, &view, &self.world, ov);
         if let Some(pick) = self.selected {
             self.push_selection(&mut scene, &view, pick);
         }
-        canvas::draw(ctx, &scene);
+        canvas::draw_layers(ctx, &scene, |l| l == Layer::Background);
+        if heat {
+            if let Some(img) = self.heat_image(&view) {
+                let _ = ctx.draw_image_with_html_canvas_element_and_dw_and_dh(
+                    &img,
+                    0.0,
+                    0.0,
+                    self.width,
+                    self.height,
+                );
+            }
+        }
+        scene.background = None;
+        canvas::draw_layers(ctx, &scene, |l| l != Layer::Background);
         self.scene = scene;
+    }
+
+    /// The heat map as an offscreen canvas, redrawn only when the field has changed.
+    fn heat_image(&mut self, view: &View) -> Option<web_sys::HtmlCanvasElement> {
+        let key = HeatKey {
+            version: self.field_version,
+            goal: self.world.current_goal(),
+            width: self.width,
+            height: self.height,
+        };
+        if let Some((k, img)) = &self.heat {
+            if *k == key {
+                return Some(img.clone());
+            }
+        }
+        let doc = web_sys::window()?.document()?;
+        let img: web_sys::HtmlCanvasElement = doc.create_element("canvas").ok()?.dyn_into().ok()?;
+        img.set_width(self.width.ceil() as u32);
+        img.set_height(self.height.ceil() as u32);
+        let ctx: CanvasRenderingContext2d = img.get_context("2d").ok()??.dyn_into().ok()?;
+        let mut s = Scene::new(self.width, self.height);
+        s.background = None;
+        scene::push_heat_map(&mut s, view, &self.world);
+        canvas::draw(&ctx, &s);
+        self.heat = Some((key, img.clone()));
+        Some(img)
     }
 
     fn push_selection(&self, scene: &mut Scene, view: &View, pick: Pick) {
@@ -625,6 +693,7 @@ impl Playground {
     fn set_obstacle(&mut self, j: usize, o: Obstacle) -> Result<(), JsError> {
         self.world.set_obstacle(j, o.clone()).map_err(js_err)?;
         self.initial.obstacles[j] = o;
+        self.field_version += 1;
         Ok(())
     }
 
@@ -688,6 +757,7 @@ impl Playground {
             "Delete" | "Backspace" => {
                 self.world.remove_obstacle(j).map_err(js_err)?;
                 self.initial.obstacles.remove(j);
+                self.field_version += 1;
                 self.selected = None;
                 Ok(())
             }
@@ -733,6 +803,7 @@ impl Playground {
         };
         let j = self.world.add_obstacle(o.clone()).map_err(js_err)?;
         self.initial.obstacles.push(o);
+        self.field_version += 1;
         self.selected = Some(Pick::Obstacle(j));
         Ok(self.describe())
     }
