@@ -94,7 +94,8 @@ function fmt(v, d = 2) { return Number.isFinite(v) ? v.toFixed(d) : '—'; }
 function vec(s, k) { return `(${fmt(s[k], 2)}, ${fmt(s[k + 1], 2)})`; }
 function len(s, k) { return Math.hypot(s[k], s[k + 1]); }
 
-function updatePanels() {
+// New events go to the phase log and the banner every frame (cheap: only when the count grew).
+function updateEvents() {
   const s = state();
   const n = s[S.EVENTS];
   for (let k = seenEvents; k < n; k++) {
@@ -109,6 +110,10 @@ function updatePanels() {
     }
   }
   seenEvents = n;
+}
+
+function updatePanels() {
+  const s = state();
   const phase = PHASES[s[S.PHASE]];
   const outcome = ['running', 'arrived', 'stalled', 'timeout'][s[S.OUTCOME]];
   const m = [
@@ -162,6 +167,7 @@ function tick(now) {
     }
     frame++;
     draw(frame % 6 === 0 || !playing);
+    updateEvents();
     // Text panels at 10 Hz: enough to read, and no layout work in most frames.
     if (frame % 6 === 0 || !playing) updatePanels();
   } catch (e) {
@@ -272,6 +278,7 @@ function installBench() {
         parts.world += performance.now() - t; t = performance.now();
         if (k % 6 === 0) pg.drawPlot(plotCtx, plotW, plotH);
         parts.plot += performance.now() - t; t = performance.now();
+        updateEvents();
         if (k % 6 === 0) updatePanels();
         parts.panels += performance.now() - t;
         total += performance.now() - t0;

@@ -119,14 +119,20 @@ test('the paper preset at top speed goes through line and back', async () => {
   const seen = await page.evaluate(() => new Promise((resolve) => {
     const b = document.getElementById('banner');
     const phases = [b.dataset.phase];
-    new MutationObserver(() => {
-      if (phases[phases.length - 1] !== b.dataset.phase) phases.push(b.dataset.phase);
+    // Every change, even several within one frame: each record carries the value it replaced.
+    new MutationObserver((records) => {
+      for (const r of records) {
+        const next = records[records.indexOf(r) + 1];
+        const value = next ? next.oldValue : b.dataset.phase;
+        if (phases[phases.length - 1] !== value) phases.push(value);
+      }
       if (b.dataset.phase === 'arrived' || b.dataset.phase === 'stalled') resolve(phases);
-    }).observe(b, { attributes: true });
+    }).observe(b, { attributes: true, attributeFilter: ['data-phase'], attributeOldValue: true });
     setTimeout(() => resolve(phases), 20000);
   }));
   const i = seen.indexOf('line');
   assert.ok(i > 0, `no line phase in ${seen}`);
+  assert.ok(seen.indexOf('transforming') > 0 && seen.indexOf('transforming') < i, `no transforming before the line in ${seen}`);
   assert.ok(seen.indexOf('restoring', i) > i, `no restoring after the line in ${seen}`);
   assert.equal(seen[seen.length - 1], 'arrived', `${seen}`);
   const log = await page.locator('#log').textContent();
