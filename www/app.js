@@ -225,6 +225,17 @@ function wire() {
   });
   $('shape').addEventListener('change', () => { if (attempt(() => pg.setShape($('shape').value))) syncControls(); });
   $('custom-apply').addEventListener('click', () => { if (attempt(() => pg.setCustomShape($('custom').value))) syncControls(); });
+  $('place').addEventListener('click', () => {
+    if (pg.placedCount() < 0) {
+      pg.startPlacing();
+      $('place').textContent = 'Done placing';
+      $('place').setAttribute('aria-pressed', 'true');
+    } else {
+      $('place').textContent = 'Place key points';
+      $('place').setAttribute('aria-pressed', 'false');
+      if (attempt(() => pg.finishPlacing())) syncControls();
+    }
+  });
   $('agents').addEventListener('change', () => { if (attempt(() => pg.setAgents(Number($('agents').value)))) syncControls(); });
   $('tracker').addEventListener('change', () => { if (attempt(() => pg.setTracker($('tracker').value))) syncControls(); });
   document.querySelectorAll('[data-add]').forEach((b) => b.addEventListener('click', () => {

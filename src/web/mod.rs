@@ -153,6 +153,8 @@ pub struct Playground {
     heat: Option<(HeatKey, web_sys::HtmlCanvasElement)>,
     /// Bumped by every edit that changes the potential field.
     field_version: u64,
+    /// Key points placed by clicks for a custom shape (world coordinates), while placing.
+    placing: Option<Vec<Vec2>>,
 }
 
 /// What the heat map depends on.
@@ -201,6 +203,7 @@ impl Playground {
             scene: Scene::default(),
             heat: None,
             field_version: 0,
+            placing: None,
         };
         p.update_state();
         Ok(p)
@@ -281,6 +284,48 @@ impl Playground {
             serde_json::from_str(json).map_err(|e| JsError::new(&format!("shape.custom: {e}")))?;
         let mut s = self.initial.clone();
         s.shape = Shape::Custom(offsets);
+        self.restart(s)
+    }
+
+    /// Starts placing key points by clicks: each `pointerDown` then adds one (the first is the
+    /// leader's) instead of selecting.
+    #[wasm_bindgen(js_name = startPlacing)]
+    pub fn start_placing(&mut self) {
+        self.placing = Some(Vec::new());
+        self.selected = None;
+        self.drag = None;
+    }
+
+    /// How many key points have been placed (−1 when not placing).
+    #[wasm_bindgen(js_name = placedCount)]
+    pub fn placed_count(&self) -> i32 {
+        self.placing.as_ref().map_or(-1, |p| p.len() as i32)
+    }
+
+    /// Ends placing: the placed points become the custom shape, as offsets in the leader's frame at
+    /// the start (heading towards the goal), and the run restarts. Refused with fewer than one point
+    /// or more AUVs' worth than the shapes allow; placing stops either way.
+    #[wasm_bindgen(js_name = finishPlacing)]
+    pub fn finish_placing(&mut self) -> Result<(), JsError> {
+        let pts = self.placing.take().unwrap_or_default();
+        let Some(first) = pts.first().copied() else {
+            return Err(JsError::new(
+                "shape.custom: place at least one key point (the leader's) first",
+            ));
+        };
+        let s0 = &self.initial.start;
+        let to_goal = self.initial.goal - s0.leader;
+        let heading = s0.heading.unwrap_or(if to_goal.length() > 0.0 {
+            to_goal.angle()
+        } else {
+            0.0
+        });
+        let offsets: Vec<Vec2> = pts.iter().map(|p| (*p - first).rotate(-heading)).collect();
+        let mut s = self.initial.clone();
+        s.agents = offsets.len();
+        s.start.positions = None;
+        s.shape = Shape::Custom(offsets);
+        s.validate().map_err(js_err)?;
         self.restart(s)
     }
 
@@ -521,6 +566,25 @@ impl Playground {
         if let Some(pick) = self.selected {
             self.push_selection(&mut scene, &view, pick);
         }
+        if let Some(pts) = &self.placing {
+            use crate::scene::{palette, Anchor, Prim, Style};
+            for (k, p) in pts.iter().enumerate() {
+                scene.push(
+                    Layer::Labels,
+                    Prim::Circle {
+                        center: view.px(*p),
+                        radius: 5.0,
+                    },
+                    Style::fill(palette::KEY).with_stroke(palette::INK, 1.0),
+                );
+                scene.text(
+                    view.px(*p) + Vec2::new(7.0, -6.0),
+                    format!("{}", k + 1),
+                    11.0,
+                    Anchor::Start,
+                );
+            }
+        }
         canvas::draw_layers(ctx, &scene, |l| l == Layer::Background);
         if heat {
             if let Some(img) = self.heat_image(&view) {
@@ -624,6 +688,12 @@ impl Playground {
     #[wasm_bindgen(js_name = pointerDown)]
     pub fn pointer_down(&mut self, x: f64, y: f64) -> String {
         let at = self.view().world(Vec2::new(x, y));
+        if let Some(pts) = &mut self.placing {
+            if pts.len() < crate::formation::MAX_SHAPE_POINTS {
+                pts.push(at);
+            }
+            return format!("key point {} placed", pts.len());
+        }
         self.selected = self.hit(at);
         self.drag = self.selected.map(|p| (p, at));
         self.describe()

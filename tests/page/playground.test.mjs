@@ -84,6 +84,28 @@ test('a shape is picked through its label', async () => {
   await page.screenshot({ path: `${SHOTS}wedge-som-9.png` });
 });
 
+test('key points placed by clicks make a custom shape', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const s = await sharedScenario();
+  await page.getByRole('button', { name: 'Place key points' }).click();
+  const pts = [[20, 30], [16, 33], [16, 27], [12, 30], [8, 30]];
+  for (const [x, y] of pts) {
+    const at = await toPage(page, s, x, y);
+    await page.mouse.click(at.x, at.y);
+  }
+  await page.getByRole('button', { name: 'Done placing' }).click();
+  const custom = await sharedScenario();
+  assert.equal(custom.agents, 5);
+  const offsets = custom.shape.custom;
+  assert.equal(offsets.length, 5);
+  // Heading +x at the paper's start: offsets are the clicks relative to the first.
+  for (let k = 0; k < 5; k++) {
+    assert.ok(Math.abs(offsets[k][0] - (pts[k][0] - 20)) < 0.3, `x of ${k}: ${offsets[k]}`);
+    assert.ok(Math.abs(offsets[k][1] - (pts[k][1] - 30)) < 0.3, `y of ${k}: ${offsets[k]}`);
+  }
+  assert.equal(await page.getByLabel('Formation', { exact: true }).inputValue(), 'custom');
+});
+
 test('an obstacle dragged with the mouse moves', async () => {
   await page.getByRole('button', { name: 'Pause' }).click();
   const s = await sharedScenario();
