@@ -778,11 +778,14 @@ pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
     for j in 0..ny {
         for i in 0..nx {
             let t = (u[j * nx + i] - lo) / span;
-            let a = view.px(b.min + Vec2::new(i as f64 * cell, j as f64 * cell));
-            let c = view.px(b.min + Vec2::new((i + 1) as f64 * cell, (j + 1) as f64 * cell));
+            // Half a pixel of overlap hides the anti-aliased seams between cells.
+            let a =
+                view.px(b.min + Vec2::new(i as f64 * cell, j as f64 * cell)) + Vec2::new(-0.5, 0.5);
+            let c = view.px(b.min + Vec2::new((i + 1) as f64 * cell, (j + 1) as f64 * cell))
+                + Vec2::new(0.5, -0.5);
             // Light blue (low) to deep purple (high).
             let mix = |lo: f64, hi: f64| (lo + (hi - lo) * t).round() as u8;
-            let color = Color(mix(225.0, 90.0), mix(238.0, 30.0), mix(250.0, 120.0), 150);
+            let color = Color(mix(236.0, 90.0), mix(244.0, 30.0), mix(252.0, 120.0), 255);
             scene.push(
                 Layer::Field,
                 Prim::Path {

@@ -21,6 +21,8 @@ let speed = 1;
 let acc = 0;
 let last = 0;
 let seenEvents = 0;
+let phaseTicks = []; // [[phase, ticks], …] from the phase changes
+let phaseStart = 0;
 let frame = 0;
 const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
 
@@ -80,6 +82,8 @@ function syncControls() {
   $('agents').value = String(state()[S.AGENTS]);
   refreshParams(pg);
   seenEvents = 0;
+  phaseTicks = [];
+  phaseStart = 0;
   $('log').replaceChildren();
   writeShared(pg);
 }
@@ -104,12 +108,16 @@ function updateEvents() {
     li.textContent = `t=${e.tick} ${e.change ? e.phase : 'note'}: ${e.why}`;
     $('log').append(li);
     if (e.change) {
+      if (phaseTicks.length) phaseTicks[phaseTicks.length - 1][1] = e.tick - phaseStart;
+      phaseTicks.push([e.phase, 0]);
+      phaseStart = e.tick;
       const b = $('banner');
       b.dataset.phase = e.phase;
       b.textContent = `${e.phase} — ${e.why}`;
     }
   }
   seenEvents = n;
+  if (phaseTicks.length) phaseTicks[phaseTicks.length - 1][1] = s[S.TICK] - phaseStart;
 }
 
 function updatePanels() {
@@ -124,6 +132,8 @@ function updatePanels() {
     ['min clearance now / run', `${fmt(s[S.CLEARANCE])} / ${fmt(s[S.RUN_CLEARANCE])} m`],
     ['min separation now / run', `${fmt(s[S.SEPARATION])} / ${fmt(s[S.RUN_SEPARATION])} m`],
     ['collisions', `${s[S.COLLISIONS]} AUV-ticks`],
+    ['path lengths', Array.from(pg.pathLengths(), (l) => l.toFixed(1)).slice(0, 12).join(' ') + ' m'],
+    ['ticks per phase', phaseTicks.map(([p, t]) => `${p} ${t}`).join(', ')],
   ];
   fill($('metrics'), m, (dl) => {
     const dt = document.createElement('dt');
@@ -241,6 +251,10 @@ function wire() {
   document.querySelectorAll('[data-add]').forEach((b) => b.addEventListener('click', () => {
     attempt(() => { $('selection').textContent = pg.addObstacle(b.dataset.add); });
     writeShared(pg);
+  }));
+  document.querySelectorAll('[data-key]').forEach((b) => b.addEventListener('click', () => {
+    if (!pg.describe()) { say('Select an obstacle first (click it, or Select next).'); return; }
+    if (attempt(() => pg.key(b.dataset.key, false))) writeShared(pg);
   }));
   $('select-next').addEventListener('click', () => { $('selection').textContent = pg.selectNext(); });
   $('delete').addEventListener('click', () => { attempt(() => pg.key('Delete', false)); $('selection').textContent = pg.describe(); writeShared(pg); });

@@ -492,6 +492,12 @@ impl Playground {
         s[slot::PHASE_TICKS] = (w.tick - w.phase_start) as f64;
     }
 
+    /// Path length per AUV so far, m (for the metrics panel, a few times a second).
+    #[wasm_bindgen(js_name = pathLengths)]
+    pub fn path_lengths(&self) -> Vec<f64> {
+        self.world.path_lengths.clone()
+    }
+
     /// Event `k` as JSON `{"tick", "phase", "change", "why"}` (fetched only when the count grows).
     pub fn event(&self, k: usize) -> String {
         self.world.events.get(k).map_or_else(String::new, |e| {
