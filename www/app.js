@@ -134,6 +134,7 @@ function updatePanels() {
     ['collisions', `${s[S.COLLISIONS]} AUV-ticks`],
     ['path lengths', Array.from(pg.pathLengths(), (l) => l.toFixed(1)).slice(0, 12).join(' ') + ' m'],
     ['ticks per phase', phaseTicks.map(([p, t]) => `${p} ${t}`).join(', ')],
+    ['trajectory hash', pg.hashHex()],
   ];
   fill($('metrics'), m, (dl) => {
     const dt = document.createElement('dt');

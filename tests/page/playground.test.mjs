@@ -3,7 +3,7 @@
 // target/page-shots/ for a person to look at.
 import { test, before, after, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 
 const URL = process.env.SHOAL_URL || 'http://127.0.0.1:8000/';
@@ -159,6 +159,10 @@ test('the paper preset at top speed goes through line and back', async () => {
   assert.equal(seen[seen.length - 1], 'arrived', `${seen}`);
   const log = await page.locator('#log').textContent();
   assert.match(log, /≤ Q\* = 8 m → line/);
+  // The shipped build (optimised for size) gives the native trajectory, bit for bit.
+  const pinned = readFileSync(new globalThis.URL('../common/pinned.rs', import.meta.url), 'utf8');
+  const want = pinned.match(/\("paper", 0x([0-9a-f]{16})\)/)[1];
+  await page.waitForFunction((h) => document.getElementById('metrics').textContent.includes(h), want, { timeout: 5000 });
   await page.screenshot({ path: `${SHOTS}paper-arrived.png`, fullPage: true });
 });
 

@@ -63,18 +63,19 @@ fn ensure_wasm_target() -> Res {
 /// Builds the wasm library and writes the JS bindings into `www/pkg/`.
 fn build() -> Res {
     ensure_wasm_target()?;
-    say("cargo build --lib --release --target wasm32-unknown-unknown");
+    say("cargo build --lib --profile wasm --target wasm32-unknown-unknown");
     let mut c = cargo();
     c.args([
         "build",
         "--lib",
-        "--release",
+        "--profile",
+        "wasm",
         "--target",
         "wasm32-unknown-unknown",
         "--locked",
     ]);
     run(c, "wasm build")?;
-    let wasm = root().join("target/wasm32-unknown-unknown/release/shoal.wasm");
+    let wasm = root().join("target/wasm32-unknown-unknown/wasm/shoal.wasm");
     let out = root().join("www/pkg");
     say("wasm-bindgen --target web (embedded)");
     // `strip = true` would remove the target_features section wasm-bindgen reads: strip here instead.
