@@ -77,7 +77,9 @@ pub fn repulsive_potential(d: f64, p: &Params) -> f64 {
 /// The hull distance `D(q) = sd(q) − r_auv` from an AUV at `q` to obstacle `o`, with its normal.
 #[inline]
 pub fn hull_probe(o: &Prepared, q: Vec2, p: &Params) -> Option<(f64, Vec2)> {
-    if o.distance_lower_bound(q) - p.auv_radius > p.influence_distance {
+    if !o.within(q, p.auv_radius + p.influence_distance)
+        || o.box_lower_bound(q) - p.auv_radius > p.influence_distance
+    {
         return None;
     }
     let pr = o.probe(q);
@@ -104,7 +106,7 @@ pub fn nearest(obstacles: &[Prepared], q: Vec2, p: &Params, limit: f64) -> Optio
     let mut best: Option<(usize, f64)> = None;
     for (j, o) in obstacles.iter().enumerate() {
         let bound = best.map_or(limit, |(_, d)| d.min(limit));
-        if !o.within(q, bound + p.auv_radius) {
+        if !o.within(q, bound + p.auv_radius) || o.box_lower_bound(q) > bound + p.auv_radius {
             continue;
         }
         let d = o.distance(q) - p.auv_radius;
@@ -156,7 +158,7 @@ impl Near {
         let mut n = Near::default();
         let reach = near_radius(p) + p.auv_radius;
         for (j, o) in obstacles.iter().enumerate() {
-            if !o.within(x, reach) {
+            if !o.within(x, reach) || o.box_lower_bound(x) > reach {
                 continue;
             }
             let pr = o.probe(x);

@@ -385,6 +385,28 @@ impl Prepared {
         q.distance_sq(self.center) <= r * r
     }
 
+    /// A lower bound of the signed distance, tighter than the bounding circle for elongated shapes:
+    /// the distance to the shape's bounding box in its own frame (exact for circles).
+    #[inline]
+    pub fn box_lower_bound(&self, q: Vec2) -> f64 {
+        let local = |cos: f64, sin: f64, h: Vec2| {
+            let p = (q - self.center).rotate_cs(cos, -sin);
+            let dx = p.x.abs() - h.x;
+            let dy = p.y.abs() - h.y;
+            if dx > 0.0 && dy > 0.0 {
+                (dx * dx + dy * dy).sqrt()
+            } else {
+                dx.max(dy).max(0.0)
+            }
+        };
+        match &self.geom {
+            Geom::Circle { radius } => q.distance(self.center) - radius,
+            Geom::Ellipse { e0, e1, cos, sin } => local(*cos, *sin, Vec2::new(*e0, *e1)),
+            Geom::Rectangle { half, cos, sin } => local(*cos, *sin, *half),
+            Geom::Polygon { .. } => self.distance_lower_bound(q),
+        }
+    }
+
     /// Signed distance and outward normal at `q`.
     pub fn probe(&self, q: Vec2) -> Probe {
         match &self.geom {
@@ -480,19 +502,20 @@ fn ellipse_closest_first_quadrant(e0: f64, e1: f64, y0: f64, y1: f64) -> Vec2 {
             // Both −e1² + e1·y1 and −e0² + e0·y0 are lower bounds of the root with F ≥ 0 there.
             let mut t = (-b2 + ey1).max(-a2 + ey0);
             for _ in 0..100 {
-                let r0 = ey0 / (t + a2);
-                let r1 = ey1 / (t + b2);
+                // Three divisions a step: the two reciprocals and the Newton quotient.
+                let (i0, i1) = (1.0 / (t + a2), 1.0 / (t + b2));
+                let (r0, r1) = (ey0 * i0, ey1 * i1);
                 let f = r0 * r0 + r1 * r1 - 1.0;
                 if f <= 0.0 {
                     break;
                 }
-                let df = 2.0 * (r0 * r0 / (t + a2) + r1 * r1 / (t + b2));
-                let dt = f / df;
-                let next = t + dt;
-                if next == t {
+                let dt = f / (2.0 * (r0 * r0 * i0 + r1 * r1 * i1));
+                t += dt;
+                // Converged to the last bits of t (quadratic convergence: one more step changes
+                // nothing but the final ulp).
+                if dt <= 1e-15 * (t + a2) {
                     break;
                 }
-                t = next;
             }
             Vec2::new(a2 * y0 / (t + a2), b2 * y1 / (t + b2))
         } else {

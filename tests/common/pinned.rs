@@ -3,7 +3,7 @@
 
 /// `(preset, seed 1 trajectory hash)`. A change here is a change of behaviour: say why in the commit.
 pub const PINNED: &[(&str, u64)] = &[
-    ("paper", 0xbac312964da5d21d),
+    ("paper", 0xb1ebbf4d4d1b29fd),
     ("triangle", 0x805af6a1883ab1c0),
     ("som-failure", 0xfd345e4a6f320e0c),
     ("local-minimum", 0x9e8084929c5ca2ab),

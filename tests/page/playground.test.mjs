@@ -218,3 +218,10 @@ test('a phone-sized screen gets a usable layout', async () => {
   await p.screenshot({ path: `${SHOTS}phone.png`, fullPage: false });
   await p.close();
 });
+
+test('the deployable folder works under a sub-path', { skip: !process.env.SHOAL_DIST_URL }, async () => {
+  const p = await open(process.env.SHOAL_DIST_URL);
+  await p.waitForFunction(() => Number(document.querySelector('#metrics dd')?.textContent.split(' ')[0]) > 10);
+  assert.equal((await sharedScenario(p)).name, 'paper');
+  await p.close();
+});

@@ -283,19 +283,28 @@ fn test() -> Res {
     .env("RUST_BACKTRACE", "0");
     run(c, "wasm tests")?;
 
-    build()?;
+    // The deployable folder (it builds first), served under a sub-path as a project page would be.
+    let pages = root().join("target/pages");
+    dist(&pages.join("shoal/sub-path"))?;
     ensure_playwright()?;
     let listener = bind(8400)?;
     let port = listener.local_addr().map_err(|e| e.to_string())?.port();
     let www = root().join("www");
     std::thread::spawn(move || serve_on(listener, www));
+    let listener = bind(port + 1)?;
+    let dist_port = listener.local_addr().map_err(|e| e.to_string())?.port();
+    std::thread::spawn(move || serve_on(listener, pages));
     say(&format!(
         "page tests (node --test tests/page/) against http://127.0.0.1:{port}/"
     ));
     let mut c = Command::new("node");
     c.current_dir(root())
         .args(["--test", "--test-concurrency=1", "tests/page/"])
-        .env("SHOAL_URL", format!("http://127.0.0.1:{port}/"));
+        .env("SHOAL_URL", format!("http://127.0.0.1:{port}/"))
+        .env(
+            "SHOAL_DIST_URL",
+            format!("http://127.0.0.1:{dist_port}/shoal/sub-path/"),
+        );
     run(c, "page tests")
 }
 
