@@ -245,32 +245,23 @@ impl Scene {
 
     /// Adds text.
     pub fn text(&mut self, at: Vec2, text: impl Into<String>, size: f64, anchor: Anchor) {
-        self.push(
-            Layer::Labels,
-            Prim::Text {
-                at,
-                text: text.into(),
-                size,
-                anchor,
-                vertical: false,
-            },
-            Style::fill(palette::INK),
-        );
+        self.push_text(at, text.into(), size, anchor, false);
     }
 
     /// Adds text rotated by −90° (an axis name on the left).
     pub fn vertical_text(&mut self, at: Vec2, text: impl Into<String>, size: f64) {
-        self.push(
-            Layer::Labels,
-            Prim::Text {
-                at,
-                text: text.into(),
-                size,
-                anchor: Anchor::Middle,
-                vertical: true,
-            },
-            Style::fill(palette::INK),
-        );
+        self.push_text(at, text.into(), size, Anchor::Middle, true);
+    }
+
+    fn push_text(&mut self, at: Vec2, text: String, size: f64, anchor: Anchor, vertical: bool) {
+        let prim = Prim::Text {
+            at,
+            text,
+            size,
+            anchor,
+            vertical,
+        };
+        self.push(Layer::Labels, prim, Style::fill(palette::INK));
     }
 
     /// The items in drawing order (by layer, stable).
