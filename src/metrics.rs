@@ -162,7 +162,26 @@ const BRUTE_FORCE_MAX: usize = 24;
 
 impl SeparationGrid {
     /// The smallest distance between two of `positions`, capped at `cap`.
-    pub fn min_separation(&mut self, positions: &[Vec2], cap: f64) -> f64 {
+    ///
+    /// `hint` is an upper bound of the answer when one is known (last tick's minimum plus twice the
+    /// largest step: no pair closes or opens faster); it narrows the sweep window from the start, which
+    /// matters in dense swarms. When no pair is found below it, the search runs again with `cap`.
+    pub fn min_separation(&mut self, positions: &[Vec2], cap: f64, hint: f64) -> f64 {
+        let window = if hint.is_finite() && hint > 0.0 {
+            hint.min(cap)
+        } else {
+            cap
+        };
+        let found = self.search(positions, window);
+        if found < window || window >= cap {
+            found
+        } else {
+            self.search(positions, cap)
+        }
+    }
+
+    /// The smallest distance below `cap`, or `cap`.
+    fn search(&mut self, positions: &[Vec2], cap: f64) -> f64 {
         let n = positions.len();
         let mut best2 = cap * cap;
         if n <= BRUTE_FORCE_MAX {
@@ -274,7 +293,13 @@ mod tests {
                         best = best.min(pts[i].distance(pts[j]));
                     }
                 }
-                assert_eq!(g.min_separation(&pts, cap), best, "n={n} spread={spread}");
+                for hint in [f64::INFINITY, cap, best + 0.2, best * 0.5] {
+                    assert_eq!(
+                        g.min_separation(&pts, cap, hint),
+                        best,
+                        "n={n} spread={spread} hint={hint}"
+                    );
+                }
                 // Again after a small shuffle: the cached order is nearly, not exactly, right.
                 let moved: Vec<Vec2> = pts
                     .iter()
@@ -287,7 +312,7 @@ mod tests {
                     }
                 }
                 assert_eq!(
-                    g.min_separation(&moved, cap),
+                    g.min_separation(&moved, cap, best + 0.9),
                     want,
                     "n={n} spread={spread} moved"
                 );

@@ -796,7 +796,8 @@ impl World {
             min_c = min_c.min(c);
         }
         let n = self.positions.len();
-        let sep = st.grid.min_separation(&self.positions, p.spacing);
+        let hint = self.sample.min_separation + 2.0 * p.v_max;
+        let sep = st.grid.min_separation(&self.positions, p.spacing, hint);
         let unmatched = if som {
             som::unmatched(&self.positions, &self.key_points, p.eps()) as u32
         } else {
