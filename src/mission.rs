@@ -396,6 +396,46 @@ impl World {
         self.outcome() != Outcome::Running
     }
 
+    /// The path the leader key point would take from here under the APF as it stands (formula 4
+    /// repeated), up to `max_steps` or the goal: what an obstacle drag changes at once, paused or not.
+    /// Writes into `out` (cleared first); the world is not changed.
+    pub fn leader_preview(&self, max_steps: usize, out: &mut Vec<Vec2>) {
+        out.clear();
+        let p = &self.scenario.params;
+        let target = self.current_goal();
+        let mut senses = self.senses.clone();
+        let mut q = self.leader_key;
+        out.push(q);
+        for _ in 0..max_steps {
+            let nearest = apf::nearest(&self.obstacles, q, p, nearest_limit(p));
+            let (next, _) = leader_step(&self.obstacles, q, target, p, &mut senses, nearest);
+            if !next.is_finite() || next == q {
+                break;
+            }
+            q = next;
+            out.push(q);
+            if q == target {
+                break;
+            }
+        }
+    }
+
+    /// Recomputes what the view shows of the leader (its field and nearest obstacle) after an
+    /// edit, so a paused run reacts at once. The trajectory does not depend on it: both are
+    /// recomputed before use on the next tick.
+    fn refresh_view(&mut self) {
+        let p = &self.scenario.params;
+        let mut senses = self.senses.clone();
+        self.nearest = apf::nearest(&self.obstacles, self.leader_key, p, nearest_limit(p));
+        self.field = apf::leader_field(
+            &self.obstacles,
+            self.leader_key,
+            self.current_goal(),
+            p,
+            &mut senses,
+        );
+    }
+
     /// The phase changes so far.
     pub fn phase_changes(&self) -> impl Iterator<Item = &Event> {
         self.events.iter().filter(|e| e.change)
@@ -434,6 +474,7 @@ impl World {
         let prep = self.check_obstacle(j, &o)?;
         self.obstacles[j] = prep;
         self.scenario.obstacles[j] = o;
+        self.refresh_view();
         Ok(())
     }
 
@@ -451,6 +492,7 @@ impl World {
         self.scenario.obstacles.push(o);
         self.encountered.push(false);
         self.senses.push(0);
+        self.refresh_view();
         Ok(j)
     }
 
@@ -463,6 +505,7 @@ impl World {
         self.scenario.obstacles.remove(j);
         self.encountered.remove(j);
         self.senses.remove(j);
+        self.refresh_view();
         Ok(())
     }
 
@@ -495,6 +538,7 @@ impl World {
         s.start.leader = self.leader_key;
         s.validate()?;
         self.scenario.goal = goal;
+        self.refresh_view();
         Ok(())
     }
 
@@ -839,22 +883,16 @@ impl World {
     fn advance_leader(&mut self) {
         let p = self.scenario.params.clone();
         let target = self.current_goal();
-        self.field = apf::leader_field(
+        let q = self.leader_key;
+        let (next, field) = leader_step(
             &self.obstacles,
-            self.leader_key,
+            q,
             target,
             &p,
             &mut self.senses,
+            self.nearest,
         );
-        let q = self.leader_key;
-        let rho = q.distance(target);
-        let in_range = self.nearest.is_some_and(|(_, d)| d <= p.influence_distance);
-        let toward = self.field.total.dot(target - q) > 0.0;
-        let next = if rho <= p.step_len && (!in_range || toward) {
-            target
-        } else {
-            q + self.field.total.normalize_or_zero() * p.step_len
-        };
+        self.field = field;
         let moved = next - q;
         if moved.length_sq() > 0.0 && next.is_finite() {
             self.leader_key = next;
@@ -1086,6 +1124,28 @@ impl World {
             }
         }
     }
+}
+
+/// One step of formula (4) for the leader key point at `q` towards `target`: `step_len` along the APF
+/// force, or onto the target when it is within a step (and the field, if any, points at it).
+fn leader_step(
+    obstacles: &[Prepared],
+    q: Vec2,
+    target: Vec2,
+    p: &Params,
+    senses: &mut [i8],
+    nearest: Option<(usize, f64)>,
+) -> (Vec2, LeaderField) {
+    let field = apf::leader_field(obstacles, q, target, p, senses);
+    let rho = q.distance(target);
+    let in_range = nearest.is_some_and(|(_, d)| d <= p.influence_distance);
+    let toward = field.total.dot(target - q) > 0.0;
+    let next = if rho <= p.step_len && (!in_range || toward) {
+        target
+    } else {
+        q + field.total.normalize_or_zero() * p.step_len
+    };
+    (next, field)
 }
 
 /// How far the leader looks for its nearest obstacle: beyond twice `Q* + hysteresis` no switch can

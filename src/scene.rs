@@ -724,6 +724,25 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
     if ov.pso_terms {
         push_pso_terms(scene, view, world);
     }
+    if ov.field_direction {
+        // The leader's planned path under the field as it is now (it moves with every drag).
+        let mut path = Vec::new();
+        let p = world.params();
+        let steps = (4.0 * world.scenario.bounds.size().length() / p.step_len) as usize;
+        world.leader_preview(steps.min(4000), &mut path);
+        let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
+        let pts: Vec<Vec2> = path.iter().step_by(stride).map(|q| view.px(*q)).collect();
+        if pts.len() > 1 {
+            scene.push(
+                Layer::Paths,
+                Prim::Path {
+                    points: pts,
+                    closed: false,
+                },
+                Style::stroke(palette::FIELD.alpha(170), 1.5).dashed(2.0, 4.0),
+            );
+        }
+    }
     if ov.field_direction && world.phase != Phase::Forming {
         let d = world.field.total.normalize_or_zero();
         let from = view.px(world.leader_key);

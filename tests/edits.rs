@@ -84,3 +84,28 @@ fn bad_parameters_and_goals_are_refused_and_the_run_goes_on() {
     assert_eq!(w.outcome(), Outcome::Arrived);
     assert!(w.leader_key.distance(Vec2::new(92.0, 32.0)) < 0.2);
 }
+
+#[test]
+fn the_leaders_planned_path_reacts_to_a_drag_at_once() {
+    let (mut w, _) = paper_at(60);
+    let mut before = Vec::new();
+    w.leader_preview(4000, &mut before);
+    // From the start it reaches the goal through the gap, clear of both obstacles.
+    assert_eq!(*before.last().unwrap(), w.scenario.goal);
+    assert!(before.iter().all(|q| w
+        .obstacles
+        .iter()
+        .all(|o| o.distance(*q) > w.params().auv_radius)));
+    let tick = w.tick;
+    // Close the gap with a third obstacle: paused (no step), the plan changes.
+    w.add_obstacle(Obstacle::Circle {
+        center: Vec2::new(50.0, 30.0),
+        radius: 2.0,
+    })
+    .unwrap();
+    let mut after = Vec::new();
+    w.leader_preview(4000, &mut after);
+    assert_eq!(w.tick, tick);
+    assert_ne!(before, after);
+    assert!(after.iter().all(|q| w.obstacles[2].distance(*q) > 0.0));
+}
