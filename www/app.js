@@ -1,6 +1,6 @@
 // The playground's loop and wiring. The engine (Rust, compiled to wasm) owns the world and draws it;
 // this module only forwards input, runs fixed ticks on a clock, and shows what the engine reports.
-import init, { Playground, lastPanic, presetList, shapeList } from './pkg/shoal.js';
+import init, { Playground, lastPanic, presetList, randomSeed, shapeList } from './pkg/shoal.js';
 import { buildParams, refreshParams } from './params.js';
 import { readShared, writeShared, download } from './share.js';
 
@@ -228,7 +228,7 @@ function wire() {
   $('step').addEventListener('click', () => { setPlaying(false); pg.step(1); });
   $('reset').addEventListener('click', () => { attempt(() => pg.reset()); syncControls(); });
   $('seed').addEventListener('change', () => { if (attempt(() => pg.setSeed(Number($('seed').value)))) syncControls(); });
-  $('newseed').addEventListener('click', () => { attempt(() => pg.setSeed(wasmRandomSeed())); syncControls(); });
+  $('newseed').addEventListener('click', () => { attempt(() => pg.setSeed(randomSeed())); syncControls(); });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
   $('preset').addEventListener('change', () => {
     if (attempt(() => pg.loadPreset($('preset').value))) syncControls();
@@ -323,9 +323,6 @@ function installBench() {
   };
 }
 
-let randomSeedFn;
-function wasmRandomSeed() { return randomSeedFn(); }
-
 function showAbout() {
   const list = JSON.parse(presetList());
   const found = list.find(([n]) => n === $('preset').value);
@@ -335,8 +332,6 @@ function showAbout() {
 async function main() {
   try {
     wasm = await init();
-    const mod = await import('./pkg/shoal.js');
-    randomSeedFn = mod.randomSeed;
     const presets = JSON.parse(presetList());
     $('preset').replaceChildren(...presets.map(([n]) => new Option(n, n)));
     $('shape').replaceChildren(...JSON.parse(shapeList()).map((n) => new Option(n, n)), new Option('custom', 'custom'));

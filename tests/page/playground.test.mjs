@@ -82,6 +82,10 @@ test('a shape is picked through its label', async () => {
   await page.getByLabel('AUVs', { exact: true }).press('Enter');
   assert.equal((await sharedScenario()).agents, 9);
   await page.screenshot({ path: `${SHOTS}wedge-som-9.png` });
+  await page.getByRole('button', { name: 'New seed' }).click();
+  const seeded = await sharedScenario();
+  assert.ok(Number.isInteger(seeded.seed) && seeded.seed >= 0);
+  assert.equal(await page.getByLabel('Seed', { exact: true }).inputValue(), String(seeded.seed));
 });
 
 test('key points placed by clicks make a custom shape', async () => {
