@@ -525,27 +525,38 @@ pub fn push_vehicles(
 /// Most points drawn per path (longer histories are thinned evenly, keeping the last point).
 pub const MAX_PATH_POINTS: usize = 512;
 
+/// Adds a world-coordinate path as a polyline, thinned evenly to at most [`MAX_PATH_POINTS`] (the
+/// last point kept).
+pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: Style) {
+    let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
+    let mut pts: Vec<Vec2> = path.iter().step_by(stride).map(|p| view.px(*p)).collect();
+    if let Some(last) = path.last() {
+        if (path.len() - 1) % stride != 0 {
+            pts.push(view.px(*last));
+        }
+    }
+    if pts.len() > 1 {
+        scene.push(
+            Layer::Paths,
+            Prim::Path {
+                points: pts,
+                closed: false,
+            },
+            style,
+        );
+    }
+}
+
 /// Adds each tracked AUV's path from a history.
 pub fn push_paths(scene: &mut Scene, view: &View, history: &History, upto: usize) {
     for (i, path) in history.paths.iter().enumerate() {
         let path = &path[..path.len().min(upto)];
-        let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
-        let mut pts: Vec<Vec2> = path.iter().step_by(stride).map(|p| view.px(*p)).collect();
-        if let Some(last) = path.last() {
-            if (path.len() - 1) % stride != 0 {
-                pts.push(view.px(*last));
-            }
-        }
-        if pts.len() > 1 {
-            scene.push(
-                Layer::Paths,
-                Prim::Path {
-                    points: pts,
-                    closed: false,
-                },
-                Style::stroke(palette::auv(i).alpha(200), 1.4),
-            );
-        }
+        push_thinned_path(
+            scene,
+            view,
+            path,
+            Style::stroke(palette::auv(i).alpha(200), 1.4),
+        );
     }
 }
 
@@ -730,18 +741,8 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
         let p = world.params();
         let steps = (4.0 * world.scenario.bounds.size().length() / p.step_len) as usize;
         world.leader_preview(steps.min(4000), &mut path);
-        let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
-        let pts: Vec<Vec2> = path.iter().step_by(stride).map(|q| view.px(*q)).collect();
-        if pts.len() > 1 {
-            scene.push(
-                Layer::Paths,
-                Prim::Path {
-                    points: pts,
-                    closed: false,
-                },
-                Style::stroke(palette::FIELD.alpha(170), 1.5).dashed(2.0, 4.0),
-            );
-        }
+        let style = Style::stroke(palette::FIELD.alpha(170), 1.5).dashed(2.0, 4.0);
+        push_thinned_path(scene, view, &path, style);
     }
     if ov.field_direction && world.phase != Phase::Forming {
         let d = world.field.total.normalize_or_zero();
