@@ -7,8 +7,8 @@
 //!
 //! Two values are capped so their cost stays linear in N: clearance is exact below
 //! `Q* + r_auv` and reported as that cap beyond (no force acts there, so no collision can be near);
-//! separation is exact below one `spacing` and reported as `spacing` beyond (a uniform grid of that cell
-//! sort-and-sweep finds every closer pair in about O(N)).
+//! separation is exact below one `spacing` and reported as `spacing` beyond (a sort-and-sweep finds
+//! every closer pair in about O(N) for a formation).
 //!
 //! Memory is bounded: a [`History`] keeps at most [`HISTORY_CAPACITY`] samples. When it fills, every
 //! other sample is dropped and the sampling stride doubles, so a run of a million ticks keeps 1,024 to

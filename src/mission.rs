@@ -263,11 +263,7 @@ impl World {
         let mut rng = SimRng::new(scenario.seed);
         let leader_key = scenario.start.leader;
         let to_goal = scenario.goal - leader_key;
-        let heading = scenario.start.heading.unwrap_or(if to_goal.length() > 0.0 {
-            to_goal.angle()
-        } else {
-            0.0
-        });
+        let heading = scenario.initial_heading();
         let positions = match &scenario.start.positions {
             Some(ps) => ps.clone(),
             None => random_starts(&scenario, &obstacles, &mut rng),

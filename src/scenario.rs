@@ -135,6 +135,17 @@ impl Scenario {
         Ok(s)
     }
 
+    /// The formation heading at the start: `start.heading`, or towards the goal (+x when the goal is
+    /// the start).
+    pub fn initial_heading(&self) -> f64 {
+        let to_goal = self.goal - self.start.leader;
+        self.start.heading.unwrap_or(if to_goal.length() > 0.0 {
+            to_goal.angle()
+        } else {
+            0.0
+        })
+    }
+
     /// The scenario as pretty JSON (the CLI's and the page's format).
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_default()

@@ -313,13 +313,7 @@ impl Playground {
                 "shape.custom: place at least one key point (the leader's) first",
             ));
         };
-        let s0 = &self.initial.start;
-        let to_goal = self.initial.goal - s0.leader;
-        let heading = s0.heading.unwrap_or(if to_goal.length() > 0.0 {
-            to_goal.angle()
-        } else {
-            0.0
-        });
+        let heading = self.initial.initial_heading();
         let offsets: Vec<Vec2> = pts.iter().map(|p| (*p - first).rotate(-heading)).collect();
         let mut s = self.initial.clone();
         s.agents = offsets.len();
