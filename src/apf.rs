@@ -20,6 +20,7 @@
 //! - The vortex term (optional) adds `gain·s_j·perp(F_rep,j)`, with the sense `s_j = ±1` fixed when the
 //!   leader enters obstacle j's influence (towards the goal side) and released when it leaves.
 
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use crate::obstacle::Prepared;
 use crate::params::Params;
@@ -211,7 +212,7 @@ pub fn obstacle_step(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> 
     if !obstacles.iter().any(|o| o.within(x, reach)) {
         // The common case, kept small enough to inline: nothing near.
         return (
-            raw.clamp_length(p.v_max),
+            raw.clamp_norm(p.v_max),
             Vec2::ZERO,
             p.influence_distance + p.auv_radius,
         );
@@ -226,9 +227,9 @@ fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) ->
     let push = if p.k_rep == 0.0 {
         Vec2::ZERO
     } else {
-        (near.repulsion(obstacles, x, p) * p.k_rep).clamp_length(p.v_max)
+        (near.repulsion(obstacles, x, p) * p.k_rep).clamp_norm(p.v_max)
     };
-    let mut v = (raw + push).clamp_length(p.v_max);
+    let mut v = (raw + push).clamp_norm(p.v_max);
     if near.len == 0 && !near.overflow {
         return (v, push, cap);
     }
@@ -276,7 +277,7 @@ fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) ->
         if !enters {
             return (v, push, clearance);
         }
-        v = v * 0.5;
+        v *= 0.5;
     }
     let clearance = obstacles.iter().map(|o| o.distance(x)).fold(cap, f64::min);
     (Vec2::ZERO, push, clearance)

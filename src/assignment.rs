@@ -20,7 +20,7 @@ impl Hungarian {
     pub fn assign(&mut self, agents: &[Vec2], points: &[Vec2], slot_of: &mut [usize]) {
         let n = agents.len();
         debug_assert_eq!(points.len(), n);
-        let cost = |i: usize, j: usize| agents[i - 1].distance_sq(points[j - 1]);
+        let cost = |i: usize, j: usize| agents[i - 1].distance_squared(points[j - 1]);
         for buf in [&mut self.u, &mut self.v, &mut self.minv] {
             buf.clear();
             buf.resize(n + 1, 0.0);
@@ -97,7 +97,7 @@ mod tests {
     fn total(a: &[Vec2], p: &[Vec2], s: &[usize]) -> f64 {
         a.iter()
             .enumerate()
-            .map(|(i, x)| x.distance_sq(p[s[i]]))
+            .map(|(i, x)| x.distance_squared(p[s[i]]))
             .sum()
     }
 

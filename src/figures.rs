@@ -10,6 +10,7 @@
 
 use crate::error::Error;
 use crate::formation::Shape;
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use crate::mission::{Stepper, World};
 use crate::plot::{line_plot, PlotSpec, Series};
@@ -29,7 +30,7 @@ fn run(s: Scenario) -> Result<World, Error> {
 fn key_points_at(shape: &Shape, n: usize, spacing: f64, leader: Vec2, heading: f64) -> Vec<Vec2> {
     let mut o = Vec::new();
     shape.offsets_into(n, spacing, &mut o);
-    o.iter().map(|o| leader + o.rotate(heading)).collect()
+    o.iter().map(|o| leader + o.rotated_by(heading)).collect()
 }
 
 /// The view of a scenario's world with room for the axes and the caption.
@@ -62,8 +63,8 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
         },
         Style::stroke(palette::KEY.alpha(160), 1.5).dashed(8.0, 5.0),
     );
-    let heading = (b - a).angle();
-    let dir = (b - a).normalize_or_zero();
+    let heading = (b - a).heading();
+    let dir = (b - a).unit_or_zero();
     // The formation along the desired path: rigid at the start, a line in the gap, rigid after.
     let gap_x = s.obstacles.iter().map(|o| o.center().dot(dir)).sum::<f64>()
         / s.obstacles.len().max(1) as f64;

@@ -18,6 +18,7 @@
 //! | `custom` | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the rest extend a line behind the rearmost offset, s apart. |
 
 use crate::error::Error;
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};
@@ -165,7 +166,7 @@ impl Shape {
                 let centre = Vec2::new(-r, 0.0);
                 for k in 0..n {
                     let a = std::f64::consts::TAU * k as f64 / n as f64;
-                    out.push(centre + Vec2::from_angle(a) * r);
+                    out.push(centre + Vec2::from_heading(a) * r);
                 }
                 // cos/sin round-off: the leader is exactly at the origin.
                 if let Some(first) = out.first_mut() {
@@ -258,9 +259,9 @@ impl Shape {
                 let c = offs.iter().fold(Vec2::ZERO, |a, b| a + *b) / n.max(1) as f64;
                 let mut order: Vec<usize> = (0..n).collect();
                 let ang = |k: usize| {
-                    let a = (offs[k] - c).angle();
+                    let a = (offs[k] - c).heading();
                     // Start at the leader (angle 0 from the centroid) and go counter-clockwise.
-                    crate::geometry::wrap_angle(a - (offs[0] - c).angle())
+                    crate::geometry::wrap_angle(a - (offs[0] - c).heading())
                         .rem_euclid(std::f64::consts::TAU)
                 };
                 order.sort_by(|&a, &b| ang(a).total_cmp(&ang(b)).then(a.cmp(&b)));
@@ -317,7 +318,7 @@ fn polygon_outline(n: usize, s: f64, corners: &[Vec2], mid_edge: usize, out: &mu
         let (a, b) = (corner(e), corner(e + 1));
         for j in 1..m {
             let t = j as f64 / m as f64;
-            let p = a.lerp(b, t);
+            let p = a.lerp_monotonic(b, t);
             // Priority: the base edge first (by distance from its middle), then by how far back.
             let prio = if e == mid_edge {
                 (0.0, (t - 0.5).abs())

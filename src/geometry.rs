@@ -1,81 +1,50 @@
-//! Plane geometry: a small `f64` vector and angle helpers.
+//! Plane geometry: the vector type, the angle helpers, the world's bounds.
 //!
-//! Our own type rather than a linear-algebra crate because determinism is pinned bit for bit: every
-//! operation here is a plain IEEE add, multiply, divide or square root (all correctly rounded on every
-//! target), and the only transcendentals go through `libm` (DESIGN.md §3). Nothing uses `mul_add`.
+//! The vector type is glam's `DVec2` (named [`Vec2`] here: every vector of the method is a point or a
+//! displacement in the plane, in metres). Determinism is pinned bit for bit (DESIGN.md §3, and
+//! `ARCHITECTURE.md`), so the core uses only the part of glam that is plain IEEE arithmetic, correctly
+//! rounded on every target: `+ − × ÷`, `sqrt`, `dot`, `length`, `distance`, `perp`, `perp_dot`,
+//! `lerp_monotonic`. glam's trigonometry (`from_angle`, `to_angle`, `rotate_towards`, …) goes through
+//! std, whose precision is unspecified per platform, and its `normalize*` and `clamp_length*` multiply
+//! by a reciprocal where the pinned runs divide; `clippy.toml` refuses all of those in this crate. What
+//! the method needs beyond plain arithmetic is the [`Planar`] trait below, with `libm` for every
+//! transcendental and no `mul_add`.
 
 use serde::{Deserialize, Serialize};
-use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
-/// A point or displacement in the plane, in metres. Serialised as `[x, y]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(from = "[f64; 2]", into = "[f64; 2]")]
-pub struct Vec2 {
-    /// East, or "ahead" in a formation's own frame.
-    pub x: f64,
-    /// North, or "to the left" in a formation's own frame.
-    pub y: f64,
+/// A point or displacement in the plane, in metres: glam's `DVec2`. Scenario files write it as
+/// `[x, y]`. `x` is east (or "ahead" in a formation's own frame), `y` north (or "to the left").
+pub type Vec2 = glam::DVec2;
+
+/// What the method needs of a plane vector beyond glam's plain arithmetic, each operation in the exact
+/// order the pinned trajectories were made with (and every transcendental through `libm`).
+pub trait Planar: Sized {
+    /// The unit vector at heading `a` (radians, counter-clockwise from +x), by `libm::cos`/`sin`.
+    fn from_heading(a: f64) -> Self;
+    /// The heading of `self` in (−π, π], by `libm::atan2`.
+    fn heading(self) -> f64;
+    /// The unit vector along `self` (divided by its length), or zero when `self` is zero or not
+    /// finite: never a division by a zero length.
+    fn unit_or_zero(self) -> Self;
+    /// `self` shortened to at most `max` in length, keeping its direction: the PSO's clamp by norm,
+    /// `v · (max / |v|)`.
+    fn clamp_norm(self, max: f64) -> Self;
+    /// `self` rotated by the angle whose cosine and sine are given.
+    fn rotate_cs(self, c: f64, s: f64) -> Self;
+    /// `self` rotated by `a` radians (cosine and sine by `libm`).
+    fn rotated_by(self, a: f64) -> Self;
 }
 
-impl From<[f64; 2]> for Vec2 {
-    fn from(a: [f64; 2]) -> Self {
-        Vec2::new(a[0], a[1])
-    }
-}
-
-impl From<Vec2> for [f64; 2] {
-    fn from(v: Vec2) -> Self {
-        [v.x, v.y]
-    }
-}
-
-impl Vec2 {
-    /// The origin.
-    pub const ZERO: Vec2 = Vec2 { x: 0.0, y: 0.0 };
-
-    /// A vector from its components.
-    pub const fn new(x: f64, y: f64) -> Self {
-        Vec2 { x, y }
-    }
-
-    /// The unit vector at angle `a` (radians, counter-clockwise from +x).
-    pub fn from_angle(a: f64) -> Self {
+impl Planar for Vec2 {
+    fn from_heading(a: f64) -> Vec2 {
         Vec2::new(libm::cos(a), libm::sin(a))
     }
 
-    /// Dot product.
-    pub fn dot(self, o: Vec2) -> f64 {
-        self.x * o.x + self.y * o.y
+    fn heading(self) -> f64 {
+        libm::atan2(self.y, self.x)
     }
 
-    /// The z component of the 3-D cross product: positive when `o` is counter-clockwise of `self`.
-    pub fn cross(self, o: Vec2) -> f64 {
-        self.x * o.y - self.y * o.x
-    }
-
-    /// Squared length.
-    pub fn length_sq(self) -> f64 {
-        self.dot(self)
-    }
-
-    /// Length.
-    pub fn length(self) -> f64 {
-        self.length_sq().sqrt()
-    }
-
-    /// Distance to another point.
-    pub fn distance(self, o: Vec2) -> f64 {
-        (self - o).length()
-    }
-
-    /// Squared distance to another point.
-    pub fn distance_sq(self, o: Vec2) -> f64 {
-        (self - o).length_sq()
-    }
-
-    /// The unit vector along `self`, or zero when `self` is zero or not finite: never a division by
-    /// a zero length (the habit of glam's `normalize_or_zero`).
-    pub fn normalize_or_zero(self) -> Vec2 {
+    fn unit_or_zero(self) -> Vec2 {
         let l = self.length();
         if l > 0.0 && l.is_finite() {
             self / l
@@ -84,96 +53,21 @@ impl Vec2 {
         }
     }
 
-    /// `self` rotated by +90° (counter-clockwise).
-    pub fn perp(self) -> Vec2 {
-        Vec2::new(-self.y, self.x)
-    }
-
-    /// `self` rotated by the angle whose cosine and sine are given.
-    pub fn rotate_cs(self, c: f64, s: f64) -> Vec2 {
-        Vec2::new(c * self.x - s * self.y, s * self.x + c * self.y)
-    }
-
-    /// `self` rotated by `a` radians.
-    pub fn rotate(self, a: f64) -> Vec2 {
-        self.rotate_cs(libm::cos(a), libm::sin(a))
-    }
-
-    /// The angle of `self` in (−π, π], through `libm::atan2`.
-    pub fn angle(self) -> f64 {
-        libm::atan2(self.y, self.x)
-    }
-
-    /// Both components finite.
-    pub fn is_finite(self) -> bool {
-        self.x.is_finite() && self.y.is_finite()
-    }
-
-    /// Linear interpolation: `self` at `t = 0`, `o` at `t = 1`.
-    pub fn lerp(self, o: Vec2, t: f64) -> Vec2 {
-        self + (o - self) * t
-    }
-
-    /// Component-wise product (the ⊙ of the PSO update).
-    pub fn hadamard(self, o: Vec2) -> Vec2 {
-        Vec2::new(self.x * o.x, self.y * o.y)
-    }
-
-    /// `self` shortened to at most `max` in length, keeping its direction (the PSO's clamp by norm).
-    pub fn clamp_length(self, max: f64) -> Vec2 {
-        let l2 = self.length_sq();
+    fn clamp_norm(self, max: f64) -> Vec2 {
+        let l2 = self.length_squared();
         if l2 > max * max {
             self * (max / l2.sqrt())
         } else {
             self
         }
     }
-}
 
-impl Add for Vec2 {
-    type Output = Vec2;
-    fn add(self, o: Vec2) -> Vec2 {
-        Vec2::new(self.x + o.x, self.y + o.y)
+    fn rotate_cs(self, c: f64, s: f64) -> Vec2 {
+        Vec2::new(c * self.x - s * self.y, s * self.x + c * self.y)
     }
-}
 
-impl AddAssign for Vec2 {
-    fn add_assign(&mut self, o: Vec2) {
-        *self = *self + o;
-    }
-}
-
-impl Sub for Vec2 {
-    type Output = Vec2;
-    fn sub(self, o: Vec2) -> Vec2 {
-        Vec2::new(self.x - o.x, self.y - o.y)
-    }
-}
-
-impl SubAssign for Vec2 {
-    fn sub_assign(&mut self, o: Vec2) {
-        *self = *self - o;
-    }
-}
-
-impl Mul<f64> for Vec2 {
-    type Output = Vec2;
-    fn mul(self, k: f64) -> Vec2 {
-        Vec2::new(self.x * k, self.y * k)
-    }
-}
-
-impl Div<f64> for Vec2 {
-    type Output = Vec2;
-    fn div(self, k: f64) -> Vec2 {
-        Vec2::new(self.x / k, self.y / k)
-    }
-}
-
-impl Neg for Vec2 {
-    type Output = Vec2;
-    fn neg(self) -> Vec2 {
-        Vec2::new(-self.x, -self.y)
+    fn rotated_by(self, a: f64) -> Vec2 {
+        self.rotate_cs(libm::cos(a), libm::sin(a))
     }
 }
 
@@ -235,21 +129,39 @@ mod tests {
     }
 
     #[test]
-    fn normalize_or_zero_never_divides_by_zero() {
-        assert_eq!(Vec2::ZERO.normalize_or_zero(), Vec2::ZERO);
-        assert_eq!(
-            Vec2::new(f64::INFINITY, 0.0).normalize_or_zero(),
-            Vec2::ZERO
-        );
-        let n = Vec2::new(3.0, 4.0).normalize_or_zero();
-        assert!((n.length() - 1.0).abs() < 1e-15);
+    fn unit_or_zero_never_divides_by_zero() {
+        assert_eq!(Vec2::ZERO.unit_or_zero(), Vec2::ZERO);
+        assert_eq!(Vec2::new(f64::INFINITY, 0.0).unit_or_zero(), Vec2::ZERO);
+        assert_eq!(Vec2::new(f64::NAN, 1.0).unit_or_zero(), Vec2::ZERO);
+        let n = Vec2::new(3.0, 4.0).unit_or_zero();
+        assert_eq!(n, Vec2::new(3.0 / 5.0, 4.0 / 5.0), "divides, bit for bit");
     }
 
     #[test]
-    fn clamp_length_keeps_heading() {
-        let v = Vec2::new(3.0, 4.0).clamp_length(1.0);
+    fn clamp_norm_keeps_heading() {
+        let v = Vec2::new(3.0, 4.0).clamp_norm(1.0);
         assert!((v.length() - 1.0).abs() < 1e-15);
         assert!((v.x / v.y - 0.75).abs() < 1e-15);
-        assert_eq!(Vec2::new(0.1, 0.1).clamp_length(1.0), Vec2::new(0.1, 0.1));
+        assert_eq!(Vec2::new(0.1, 0.1).clamp_norm(1.0), Vec2::new(0.1, 0.1));
+    }
+
+    #[test]
+    fn rotation_and_heading_agree() {
+        let v = Vec2::new(2.0, 0.0).rotated_by(0.75);
+        assert!((v.heading() - 0.75).abs() < 1e-15);
+        assert!((v.length() - 2.0).abs() < 1e-15);
+        assert_eq!(Vec2::from_heading(0.0), Vec2::X);
+        // rotate_cs is glam's complex product by (c, s): the same products in the same order.
+        let (c, s) = (libm::cos(0.3), libm::sin(0.3));
+        let w = Vec2::new(1.25, -0.5);
+        assert_eq!(w.rotate_cs(c, s), w.rotate(Vec2::new(c, s)));
+    }
+
+    #[test]
+    fn scenario_files_keep_the_pair_form() {
+        let v: Vec2 = serde_json::from_str("[1.5, -2]").unwrap();
+        assert_eq!(v, Vec2::new(1.5, -2.0));
+        assert_eq!(serde_json::to_string(&v).unwrap(), "[1.5,-2.0]");
+        assert!(serde_json::from_str::<Vec2>("[1]").is_err());
     }
 }

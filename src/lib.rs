@@ -37,7 +37,7 @@ pub mod som;
 
 pub use error::Error;
 pub use formation::Shape;
-pub use geometry::Vec2;
+pub use geometry::{Planar, Vec2};
 pub use mission::{Event, Outcome, Phase, Stepper, World};
 pub use obstacle::Obstacle;
 pub use params::Params;

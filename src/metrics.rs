@@ -134,11 +134,11 @@ pub fn formation_error(positions: &[Vec2], targets: &[Vec2]) -> f64 {
         cx += *x;
         ct += *t;
     }
-    cx = cx / n as f64;
-    ct = ct / n as f64;
+    cx /= n as f64;
+    ct /= n as f64;
     let mut s = 0.0;
     for (x, t) in positions.iter().zip(targets) {
-        s += ((*x - cx) - (*t - ct)).length_sq();
+        s += ((*x - cx) - (*t - ct)).length_squared();
     }
     (s / n as f64).sqrt()
 }
@@ -187,7 +187,7 @@ impl SeparationGrid {
         if n <= BRUTE_FORCE_MAX {
             for i in 0..n {
                 for j in i + 1..n {
-                    let d2 = positions[i].distance_sq(positions[j]);
+                    let d2 = positions[i].distance_squared(positions[j]);
                     if d2 < best2 {
                         best2 = d2;
                     }
@@ -261,7 +261,7 @@ impl SeparationGrid {
                 if self.keys[b] - ka >= best {
                     break;
                 }
-                let d2 = pa.distance_sq(positions[self.order[b] as usize]);
+                let d2 = pa.distance_squared(positions[self.order[b] as usize]);
                 if d2 < best2 {
                     best2 = d2;
                     best = d2.sqrt();

@@ -30,6 +30,7 @@ use crate::apf::{self, LeaderField};
 use crate::assignment::Hungarian;
 use crate::error::Error;
 use crate::formation::{self, Shape};
+use crate::geometry::Planar;
 use crate::geometry::{smoothstep, wrap_angle, Vec2};
 use crate::metrics::{formation_error, History, Sample, SeparationGrid, TRACKED_AUVS};
 use crate::obstacle::{Obstacle, Prepared};
@@ -308,7 +309,7 @@ impl World {
             converged_run: 0,
             clear_run: 0,
             encountered: vec![false; m],
-            past_dir: to_goal.normalize_or_zero(),
+            past_dir: to_goal.unit_or_zero(),
             senses: vec![0; m],
             goal_hist: Vec::with_capacity(p.stall_window as usize),
             escapes: 0,
@@ -577,7 +578,7 @@ impl World {
         } else {
             let t = smoothstep((self.tick - self.morph_start) as f64 / m as f64);
             for (a, b) in self.offsets_from.iter().zip(&self.offsets_to) {
-                out.push(a.lerp(*b, t));
+                out.push(a.lerp_monotonic(*b, t));
             }
         }
     }
@@ -605,7 +606,7 @@ impl World {
         let mut k = 1;
         let mut walked = 0.0;
         let mut cur = self.leader_key;
-        let mut back = Vec2::from_angle(self.heading) * -1.0;
+        let mut back = Vec2::from_heading(self.heading) * -1.0;
         for step in 0..len {
             if k >= n {
                 break;
@@ -619,7 +620,7 @@ impl World {
                 } else {
                     0.0
                 };
-                self.key_points[k] = cur.lerp(prev, t);
+                self.key_points[k] = cur.lerp_monotonic(prev, t);
                 k += 1;
             }
             if seg > 0.0 {
@@ -710,7 +711,7 @@ impl World {
     pub fn corridor_width(&self) -> f64 {
         let p = self.params();
         let cap = p.influence_distance;
-        let ahead = Vec2::from_angle(self.heading);
+        let ahead = Vec2::from_heading(self.heading);
         let side = ahead.perp();
         let mut width = f64::INFINITY;
         for k in 0..5 {
@@ -740,7 +741,7 @@ impl World {
         let margin = self.escape_margin();
         let d = b - a;
         let len = d.length();
-        let dir = d.normalize_or_zero();
+        let dir = d.unit_or_zero();
         let mut t: f64 = 0.0;
         for _ in 0..512 {
             let c = self.clearance_at(a + dir * t.min(len)) - margin;
@@ -766,14 +767,14 @@ impl World {
     fn pick_sub_goal(&self, from: Vec2) -> Option<Vec2> {
         let p = self.params();
         let goal = self.scenario.goal;
-        let to_goal = (goal - from).angle();
+        let to_goal = (goal - from).heading();
         let mut seeing: Option<(f64, Vec2)> = None;
         let mut far: Option<(f64, Vec2)> = None;
         for ring in 1..=4 {
             let l = ring as f64 * p.influence_distance;
             for k in 0..32 {
                 let a = to_goal + std::f64::consts::TAU * k as f64 / 32.0;
-                let c = from + Vec2::from_angle(a) * l;
+                let c = from + Vec2::from_heading(a) * l;
                 if !self.sees(from, c) {
                     continue;
                 }
@@ -890,11 +891,11 @@ impl World {
         );
         self.field = field;
         let moved = next - q;
-        if moved.length_sq() > 0.0 && next.is_finite() {
+        if moved.length_squared() > 0.0 && next.is_finite() {
             self.leader_key = next;
             // A leader key point that steps backwards (oscillating in a trap) does not turn the
             // formation round: only headings within ±90° of the current one are followed (ours).
-            let turn = wrap_angle(moved.angle() - self.heading);
+            let turn = wrap_angle(moved.heading() - self.heading);
             if turn.abs() < std::f64::consts::FRAC_PI_2 {
                 self.heading = wrap_angle(self.heading + p.heading_gain * turn);
             }
@@ -989,7 +990,7 @@ impl World {
                     }
                     if switch {
                         why.push_str(" → line");
-                        self.past_dir = (self.scenario.goal - self.leader_key).normalize_or_zero();
+                        self.past_dir = (self.scenario.goal - self.leader_key).unit_or_zero();
                         self.clear_run = 0;
                         self.switch_shape(st, Shape::Line);
                         self.record_event(Phase::Transforming, true, why);
@@ -1139,7 +1140,7 @@ fn leader_step(
     let next = if rho <= p.step_len && (!in_range || toward) {
         target
     } else {
-        q + field.total.normalize_or_zero() * p.step_len
+        q + field.total.unit_or_zero() * p.step_len
     };
     (next, field)
 }

@@ -13,6 +13,7 @@
 //! "scaled radius" approximation is off by metres at 4:1 and is not used anywhere.
 
 use crate::error::{check_range, Error};
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use serde::{Deserialize, Serialize};
 
@@ -115,8 +116,8 @@ impl Obstacle {
         let c = self.center();
         match &mut o {
             Obstacle::Circle { radius, .. } => *radius *= k,
-            Obstacle::Ellipse { semi_axes, .. } => *semi_axes = *semi_axes * k,
-            Obstacle::Rectangle { size, .. } => *size = *size * k,
+            Obstacle::Ellipse { semi_axes, .. } => *semi_axes *= k,
+            Obstacle::Rectangle { size, .. } => *size *= k,
             Obstacle::Polygon { vertices } => {
                 vertices.iter_mut().for_each(|v| *v = c + (*v - c) * k)
             }
@@ -240,11 +241,11 @@ impl Obstacle {
 /// Signed area of a polygon: positive when its vertices run counter-clockwise.
 pub fn signed_area(vs: &[Vec2]) -> f64 {
     let n = vs.len();
-    (0..n).map(|i| vs[i].cross(vs[(i + 1) % n])).sum::<f64>() * 0.5
+    (0..n).map(|i| vs[i].perp_dot(vs[(i + 1) % n])).sum::<f64>() * 0.5
 }
 
 fn segments_cross(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
-    let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).cross(r - p);
+    let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).perp_dot(r - p);
     let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
     if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
         && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
@@ -382,7 +383,7 @@ impl Prepared {
     #[inline]
     pub fn within(&self, q: Vec2, extra: f64) -> bool {
         let r = self.bound_radius + extra;
-        q.distance_sq(self.center) <= r * r
+        q.distance_squared(self.center) <= r * r
     }
 
     /// A lower bound of the signed distance, tighter than the bounding circle for elongated shapes:
@@ -546,7 +547,7 @@ fn ellipse_probe(e0: f64, e1: f64, p: Vec2) -> (f64, Vec2) {
     let n = if l > 1e-12 {
         d * (s / l)
     } else {
-        Vec2::new(x.x / (e0 * e0), x.y / (e1 * e1)).normalize_or_zero()
+        Vec2::new(x.x / (e0 * e0), x.y / (e1 * e1)).unit_or_zero()
     };
     (s * l, Vec2::new(n.x * sx, n.y * sy))
 }
@@ -562,19 +563,19 @@ fn polygon_probe(vs: &[Vec2], orientation: f64, q: Vec2) -> Probe {
         let a = vs[i];
         let b = vs[(i + 1) % n];
         let e = b - a;
-        let l2 = e.length_sq();
+        let l2 = e.length_squared();
         let t = if l2 > 0.0 {
             ((q - a).dot(e) / l2).clamp(0.0, 1.0)
         } else {
             0.0
         };
         let c = a + e * t;
-        let d2 = q.distance_sq(c);
+        let d2 = q.distance_squared(c);
         if d2 < best {
             best = d2;
             closest = c;
             // Outward normal of edge a→b for a counter-clockwise polygon is (e.y, −e.x).
-            edge_normal = Vec2::new(e.y, -e.x).normalize_or_zero() * orientation;
+            edge_normal = Vec2::new(e.y, -e.x).unit_or_zero() * orientation;
         }
         if (a.y > q.y) != (b.y > q.y) {
             let x = a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x);

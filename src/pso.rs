@@ -81,14 +81,14 @@ pub fn step(
     for i in 0..n {
         let x = positions[i];
         let t = targets[i];
-        if x.distance_sq(t) < pbest[i].distance_sq(t) {
+        if x.distance_squared(t) < pbest[i].distance_squared(t) {
             pbest[i] = x;
         }
         let (r1x, r1y) = rng.uniform_pair();
         let (r2x, r2y) = rng.uniform_pair();
         let inertia = velocities[i] * w;
-        let cognitive = (pbest[i] - x).hadamard(Vec2::new(r1x, r1y)) * p.c1;
-        let social = (t - x).hadamard(Vec2::new(r2x, r2y)) * p.c2;
+        let cognitive = (pbest[i] - x) * Vec2::new(r1x, r1y) * p.c1;
+        let social = (t - x) * Vec2::new(r2x, r2y) * p.c2;
         let (v, repulsion, c) = apf::obstacle_step(obstacles, x, inertia + cognitive + social, p);
         let next = x + v;
         if v.is_finite() && next.is_finite() {

@@ -8,6 +8,7 @@
 
 use crate::error::{check_count, check_range, Error};
 use crate::formation::Shape;
+use crate::geometry::Planar;
 use crate::geometry::{Bounds, Vec2};
 use crate::obstacle::{Obstacle, Prepared, MAX_COORD};
 use crate::params::Params;
@@ -140,7 +141,7 @@ impl Scenario {
     pub fn initial_heading(&self) -> f64 {
         let to_goal = self.goal - self.start.leader;
         self.start.heading.unwrap_or(if to_goal.length() > 0.0 {
-            to_goal.angle()
+            to_goal.heading()
         } else {
             0.0
         })

@@ -4,6 +4,7 @@
 //! engine itself never draws (the idea of rapier's debug-render backend).
 
 use crate::formation::Shape;
+use crate::geometry::Planar;
 use crate::geometry::{Bounds, Vec2};
 use crate::metrics::History;
 use crate::mission::{Phase, World};
@@ -331,7 +332,7 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
         Obstacle::Circle { center, radius } => (0..samples)
             .map(|k| {
                 *center
-                    + Vec2::from_angle(std::f64::consts::TAU * k as f64 / samples as f64)
+                    + Vec2::from_heading(std::f64::consts::TAU * k as f64 / samples as f64)
                         * (radius + offset)
             })
             .collect(),
@@ -344,8 +345,8 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
                 let t = std::f64::consts::TAU * k as f64 / samples as f64;
                 let local = Vec2::new(semi_axes.x * libm::cos(t), semi_axes.y * libm::sin(t));
                 let n = Vec2::new(libm::cos(t) / semi_axes.x, libm::sin(t) / semi_axes.y)
-                    .normalize_or_zero();
-                *center + (local + n * offset).rotate(*angle)
+                    .unit_or_zero();
+                *center + (local + n * offset).rotated_by(*angle)
             })
             .collect(),
         Obstacle::Rectangle {
@@ -366,7 +367,7 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
                 let a0 = std::f64::consts::FRAC_PI_2 * k as f64;
                 for j in 0..=per {
                     let a = a0 + std::f64::consts::FRAC_PI_2 * j as f64 / per as f64;
-                    pts.push(*center + (*c + Vec2::from_angle(a) * offset).rotate(*angle));
+                    pts.push(*center + (*c + Vec2::from_heading(a) * offset).rotated_by(*angle));
                 }
             }
             pts
@@ -379,7 +380,7 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
             }
             let n = vs.len();
             let normal = |i: usize| {
-                let e = (vs[(i + 1) % n] - vs[i]).normalize_or_zero();
+                let e = (vs[(i + 1) % n] - vs[i]).unit_or_zero();
                 Vec2::new(e.y, -e.x)
             };
             let per = (samples / n).max(4);
@@ -387,13 +388,13 @@ pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
             for i in 0..n {
                 let (a, b) = (vs[i], vs[(i + 1) % n]);
                 // The corner arc from the previous edge's normal to this one's.
-                let (a0, a1) = (normal((i + n - 1) % n).angle(), normal(i).angle());
+                let (a0, a1) = (normal((i + n - 1) % n).heading(), normal(i).heading());
                 let da = crate::geometry::wrap_angle(a1 - a0);
                 for s in 0..8 {
-                    pts.push(a + Vec2::from_angle(a0 + da * s as f64 / 8.0) * offset);
+                    pts.push(a + Vec2::from_heading(a0 + da * s as f64 / 8.0) * offset);
                 }
                 for j in 0..per {
-                    pts.push(a.lerp(b, j as f64 / per as f64) + normal(i) * offset);
+                    pts.push(a.lerp_monotonic(b, j as f64 / per as f64) + normal(i) * offset);
                 }
             }
             pts
@@ -500,7 +501,7 @@ pub fn push_vehicles(
             Style::fill(palette::auv(i)).with_stroke(Color::rgb(255, 255, 255), 1.0),
         );
         if let Some(v) = velocities {
-            let d = Vec2::new(v[i].x, -v[i].y).normalize_or_zero();
+            let d = Vec2::new(v[i].x, -v[i].y).unit_or_zero();
             if d != Vec2::ZERO {
                 scene.push(
                     Layer::Vehicles,
@@ -745,7 +746,7 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
         push_thinned_path(scene, view, &path, style);
     }
     if ov.field_direction && world.phase != Phase::Forming {
-        let d = world.field.total.normalize_or_zero();
+        let d = world.field.total.unit_or_zero();
         let from = view.px(world.leader_key);
         let to = view.px(world.leader_key + d * (2.0 * p.spacing));
         scene.push(
@@ -814,7 +815,7 @@ pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
     let p = world.params();
     let k = p.spacing / p.v_max.max(1e-9);
     for (i, (x, v)) in world.positions.iter().zip(&world.velocities).enumerate() {
-        if v.length_sq() > 0.0 {
+        if v.length_squared() > 0.0 {
             scene.push(
                 Layer::Overlay,
                 Prim::Arrow {
@@ -831,7 +832,7 @@ pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
         (f.attraction, palette::GOAL),
         (f.repulsion, palette::OBSTACLE_EDGE),
     ] {
-        if force.length_sq() > 0.0 {
+        if force.length_squared() > 0.0 {
             scene.push(
                 Layer::Overlay,
                 Prim::Arrow {
@@ -884,7 +885,7 @@ pub fn push_pso_terms(scene: &mut Scene, view: &View, world: &World) {
             .into_iter()
             .zip(colors)
         {
-            if term.length_sq() > 0.0 {
+            if term.length_squared() > 0.0 {
                 scene.push(
                     Layer::Overlay,
                     Prim::Arrow {

@@ -55,7 +55,7 @@ pub fn step(
             if exclusive && scratch.won[i] {
                 continue;
             }
-            let d = x.distance_sq(t);
+            let d = x.distance_squared(t);
             if d < best {
                 best = d;
                 winner = i;
@@ -90,7 +90,7 @@ pub fn step(
 pub fn nearest_error(x: Vec2, key_points: &[Vec2]) -> f64 {
     key_points
         .iter()
-        .map(|t| x.distance_sq(*t))
+        .map(|t| x.distance_squared(*t))
         .fold(f64::INFINITY, f64::min)
         .sqrt()
 }
@@ -99,7 +99,11 @@ pub fn nearest_error(x: Vec2, key_points: &[Vec2]) -> f64 {
 pub fn unmatched(positions: &[Vec2], key_points: &[Vec2], eps: f64) -> usize {
     key_points
         .iter()
-        .filter(|t| !positions.iter().any(|x| x.distance_sq(**t) < eps * eps))
+        .filter(|t| {
+            !positions
+                .iter()
+                .any(|x| x.distance_squared(**t) < eps * eps)
+        })
         .count()
 }
 

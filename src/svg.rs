@@ -1,5 +1,6 @@
 //! The SVG backend: a [`Scene`] as a standalone SVG document (the CLI's figures, the page's export).
 
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use crate::scene::{Anchor, Prim, Scene, Style};
 use std::fmt::Write;
@@ -131,7 +132,7 @@ pub fn to_svg(scene: &Scene) -> String {
 
 /// The two back corners of an arrow head at `to`.
 pub fn arrow_head(from: Vec2, to: Vec2) -> (Vec2, Vec2) {
-    let d = (to - from).normalize_or_zero();
+    let d = (to - from).unit_or_zero();
     let size = 8.0_f64.min((to - from).length() * 0.5).max(3.0);
     let back = to - d * size;
     (

@@ -3,6 +3,7 @@
 
 use shoal::obstacle::{Obstacle, Prepared};
 use shoal::rng::SimRng;
+use shoal::Planar;
 use shoal::Vec2;
 
 /// Closest boundary distance by dense sampling of a parametric boundary, refined by golden-section
@@ -34,7 +35,7 @@ fn brute(boundary: &dyn Fn(f64) -> Vec2, q: Vec2, samples: usize) -> f64 {
 fn ellipse_boundary(c: Vec2, ax: Vec2, angle: f64) -> impl Fn(f64) -> Vec2 {
     move |t: f64| {
         let a = std::f64::consts::TAU * t;
-        c + Vec2::new(ax.x * a.cos(), ax.y * a.sin()).rotate(angle)
+        c + Vec2::new(ax.x * libm::cos(a), ax.y * libm::sin(a)).rotated_by(angle)
     }
 }
 
@@ -43,7 +44,7 @@ fn polyline_boundary(vs: Vec<Vec2>) -> impl Fn(f64) -> Vec2 {
         let n = vs.len();
         let s = t * n as f64;
         let i = (s.floor() as usize).min(n - 1);
-        vs[i].lerp(vs[(i + 1) % n], s - i as f64)
+        vs[i].lerp_monotonic(vs[(i + 1) % n], s - i as f64)
     }
 }
 
@@ -85,8 +86,9 @@ fn ellipse_true_distance_up_to_ten_to_one() {
                 let q = c + Vec2::new(rng.range(-2.0 * a, 2.0 * a), rng.range(-2.0 * a, 2.0 * a));
                 let got = prep.distance(q);
                 let want = brute(&boundary, q, 4000);
-                let local = (q - c).rotate(-angle);
-                let inside = (local.x / ax.x).powi(2) + (local.y / ax.y).powi(2) < 1.0;
+                let local = (q - c).rotated_by(-angle);
+                let inside =
+                    (local.x / ax.x) * (local.x / ax.x) + (local.y / ax.y) * (local.y / ax.y) < 1.0;
                 assert_eq!(got < 0.0, inside, "sign at {q:?} for {o:?}");
                 assert!(
                     (got.abs() - want).abs() <= 1e-6,
@@ -130,12 +132,12 @@ fn rotated_rectangles_against_sampling() {
         let h = size * 0.5;
         let corners: Vec<Vec2> = [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
             .iter()
-            .map(|(sx, sy)| c + Vec2::new(sx * h.x, sy * h.y).rotate(angle))
+            .map(|(sx, sy)| c + Vec2::new(sx * h.x, sy * h.y).rotated_by(angle))
             .collect();
         let boundary = polyline_boundary(corners);
         for _ in 0..40 {
             let q = c + Vec2::new(rng.range(-25.0, 25.0), rng.range(-25.0, 25.0));
-            let local = (q - c).rotate(-angle);
+            let local = (q - c).rotated_by(-angle);
             let inside = local.x.abs() < h.x && local.y.abs() < h.y;
             let got = prep.distance(q);
             assert_eq!(got < 0.0, inside);
@@ -155,7 +157,7 @@ fn concave_polygons_against_sampling() {
         let vs: Vec<Vec2> = (0..n)
             .map(|k| {
                 let a = std::f64::consts::TAU * k as f64 / n as f64;
-                c + Vec2::from_angle(a) * rng.range(2.0, 8.0)
+                c + Vec2::from_heading(a) * rng.range(2.0, 8.0)
             })
             .collect();
         let o = Obstacle::Polygon {
@@ -170,7 +172,7 @@ fn concave_polygons_against_sampling() {
             let mut wind = 0.0;
             for i in 0..n {
                 let (a, b) = (vs[i] - q, vs[(i + 1) % n] - q);
-                wind += a.cross(b).atan2(a.dot(b));
+                wind += libm::atan2(a.perp_dot(b), a.dot(b));
             }
             let inside = wind.abs() > 1.0;
             let got = prep.distance(q);

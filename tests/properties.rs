@@ -6,6 +6,7 @@ use proptest::prelude::*;
 use shoal::mission::{Stepper, World};
 use shoal::params::{Assignment, RANGES, SAFE_ENVELOPE};
 use shoal::scenario::{preset, Scenario, Tracker};
+use shoal::Planar;
 use shoal::{Obstacle, Shape, Vec2};
 
 fn envelope(field: &str) -> (f64, f64) {
@@ -48,7 +49,7 @@ fn obstacle() -> impl Strategy<Value = Obstacle> {
                     .iter()
                     .enumerate()
                     .map(|(k, r)| {
-                        c + Vec2::from_angle(std::f64::consts::TAU * k as f64 / n as f64) * *r
+                        c + Vec2::from_heading(std::f64::consts::TAU * k as f64 / n as f64) * *r
                     })
                     .collect(),
             }

@@ -8,6 +8,7 @@
 
 mod canvas;
 
+use crate::geometry::Planar;
 use crate::geometry::Vec2;
 use crate::mission::{Phase, Stepper, World};
 use crate::obstacle::Obstacle;
@@ -314,7 +315,10 @@ impl Playground {
             ));
         };
         let heading = self.initial.initial_heading();
-        let offsets: Vec<Vec2> = pts.iter().map(|p| (*p - first).rotate(-heading)).collect();
+        let offsets: Vec<Vec2> = pts
+            .iter()
+            .map(|p| (*p - first).rotated_by(-heading))
+            .collect();
         let mut s = self.initial.clone();
         s.agents = offsets.len();
         s.start.positions = None;
