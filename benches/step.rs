@@ -47,10 +47,13 @@ fn pso_alone(c: &mut Criterion) {
     for obstacles in [2usize, 20] {
         for agents in [64usize, 16384] {
             let w = World::new(bench_scenario(agents, obstacles).unwrap()).unwrap();
-            let (mut x, mut v, mut pb) =
-                (w.positions.clone(), w.velocities.clone(), w.pbest.clone());
+            let (mut x, mut v, mut pb) = (
+                w.positions().to_vec(),
+                w.velocities().to_vec(),
+                w.pbest().to_vec(),
+            );
             let (mut e, mut cl) = (vec![0.0; agents], vec![0.0; agents]);
-            let targets = w.targets.clone();
+            let targets = w.targets().to_vec();
             let p = w.params().clone();
             let mut rng = shoal::rng::SimRng::new(1);
             let mut terms = shoal::pso::Terms::default();
@@ -69,7 +72,7 @@ fn pso_alone(c: &mut Criterion) {
                         shoal::pso::step(
                             swarm,
                             &targets,
-                            &w.obstacles,
+                            w.obstacles(),
                             &p,
                             p.w,
                             &mut rng,
@@ -91,7 +94,7 @@ fn paper(c: &mut Criterion) {
             let mut w = World::new(s.clone()).unwrap();
             Stepper::new().run_to_end(&mut w);
             assert!(w.is_done());
-            w.tick
+            w.tick()
         })
     });
 }

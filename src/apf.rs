@@ -90,9 +90,9 @@ pub fn hull_probe(o: &Prepared, q: Vec2, p: &Params) -> Option<(f64, Vec2)> {
 
 /// The classic repulsion (formula 3) summed over all obstacles, for an AUV at `q`.
 #[inline]
-pub fn repulsion(obstacles: &[Prepared], q: Vec2, p: &Params) -> Vec2 {
+pub fn repulsion<O: AsRef<Prepared>>(obstacles: &[O], q: Vec2, p: &Params) -> Vec2 {
     let mut f = Vec2::ZERO;
-    for o in obstacles {
+    for o in obstacles.iter().map(AsRef::as_ref) {
         if let Some((d, n)) = hull_probe(o, q, p) {
             f += n * repulsion_magnitude(d, p);
         }
@@ -103,9 +103,14 @@ pub fn repulsion(obstacles: &[Prepared], q: Vec2, p: &Params) -> Vec2 {
 /// The nearest obstacle to an AUV at `q` within hull distance `limit`, as `(index, hull
 /// distance)`; `None` when none is that close (obstacles beyond are culled by their bounding circles
 /// without an exact distance).
-pub fn nearest(obstacles: &[Prepared], q: Vec2, p: &Params, limit: f64) -> Option<(usize, f64)> {
+pub fn nearest<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    q: Vec2,
+    p: &Params,
+    limit: f64,
+) -> Option<(usize, f64)> {
     let mut best: Option<(usize, f64)> = None;
-    for (j, o) in obstacles.iter().enumerate() {
+    for (j, o) in obstacles.iter().map(AsRef::as_ref).enumerate() {
         let bound = best.map_or(limit, |(_, d)| d.min(limit));
         if !o.within(q, bound + p.auv_radius) || o.box_lower_bound(q) > bound + p.auv_radius {
             continue;
@@ -155,10 +160,10 @@ impl Near {
     /// Probes the obstacles near `x` (culled by squared bounding-circle distance: no square root
     /// for the far ones).
     #[inline]
-    pub fn probe(obstacles: &[Prepared], x: Vec2, p: &Params) -> Near {
+    pub fn probe<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> Near {
         let mut n = Near::default();
         let reach = near_radius(p) + p.auv_radius;
-        for (j, o) in obstacles.iter().enumerate() {
+        for (j, o) in obstacles.iter().map(AsRef::as_ref).enumerate() {
             if !o.within(x, reach) || o.box_lower_bound(x) > reach {
                 continue;
             }
@@ -181,7 +186,7 @@ impl Near {
 
     /// The classic repulsion (formula 3) of the near obstacles.
     #[inline]
-    pub fn repulsion(&self, obstacles: &[Prepared], x: Vec2, p: &Params) -> Vec2 {
+    pub fn repulsion<O: AsRef<Prepared>>(&self, obstacles: &[O], x: Vec2, p: &Params) -> Vec2 {
         if self.overflow {
             return repulsion(obstacles, x, p);
         }
@@ -207,9 +212,14 @@ impl Near {
 /// Returns `(step, repulsion term, clearance after the step)`, the clearance (centre to surface) capped
 /// at `Q* + r_auv`.
 #[inline(always)]
-pub fn obstacle_step(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> (Vec2, Vec2, f64) {
+pub fn obstacle_step<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    x: Vec2,
+    raw: Vec2,
+    p: &Params,
+) -> (Vec2, Vec2, f64) {
     let reach = near_radius(p) + p.auv_radius;
-    if !obstacles.iter().any(|o| o.within(x, reach)) {
+    if !obstacles.iter().any(|o| o.as_ref().within(x, reach)) {
         // The common case, kept small enough to inline: nothing near.
         return (
             raw.clamp_norm(p.v_max),
@@ -221,7 +231,12 @@ pub fn obstacle_step(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> 
 }
 
 #[inline(never)]
-fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) -> (Vec2, Vec2, f64) {
+fn obstacle_step_near<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    x: Vec2,
+    raw: Vec2,
+    p: &Params,
+) -> (Vec2, Vec2, f64) {
     let cap = p.influence_distance + p.auv_radius;
     let near = Near::probe(obstacles, x, p);
     let push = if p.k_rep == 0.0 {
@@ -241,7 +256,7 @@ fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) ->
         }
     };
     if near.overflow {
-        for o in obstacles {
+        for o in obstacles.iter().map(AsRef::as_ref) {
             if o.within(x, near_radius(p) + p.auv_radius) {
                 let pr = o.probe(x);
                 guard_one(&mut v, pr.distance - p.auv_radius, pr.normal);
@@ -264,14 +279,14 @@ fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) ->
             }
         };
         if near.overflow {
-            for o in obstacles {
+            for o in obstacles.iter().map(AsRef::as_ref) {
                 if o.within(x, near_radius(p) + p.auv_radius) {
                     check(o, o.distance(x) - p.auv_radius);
                 }
             }
         } else {
             for k in 0..near.len {
-                check(&obstacles[near.index[k]], near.distance[k]);
+                check(obstacles[near.index[k]].as_ref(), near.distance[k]);
             }
         }
         if !enters {
@@ -279,7 +294,10 @@ fn obstacle_step_near(obstacles: &[Prepared], x: Vec2, raw: Vec2, p: &Params) ->
         }
         v *= 0.5;
     }
-    let clearance = obstacles.iter().map(|o| o.distance(x)).fold(cap, f64::min);
+    let clearance = obstacles
+        .iter()
+        .map(|o| o.as_ref().distance(x))
+        .fold(cap, f64::min);
     (Vec2::ZERO, push, clearance)
 }
 
@@ -296,14 +314,42 @@ pub struct LeaderField {
     pub total: Vec2,
 }
 
-/// The full field on the leader key point at `q` towards `goal`. `senses[j]` holds the vortex sense of
-/// obstacle j (0 while outside its influence) and is updated here.
-pub fn leader_field(
-    obstacles: &[Prepared],
+/// An obstacle as the leader's field uses it: its geometry, and the vortex sense `s_j` fixed when the
+/// leader entered its influence (0 while outside it). The mission's obstacle slots are one; so is
+/// [`WithSense`], for a field evaluated apart from a world (a preview, a test).
+pub trait FieldObstacle: AsRef<Prepared> {
+    /// The vortex sense, for the field to read and fix.
+    fn sense_mut(&mut self) -> &mut i8;
+}
+
+/// Geometry borrowed with a vortex sense of its own.
+#[derive(Clone, Copy, Debug)]
+pub struct WithSense<'a> {
+    /// The obstacle.
+    pub body: &'a Prepared,
+    /// Its vortex sense.
+    pub sense: i8,
+}
+
+impl AsRef<Prepared> for WithSense<'_> {
+    fn as_ref(&self) -> &Prepared {
+        self.body
+    }
+}
+
+impl FieldObstacle for WithSense<'_> {
+    fn sense_mut(&mut self) -> &mut i8 {
+        &mut self.sense
+    }
+}
+
+/// The full field on the leader key point at `q` towards `goal`. Each obstacle's vortex sense is
+/// fixed here on entering its influence and released on leaving it.
+pub fn leader_field<O: FieldObstacle>(
+    obstacles: &mut [O],
     q: Vec2,
     goal: Vec2,
     p: &Params,
-    senses: &mut [i8],
 ) -> LeaderField {
     let attraction = attraction(q, goal, p);
     let to_goal = goal - q;
@@ -315,11 +361,9 @@ pub fn leader_field(
     };
     let mut repulsion = Vec2::ZERO;
     let mut vortex = Vec2::ZERO;
-    for (j, o) in obstacles.iter().enumerate() {
-        let Some((d, n)) = hull_probe(o, q, p) else {
-            if let Some(s) = senses.get_mut(j) {
-                *s = 0;
-            }
+    for o in obstacles.iter_mut() {
+        let Some((d, n)) = hull_probe(o.as_ref(), q, p) else {
+            *o.sense_mut() = 0;
             continue;
         };
         let mut f = n * repulsion_magnitude(d, p);
@@ -334,12 +378,11 @@ pub fn leader_field(
         }
         repulsion += f;
         if p.vortex {
-            if let Some(s) = senses.get_mut(j) {
-                if *s == 0 {
-                    *s = if n.perp().dot(to_goal) >= 0.0 { 1 } else { -1 };
-                }
-                vortex += f.perp() * (p.vortex_gain * *s as f64);
+            let s = o.sense_mut();
+            if *s == 0 {
+                *s = if n.perp().dot(to_goal) >= 0.0 { 1 } else { -1 };
             }
+            vortex += f.perp() * (p.vortex_gain * *s as f64);
         }
     }
     LeaderField {
@@ -351,14 +394,14 @@ pub fn leader_field(
 }
 
 /// The total potential `U(q)` of formula (1) (the page's heat map).
-pub fn potential(obstacles: &[Prepared], q: Vec2, goal: Vec2, p: &Params) -> f64 {
+pub fn potential<O: AsRef<Prepared>>(obstacles: &[O], q: Vec2, goal: Vec2, p: &Params) -> f64 {
     let mut u = attractive_potential(q, goal, p);
     let scale = if p.ge_cui {
         libm::pow(q.distance(goal) / p.d_star, p.ge_cui_n)
     } else {
         1.0
     };
-    for o in obstacles {
+    for o in obstacles.iter().map(AsRef::as_ref) {
         if let Some((d, _)) = hull_probe(o, q, p) {
             u += repulsive_potential(d, p) * scale;
         }
@@ -390,9 +433,12 @@ mod tests {
     /// The leader's force against a central finite difference of the potential at `q`.
     fn check_gradient(p: &Params, goal: Vec2) {
         let obs = [circle(10.0, 3.0, 2.0)];
-        let mut senses = [0i8];
+        let mut field = [WithSense {
+            body: &obs[0],
+            sense: 0,
+        }];
         let q = Vec2::new(8.0, 0.5);
-        let f = leader_field(&obs, q, goal, p, &mut senses).total;
+        let f = leader_field(&mut field, q, goal, p).total;
         let h = 1e-6;
         let u = |q: Vec2| potential(&obs, q, goal, p);
         let g = Vec2::new(
@@ -434,20 +480,21 @@ mod tests {
             vortex: true,
             ..Params::default()
         };
-        let obs = [circle(10.0, 0.0, 2.0)];
-        let mut s = [0i8];
-        leader_field(&obs, Vec2::new(4.0, 0.1), Vec2::new(30.0, 0.0), &p, &mut s);
-        let first = s[0];
+        let obs = circle(10.0, 0.0, 2.0);
+        let mut s = [WithSense {
+            body: &obs,
+            sense: 0,
+        }];
+        let goal = Vec2::new(30.0, 0.0);
+        leader_field(&mut s, Vec2::new(4.0, 0.1), goal, &p);
+        let first = s[0].sense;
         assert_ne!(first, 0);
-        leader_field(&obs, Vec2::new(4.0, -0.1), Vec2::new(30.0, 0.0), &p, &mut s);
-        assert_eq!(s[0], first, "sense must not flip inside the influence");
-        leader_field(
-            &obs,
-            Vec2::new(-20.0, 0.0),
-            Vec2::new(30.0, 0.0),
-            &p,
-            &mut s,
+        leader_field(&mut s, Vec2::new(4.0, -0.1), goal, &p);
+        assert_eq!(
+            s[0].sense, first,
+            "sense must not flip inside the influence"
         );
-        assert_eq!(s[0], 0);
+        leader_field(&mut s, Vec2::new(-20.0, 0.0), goal, &p);
+        assert_eq!(s[0].sense, 0);
     }
 }

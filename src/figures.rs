@@ -78,7 +78,7 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
         let k = key_points_at(&shape, s.agents, p.spacing, along(t), heading);
         scene::push_formation(&mut sc, &view, &shape, &k);
     }
-    scene::push_vehicles(&mut sc, &view, &w.positions, None, p.auv_radius, true);
+    scene::push_vehicles(&mut sc, &view, w.positions(), None, p.auv_radius, true);
     scene::push_goal(&mut sc, &view, b);
     sc.text(
         view.px(b) + Vec2::new(0.0, -14.0),
@@ -152,7 +152,7 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
         scene::push_ring(&mut sc, &view, o, p.influence_distance + p.auv_radius);
         scene::push_obstacle(&mut sc, &view, o, false);
     }
-    scene::push_paths(&mut sc, &view, &w.history, usize::MAX);
+    scene::push_paths(&mut sc, &view, w.history(), usize::MAX);
     for (k, e) in w.phase_changes().enumerate() {
         scene::push_formation(&mut sc, &view, &e.shape, &e.key_points);
         scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);
@@ -180,9 +180,9 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
             "Fig. 3  Real paths (seed {}): {} after {} ticks, {} collisions, min clearance {:.2} m; dashed: Q* = {} m",
             s.seed,
             w.outcome().name(),
-            w.tick,
-            w.collisions,
-            w.min_clearance,
+            w.tick(),
+            w.collisions(),
+            w.min_clearance(),
             p.influence_distance
         ),
     );
@@ -191,7 +191,7 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
 
 /// Tracking error per AUV against iteration, from a run (finished or not), `width × height` px.
 pub fn error_plot(w: &World, title: &str, width: f64, height: f64) -> Scene {
-    let h = &w.history;
+    let h = &w.history();
     let series: Vec<Series> = h
         .errors
         .iter()

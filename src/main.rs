@@ -290,7 +290,7 @@ mod cli {
                 let ns = t0.elapsed().as_nanos() as f64 / (steps as f64 * agents as f64);
                 w(&mut out, &format!(
                     "{agents} AUVs, {obstacles} obstacles, {steps} steps: {ns:.2} ns per AUV-step ({} phase at the end)\n",
-                    world.phase.name()
+                    world.phase().name()
                 ));
             }
         }

@@ -315,6 +315,12 @@ enum Geom {
     },
 }
 
+impl AsRef<Prepared> for Prepared {
+    fn as_ref(&self) -> &Prepared {
+        self
+    }
+}
+
 impl Prepared {
     /// Prepares a (validated) obstacle.
     pub fn new(o: &Obstacle) -> Prepared {

@@ -55,7 +55,7 @@ pub struct Swarm<'a> {
 pub fn step(
     swarm: Swarm<'_>,
     targets: &[Vec2],
-    obstacles: &[Prepared],
+    obstacles: &[impl AsRef<Prepared>],
     p: &Params,
     w: f64,
     rng: &mut SimRng,
@@ -135,7 +135,16 @@ mod tests {
                 errors: &mut e,
                 clearance: &mut c,
             };
-            step(swarm, &t, &[], &p, p.w, &mut rng, 0, &mut terms);
+            step(
+                swarm,
+                &t,
+                &[] as &[crate::obstacle::Prepared],
+                &p,
+                p.w,
+                &mut rng,
+                0,
+                &mut terms,
+            );
             for i in 0..2 {
                 assert!(before[i].distance(x[i]) <= p.v_max + 1e-12);
             }

@@ -1,6 +1,6 @@
 //! A finished (or running) world summarised: the CLI's text and JSON output.
 
-use crate::mission::World;
+use crate::mission::{Reason, World};
 use serde::Serialize;
 
 /// One phase change.
@@ -10,8 +10,10 @@ pub struct PhaseRecord {
     pub phase: String,
     /// The tick it began.
     pub step: u64,
-    /// Why.
+    /// Why, in words.
     pub why: String,
+    /// Why, as data: `{"kind": …, <the numbers it was decided on>}`.
+    pub reason: Reason,
 }
 
 /// A note that is not a phase change (for example a sub-goal escape).
@@ -19,8 +21,10 @@ pub struct PhaseRecord {
 pub struct Note {
     /// The tick.
     pub step: u64,
-    /// What happened.
+    /// What happened, in words.
     pub why: String,
+    /// What happened, as data.
+    pub reason: Reason,
 }
 
 /// What `shoal run --json` prints.
@@ -70,40 +74,42 @@ impl Summary {
             .map(|e| PhaseRecord {
                 phase: e.phase.name().to_string(),
                 step: e.tick,
-                why: e.why.clone(),
+                why: e.why(),
+                reason: e.reason.clone(),
             })
             .collect();
         let mut phase_ticks: Vec<u64> = phases.windows(2).map(|p| p[1].step - p[0].step).collect();
         if let Some(last) = phases.last() {
-            phase_ticks.push(w.tick - last.step);
+            phase_ticks.push(w.tick() - last.step);
         }
         let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
         Summary {
-            scenario: w.scenario.name.clone(),
-            seed: w.scenario.seed,
-            tracker: w.scenario.tracker.name().to_string(),
-            shape: w.scenario.shape.name().to_string(),
+            scenario: w.name().to_string(),
+            seed: w.seed(),
+            tracker: w.tracker().name().to_string(),
+            shape: w.shape().name().to_string(),
             agents: w.agents(),
             outcome: w.outcome().name().to_string(),
             arrived: w.outcome() == crate::mission::Outcome::Arrived,
-            steps: w.tick,
-            collisions: w.collisions,
-            min_clearance: clean(w.min_clearance),
-            min_separation: clean(w.min_separation),
+            steps: w.tick(),
+            collisions: w.collisions(),
+            min_clearance: clean(w.min_clearance()),
+            min_separation: clean(w.min_separation()),
             phases,
             notes: w
-                .events
+                .events()
                 .iter()
                 .filter(|e| !e.change)
                 .map(|e| Note {
                     step: e.tick,
-                    why: e.why.clone(),
+                    why: e.why(),
+                    reason: e.reason.clone(),
                 })
                 .collect(),
-            final_errors: w.errors.clone(),
-            path_lengths: w.path_lengths.clone(),
+            final_errors: w.errors().to_vec(),
+            path_lengths: w.path_lengths().to_vec(),
             phase_ticks,
-            hash: format!("{:016x}", w.hash),
+            hash: format!("{:016x}", w.hash()),
         }
     }
 
@@ -163,7 +169,7 @@ impl Summary {
 /// The decimated metrics history as CSV: one row per kept sample, with each tracked AUV's error.
 pub fn history_csv(w: &World) -> String {
     use std::fmt::Write;
-    let h = &w.history;
+    let h = &w.history();
     let mut s = String::from(
         "tick,max_error_m,mean_error_m,formation_error_m,min_clearance_m,min_separation_m,collisions,unmatched",
     );
@@ -203,7 +209,7 @@ mod tests {
         let csv = history_csv(&w);
         let lines: Vec<&str> = csv.lines().collect();
         assert!(lines[0].starts_with("tick,max_error_m") && lines[0].ends_with("error_auv4_m"));
-        assert_eq!(lines.len(), w.history.samples.len() + 1);
+        assert_eq!(lines.len(), w.history().samples.len() + 1);
         assert_eq!(lines[1].split(',').count(), lines[0].split(',').count());
     }
 }

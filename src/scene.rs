@@ -674,7 +674,7 @@ impl Default for Overlays {
 /// direction of the leader key point and a phase caption.
 pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scene {
     let mut scene = Scene::new(width, height);
-    let view = View::fit(world.scenario.bounds, width, height, 12.0);
+    let view = View::fit(world.bounds(), width, height, 12.0);
     draw_world(&mut scene, &view, world, ov);
     scene
 }
@@ -682,7 +682,7 @@ pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scen
 /// Draws a world into `scene` with `view`.
 pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
     let p = world.params();
-    let b = world.scenario.bounds;
+    let b = world.bounds();
     scene.push(
         Layer::Background,
         Prim::Path {
@@ -699,19 +699,19 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
     if ov.heat_map {
         push_heat_map(scene, view, world);
     }
-    for o in &world.scenario.obstacles {
+    for o in world.obstacles().iter().map(|s| s.obstacle()) {
         if ov.rings {
             push_ring(scene, view, o, p.influence_distance + p.auv_radius);
         }
         push_obstacle(scene, view, o, false);
     }
     if ov.trails {
-        push_paths(scene, view, &world.history, usize::MAX);
+        push_paths(scene, view, world.history(), usize::MAX);
     }
     if ov.formation {
-        push_formation(scene, view, &world.shape_now, &world.key_points);
+        push_formation(scene, view, world.shape_now(), world.key_points());
     }
-    push_goal(scene, view, world.scenario.goal);
+    push_goal(scene, view, world.goal());
     if let Some(sg) = world.sub_goal() {
         scene.push(
             Layer::Formation,
@@ -725,8 +725,8 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
     push_vehicles(
         scene,
         view,
-        &world.positions,
-        Some(&world.velocities),
+        world.positions(),
+        Some(world.velocities()),
         p.auv_radius,
         ov.labels,
     );
@@ -740,15 +740,15 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
         // The leader's planned path under the field as it is now (it moves with every drag).
         let mut path = Vec::new();
         let p = world.params();
-        let steps = (4.0 * world.scenario.bounds.size().length() / p.step_len) as usize;
+        let steps = (4.0 * world.bounds().size().length() / p.step_len) as usize;
         world.leader_preview(steps.min(4000), &mut path);
         let style = Style::stroke(palette::FIELD.alpha(170), 1.5).dashed(2.0, 4.0);
         push_thinned_path(scene, view, &path, style);
     }
-    if ov.field_direction && world.phase != Phase::Forming {
-        let d = world.field.total.unit_or_zero();
-        let from = view.px(world.leader_key);
-        let to = view.px(world.leader_key + d * (2.0 * p.spacing));
+    if ov.field_direction && world.phase() != Phase::Forming {
+        let d = world.field().total.unit_or_zero();
+        let from = view.px(world.leader_key());
+        let to = view.px(world.leader_key() + d * (2.0 * p.spacing));
         scene.push(
             Layer::Overlay,
             Prim::Arrow { from, to },
@@ -763,7 +763,7 @@ pub const HEAT_CELLS: usize = 96;
 /// The potential field `U(q)` (formula 1, towards the current goal) as a grid of filled cells behind
 /// everything, log-scaled so both the bowl of the attraction and the walls of the repulsion show.
 pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
-    let b = world.scenario.bounds;
+    let b = world.bounds();
     let size = b.size();
     let cell = size.x.max(size.y) / HEAT_CELLS as f64;
     let (nx, ny) = (
@@ -777,7 +777,7 @@ pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
         for i in 0..nx {
             let q = b.min + Vec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
             u.push(libm::log1p(
-                crate::apf::potential(&world.obstacles, q, goal, p).max(0.0),
+                crate::apf::potential(world.obstacles(), q, goal, p).max(0.0),
             ));
         }
     }
@@ -814,7 +814,7 @@ pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
 pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
     let p = world.params();
     let k = p.spacing / p.v_max.max(1e-9);
-    for (i, (x, v)) in world.positions.iter().zip(&world.velocities).enumerate() {
+    for (i, (x, v)) in world.positions().iter().zip(world.velocities()).enumerate() {
         if v.length_squared() > 0.0 {
             scene.push(
                 Layer::Overlay,
@@ -826,7 +826,7 @@ pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
             );
         }
     }
-    let f = &world.field;
+    let f = &world.field();
     let scale = 2.0 * p.spacing / f.attraction.length().max(f.repulsion.length()).max(1e-9);
     for (force, color) in [
         (f.attraction, palette::GOAL),
@@ -836,8 +836,8 @@ pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
             scene.push(
                 Layer::Overlay,
                 Prim::Arrow {
-                    from: view.px(world.leader_key),
-                    to: view.px(world.leader_key + force * scale),
+                    from: view.px(world.leader_key()),
+                    to: view.px(world.leader_key() + force * scale),
                 },
                 Style::stroke(color, 2.0),
             );
@@ -850,10 +850,10 @@ pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
 pub fn push_pso_terms(scene: &mut Scene, view: &View, world: &World) {
     let mut lines = Vec::new();
     let mut crosses = Vec::new();
-    for (i, x) in world.positions.iter().enumerate() {
+    for (i, x) in world.positions().iter().enumerate() {
         lines.push(view.px(*x));
-        lines.push(view.px(world.targets[i]));
-        let b = view.px(world.pbest[i]);
+        lines.push(view.px(world.targets()[i]));
+        let b = view.px(world.pbest()[i]);
         crosses.extend([
             b + Vec2::new(-3.0, -3.0),
             b + Vec2::new(3.0, 3.0),
@@ -873,8 +873,8 @@ pub fn push_pso_terms(scene: &mut Scene, view: &View, world: &World) {
     );
     let p = world.params();
     let k = p.spacing / p.v_max.max(1e-9);
-    if let Some(x) = world.positions.get(world.watch) {
-        let t = world.terms;
+    if let Some(x) = world.positions().get(world.watch()) {
+        let t = world.terms();
         let colors = [
             palette::INK,
             palette::auv(1),
@@ -912,7 +912,7 @@ mod tests {
         }
         let count = |ov: Overlays| world_scene(&w, 800.0, 500.0, ov).items.len();
         let base = count(Overlays::default());
-        let view = View::fit(w.scenario.bounds, 800.0, 500.0, 12.0);
+        let view = View::fit(w.bounds(), 800.0, 500.0, 12.0);
         let mut heat = Scene::new(800.0, 500.0);
         push_heat_map(&mut heat, &view, &w);
         assert!(heat.items.len() >= 96 * 57, "{} cells", heat.items.len());

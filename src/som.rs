@@ -35,7 +35,7 @@ pub fn step(
     key_points: &[Vec2],
     exclusive: bool,
     phase_ticks: u64,
-    obstacles: &[Prepared],
+    obstacles: &[impl AsRef<Prepared>],
     p: &Params,
     scratch: &mut SomScratch,
     clearance: &mut [f64],
@@ -121,7 +121,16 @@ mod tests {
         let mut x = vec![Vec2::new(1.0, 0.5), Vec2::new(50.0, 50.0)];
         let mut s = SomScratch::default();
         for _ in 0..2000 {
-            step(&mut x, &keys, false, 0, &[], &p, &mut s, &mut [0.0; 2]);
+            step(
+                &mut x,
+                &keys,
+                false,
+                0,
+                &[] as &[Prepared],
+                &p,
+                &mut s,
+                &mut [0.0; 2],
+            );
         }
         let e = nearest_error(x[0], &keys);
         assert!(
@@ -132,7 +141,16 @@ mod tests {
         // Exclusive winners fix it: each key point gets its own neuron.
         let mut x = vec![Vec2::new(1.0, 0.5), Vec2::new(50.0, 50.0)];
         for _ in 0..2000 {
-            step(&mut x, &keys, true, 0, &[], &p, &mut s, &mut [0.0; 2]);
+            step(
+                &mut x,
+                &keys,
+                true,
+                0,
+                &[] as &[Prepared],
+                &p,
+                &mut s,
+                &mut [0.0; 2],
+            );
         }
         assert_eq!(unmatched(&x, &keys, 0.2), 0);
     }

@@ -35,16 +35,16 @@ pub fn run_seed(scenario: &Scenario, seed: u64, stepper: &mut Stepper) -> Result
     Ok(Trial {
         seed,
         outcome: w.outcome(),
-        ticks: w.tick,
-        collisions: w.collisions,
-        min_clearance: w.min_clearance,
-        max_final_error: w.errors.iter().copied().fold(0.0, f64::max),
+        ticks: w.tick(),
+        collisions: w.collisions(),
+        min_clearance: w.min_clearance(),
+        max_final_error: w.errors().iter().copied().fold(0.0, f64::max),
         form_ticks: {
             let formed = w.phase_changes().nth(1).map(|e| e.tick);
-            formed.unwrap_or(w.tick)
+            formed.unwrap_or(w.tick())
         },
         mean_error: {
-            let s = &w.history.samples;
+            let s = &w.history().samples;
             s.iter().map(|x| x.mean_error).sum::<f64>() / s.len().max(1) as f64
         },
     })

@@ -75,6 +75,28 @@ fn run_json_has_the_documented_fields() {
     for p in v["phases"].as_array().unwrap() {
         assert!(p["step"].is_u64() && p["why"].as_str().is_some_and(|w| !w.is_empty()));
     }
+    // Each phase's reason as data: the line began with the leader within Q* of an obstacle.
+    let kinds: Vec<&str> = v["phases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["reason"]["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        kinds,
+        [
+            "start",
+            "converged",
+            "collapse",
+            "converged",
+            "restore",
+            "converged",
+            "arrived"
+        ]
+    );
+    let collapse = &v["phases"][2]["reason"];
+    assert!(collapse["distance"].as_f64().unwrap() <= collapse["q_star"].as_f64().unwrap());
+    assert_eq!(v["phases"][3]["reason"]["what"], "line_formed");
     assert_eq!(v["final_errors"].as_array().unwrap().len(), 4);
     assert_eq!(v["path_lengths"].as_array().unwrap().len(), 4);
 }

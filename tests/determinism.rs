@@ -8,7 +8,7 @@ use shoal::scenario::{preset, Scenario, PRESETS};
 fn hash(s: Scenario) -> (u64, u64) {
     let mut w = World::new(s).unwrap();
     Stepper::new().run_to_end(&mut w);
-    (w.hash, w.tick)
+    (w.hash(), w.tick())
 }
 
 #[path = "common/pinned.rs"]
@@ -68,5 +68,5 @@ fn stepping_in_pieces_equals_stepping_through() {
     }
     let mut c = b.clone();
     st.run_to_end(&mut c);
-    assert_eq!(a.hash, c.hash);
+    assert_eq!(a.hash(), c.hash());
 }

@@ -49,22 +49,22 @@ fn steady_state_steps_allocate_nothing() {
         let mut st = Stepper::new();
         // Into the line phase (paper) or the endless SOM forming, then count over 200 ticks
         // in which no phase changes.
-        while w.tick < 300 {
+        while w.tick() < 300 {
             st.step(&mut w);
         }
-        let phase = w.phase;
+        let phase = w.phase();
         assert!(
             matches!(phase, Phase::Line | Phase::Forming),
             "{name}: {phase:?}"
         );
-        let events = w.events.len();
+        let events = w.events().len();
         let before = allocations();
         for _ in 0..200 {
             st.step(&mut w);
         }
         let after = allocations();
         assert_eq!(
-            w.events.len(),
+            w.events().len(),
             events,
             "{name}: a phase changed inside the window"
         );
@@ -81,18 +81,18 @@ fn steady_state_steps_allocate_nothing() {
 fn a_million_ticks_stay_bounded() {
     let mut w = World::new(bench_scenario(4, 2).unwrap()).unwrap();
     let mut st = Stepper::new();
-    while w.tick < 1_000_000 && !w.is_done() {
+    while w.tick() < 1_000_000 && !w.is_done() {
         st.step(&mut w);
     }
     // The far goal is reached just before the millionth tick.
-    assert!(w.tick > 990_000, "{}", w.tick);
-    let h = &w.history;
+    assert!(w.tick() > 990_000, "{}", w.tick());
+    let h = &w.history();
     assert!(h.samples.len() <= HISTORY_CAPACITY);
     assert!(h.samples.len() >= HISTORY_CAPACITY / 2);
     assert!(h.errors.iter().all(|e| e.len() == h.samples.len()));
     assert!(h.paths.iter().all(|p| p.len() == h.samples.len()));
     assert!(h.samples.capacity() <= HISTORY_CAPACITY);
-    assert!(w.events.len() <= MAX_EVENTS);
+    assert!(w.events().len() <= MAX_EVENTS);
     // The whole run is still covered, evenly.
     assert!(h.samples.last().unwrap().tick > 990_000);
 }

@@ -2,7 +2,7 @@
 //! from random starts, becomes a line before the gap, passes it without collision, restores the shape
 //! after the obstacle area, and arrives. Plus the SOM comparison of §3.3.2 and the APF failure modes.
 
-use shoal::mission::{Event, Outcome, Phase, Stepper, World};
+use shoal::mission::{Event, Outcome, Phase, Reason, Stepper, World};
 use shoal::obstacle::Prepared;
 use shoal::scenario::{preset, Scenario, Tracker};
 use shoal::{Shape, Vec2};
@@ -55,8 +55,8 @@ fn paper_scenario_over_24_seeds() {
             "seed {seed}"
         );
         assert_eq!(w.outcome(), Outcome::Arrived, "seed {seed}");
-        assert_eq!(w.collisions, 0, "seed {seed}: collisions");
-        assert!(w.min_clearance >= base.params.auv_radius, "seed {seed}");
+        assert_eq!(w.collisions(), 0, "seed {seed}: collisions");
+        assert!(w.min_clearance() >= base.params.auv_radius, "seed {seed}");
         // The rigid shape formed from random starts: every AUV within eps of its key point.
         let formed = event(&w, Tracking);
         assert!(formed.tick > 0);
@@ -91,9 +91,9 @@ fn paper_scenario_over_24_seeds() {
         }
         // Every final error is below eps.
         assert!(
-            w.errors.iter().all(|e| *e < eps),
+            w.errors().iter().all(|e| *e < eps),
             "seed {seed}: {:?}",
-            w.errors
+            w.errors()
         );
     }
 }
@@ -138,27 +138,27 @@ fn som_fails_on_the_rigid_shape_where_pso_converges() {
     let s = preset("som-failure").unwrap();
     let eps = s.params.eps();
     let som = run(s.clone());
-    let worst = som.errors.iter().copied().fold(0.0, f64::max);
+    let worst = som.errors().iter().copied().fold(0.0, f64::max);
     assert!(
         worst > 10.0 * eps,
         "SOM should leave an AUV far off: {:?}",
-        som.errors
+        som.errors()
     );
     // The paper's Fig. 4: three errors converge, one does not.
     assert_eq!(
-        som.errors.iter().filter(|e| **e < eps).count(),
+        som.errors().iter().filter(|e| **e < eps).count(),
         3,
         "{:?}",
-        som.errors
+        som.errors()
     );
     assert_eq!(som.outcome(), Outcome::Timeout);
-    assert!(som.sample.unmatched >= 1);
+    assert!(som.sample().unmatched >= 1);
 
     let mut pso = s.clone();
     pso.tracker = Tracker::Pso;
     let pso = run(pso);
     assert_eq!(pso.outcome(), Outcome::Arrived);
-    assert!(pso.errors.iter().all(|e| *e < eps), "{:?}", pso.errors);
+    assert!(pso.errors().iter().all(|e| *e < eps), "{:?}", pso.errors());
 
     let mut fixed = s;
     fixed.tracker = Tracker::SomExclusive;
@@ -167,7 +167,7 @@ fn som_fails_on_the_rigid_shape_where_pso_converges() {
         fixed.outcome(),
         Outcome::Arrived,
         "exclusive winners fix SOM: {:?}",
-        fixed.errors
+        fixed.errors()
     );
 }
 
@@ -183,7 +183,7 @@ fn pso_forms_the_triangle_from_random_starts() {
         for (x, k) in formed.positions.iter().zip(&formed.key_points) {
             assert!(x.distance(*k) < eps);
         }
-        assert!(w.errors.iter().all(|e| *e < eps));
+        assert!(w.errors().iter().all(|e| *e < eps));
     }
 }
 
@@ -192,12 +192,24 @@ fn local_minimum_stalls_with_a_reason_and_escape_gets_out() {
     let s = preset("local-minimum").unwrap();
     let stuck = run(s.clone());
     assert_eq!(stuck.outcome(), Outcome::Stalled);
-    let why = &stuck.phase_changes().last().unwrap().why;
-    assert!(
-        why.contains("did not fall") && why.contains("escape is off"),
-        "{why}"
-    );
-    assert_eq!(stuck.collisions, 0);
+    let last = stuck.phase_changes().last().unwrap();
+    let Reason::Stalled {
+        stall,
+        escape_on,
+        tried,
+    } = &last.reason
+    else {
+        panic!("{}", last.why());
+    };
+    // The numbers it stalled on: the goal distance did not fall by stall_progress over the window.
+    let p = stuck.params();
+    assert!(!escape_on && *tried == 0, "{}", last.why());
+    assert_eq!(stall.window, p.stall_window);
+    assert!(stall.goal_distance > stall.before - p.stall_progress);
+    assert!(stall.goal_distance > p.goal_tolerance);
+    assert_eq!(stall.goal_distance, stall.at.distance(stuck.goal()));
+    assert_eq!(stall.at, stuck.leader_key());
+    assert_eq!(stuck.collisions(), 0);
 
     let mut s = s;
     s.params.escape = true;
@@ -206,13 +218,27 @@ fn local_minimum_stalls_with_a_reason_and_escape_gets_out() {
         out.outcome(),
         Outcome::Arrived,
         "{:?}",
-        out.events.iter().map(|e| &e.why).collect::<Vec<_>>()
+        out.events().iter().map(|e| e.why()).collect::<Vec<_>>()
     );
-    assert!(out
-        .events
+    let escape = out
+        .events()
         .iter()
-        .any(|e| !e.change && e.why.contains("sub-goal")));
-    assert_eq!(out.collisions, 0);
+        .find_map(|e| match e.reason {
+            Reason::Escape {
+                escape,
+                of,
+                sub_goal,
+                ..
+            } => Some((e.change, escape, of, sub_goal)),
+            _ => None,
+        })
+        .expect("an escape note");
+    assert!(!escape.0 && escape.1 == 1 && escape.2 == out.params().max_escapes);
+    assert!(out
+        .obstacles()
+        .iter()
+        .all(|o| o.body().distance(escape.3) > out.params().auv_radius));
+    assert_eq!(out.collisions(), 0);
 }
 
 #[test]
@@ -224,14 +250,14 @@ fn goal_near_an_obstacle_needs_goal_aware_repulsion() {
     s.params.ge_cui = true;
     let ge = run(s);
     assert_eq!(ge.outcome(), Outcome::Arrived);
-    assert_eq!(ge.collisions, 0);
+    assert_eq!(ge.collisions(), 0);
 }
 
 #[test]
 fn slalom_collapses_and_restores_more_than_once() {
     let w = run(preset("slalom").unwrap());
     assert_eq!(w.outcome(), Outcome::Arrived);
-    assert_eq!(w.collisions, 0);
+    assert_eq!(w.collisions(), 0);
     let lines = phases(&w).iter().filter(|p| **p == Phase::Line).count();
     let restores = phases(&w)
         .iter()
@@ -267,7 +293,7 @@ fn options_keep_the_story_intact() {
             edit(&mut s);
             let w = run(s);
             assert_eq!(w.outcome(), Outcome::Arrived, "{name}, seed {seed}");
-            assert_eq!(w.collisions, 0, "{name}, seed {seed}");
+            assert_eq!(w.collisions(), 0, "{name}, seed {seed}");
             assert!(phases(&w).contains(&Phase::Line), "{name}, seed {seed}");
         }
     }
@@ -278,8 +304,26 @@ fn width_aware_switch_keeps_the_shape_through_a_wide_corridor() {
     let mut s = preset("paper").unwrap();
     s.params.width_aware = true;
     let narrow = run(s.clone());
-    let why = &event(&narrow, Phase::Transforming).why;
-    assert!(why.contains("corridor") && why.contains('<'), "{why}");
+    let e = event(&narrow, Phase::Transforming);
+    let Reason::Collapse {
+        corridor: Some(c),
+        distance,
+        q_star,
+        ..
+    } = e.reason
+    else {
+        panic!("{}", e.why());
+    };
+    // The rigid shape is 7.4 m wide with its hulls; the corridor ahead is narrower than that plus
+    // the margin.
+    assert!((c.formation - 7.4).abs() < 0.05, "{}", e.why());
+    assert_eq!(c.margin, narrow.params().width_margin);
+    assert!(
+        c.too_narrow() && c.width < c.formation + c.margin,
+        "{}",
+        e.why()
+    );
+    assert!(distance <= q_star);
     // Open the gap to 16 m: wider than the rigid shape plus margins, so no line is needed.
     if let shoal::Obstacle::Ellipse { center, .. } = &mut s.obstacles[0] {
         center.y += 5.5;
@@ -290,7 +334,7 @@ fn width_aware_switch_keeps_the_shape_through_a_wide_corridor() {
     let wide = run(s);
     assert_eq!(wide.outcome(), Outcome::Arrived);
     assert!(!phases(&wide).contains(&Phase::Line), "{:?}", phases(&wide));
-    assert_eq!(wide.collisions, 0);
+    assert_eq!(wide.collisions(), 0);
 }
 
 #[test]
@@ -308,7 +352,7 @@ fn every_shape_forms_for_many_sizes() {
                 w.outcome(),
                 Outcome::Arrived,
                 "{name} with {n} AUVs: {:?}",
-                w.errors
+                w.errors()
             );
         }
     }

@@ -107,15 +107,15 @@ prop_compose! {
 }
 
 fn all_finite(w: &World) -> bool {
-    w.positions
+    w.positions()
         .iter()
-        .chain(&w.velocities)
-        .chain(&w.pbest)
-        .chain(&w.key_points)
+        .chain(w.velocities())
+        .chain(w.pbest())
+        .chain(w.key_points())
         .all(|v| v.is_finite())
-        && w.leader_key.is_finite()
-        && w.heading.is_finite()
-        && w.errors.iter().all(|e| e.is_finite())
+        && w.leader_key().is_finite()
+        && w.heading().is_finite()
+        && w.errors().iter().all(|e| e.is_finite())
 }
 
 proptest! {
@@ -131,11 +131,11 @@ proptest! {
         prop_assert!(all_finite(&w));
         while !w.is_done() {
             st.step(&mut w);
-            prop_assert!(all_finite(&w), "non-finite state at tick {}", w.tick);
-            prop_assert_eq!(w.sample.collisions, 0, "collision at tick {}, clearance {}", w.tick, w.sample.min_clearance);
+            prop_assert!(all_finite(&w), "non-finite state at tick {}", w.tick());
+            prop_assert_eq!(w.sample().collisions, 0, "collision at tick {}, clearance {}", w.tick(), w.sample().min_clearance);
         }
-        prop_assert!(w.min_clearance >= r);
-        prop_assert_eq!(w.quarantined, 0);
+        prop_assert!(w.min_clearance() >= r);
+        prop_assert_eq!(w.quarantined(), 0);
     }
 
     #[test]

@@ -21,13 +21,14 @@ fn every_preset_gives_the_native_hash_in_the_browser() {
         let mut w = World::new(preset(name).unwrap()).unwrap();
         Stepper::new().run_to_end(&mut w);
         assert_eq!(
-            w.hash, *want,
+            w.hash(),
+            *want,
             "{name}: {:016x} in wasm, {want:016x} natively",
-            w.hash
+            w.hash()
         );
         if *name == "paper" {
             assert_eq!(w.outcome(), Outcome::Arrived);
-            assert_eq!(w.collisions, 0);
+            assert_eq!(w.collisions(), 0);
         }
     }
 }

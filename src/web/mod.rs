@@ -425,7 +425,7 @@ impl Playground {
     /// The trajectory hash so far, as 16 hex digits.
     #[wasm_bindgen(js_name = hashHex)]
     pub fn hash_hex(&self) -> String {
-        format!("{:016x}", self.world.hash)
+        format!("{:016x}", self.world.hash())
     }
 
     /// Address of the packed state buffer in wasm memory (layout: [`slot`]; length `stateLen()`).
@@ -444,39 +444,39 @@ impl Playground {
         let w = &self.world;
         let p = w.params();
         let s = &mut self.state;
-        s[slot::TICK] = w.tick as f64;
-        s[slot::PHASE] = phase_code(w.phase);
+        s[slot::TICK] = w.tick() as f64;
+        s[slot::PHASE] = phase_code(w.phase());
         s[slot::OUTCOME] = match w.outcome() {
             crate::Outcome::Running => 0.0,
             crate::Outcome::Arrived => 1.0,
             crate::Outcome::Stalled => 2.0,
             crate::Outcome::Timeout => 3.0,
         };
-        s[slot::MAX_ERROR] = w.sample.max_error;
-        s[slot::MEAN_ERROR] = w.sample.mean_error;
-        s[slot::FORMATION_ERROR] = w.sample.formation_error;
-        s[slot::CLEARANCE] = w.sample.min_clearance;
-        s[slot::SEPARATION] = w.sample.min_separation;
-        s[slot::COLLISIONS] = w.collisions as f64;
-        s[slot::EVENTS] = w.events.len() as f64;
-        s[slot::LEADER_X] = w.leader_key.x;
-        s[slot::LEADER_Y] = w.leader_key.y;
-        let (j, d) = w.nearest.map_or((-1.0, -1.0), |(j, d)| (j as f64, d));
+        s[slot::MAX_ERROR] = w.sample().max_error;
+        s[slot::MEAN_ERROR] = w.sample().mean_error;
+        s[slot::FORMATION_ERROR] = w.sample().formation_error;
+        s[slot::CLEARANCE] = w.sample().min_clearance;
+        s[slot::SEPARATION] = w.sample().min_separation;
+        s[slot::COLLISIONS] = w.collisions() as f64;
+        s[slot::EVENTS] = w.events().len() as f64;
+        s[slot::LEADER_X] = w.leader_key().x;
+        s[slot::LEADER_Y] = w.leader_key().y;
+        let (j, d) = w.nearest().map_or((-1.0, -1.0), |(j, d)| (j as f64, d));
         s[slot::NEAREST_D] = d;
         s[slot::NEAREST_J] = j;
         s[slot::Q_STAR] = p.influence_distance;
         let goal = w.current_goal();
-        s[slot::U_ATT] = apf::attractive_potential(w.leader_key, goal, p);
-        s[slot::U_REP] = apf::potential(&w.obstacles, w.leader_key, goal, p) - s[slot::U_ATT];
-        for (k, v) in [w.field.attraction, w.field.repulsion, w.field.total]
+        s[slot::U_ATT] = apf::attractive_potential(w.leader_key(), goal, p);
+        s[slot::U_REP] = apf::potential(&w.obstacles(), w.leader_key(), goal, p) - s[slot::U_ATT];
+        for (k, v) in [w.field().attraction, w.field().repulsion, w.field().total]
             .iter()
             .enumerate()
         {
             s[slot::F_ATT + 2 * k] = v.x;
             s[slot::F_ATT + 2 * k + 1] = v.y;
         }
-        s[slot::WATCH] = w.watch as f64;
-        let t = w.terms;
+        s[slot::WATCH] = w.watch() as f64;
+        let t = w.terms();
         for (k, v) in [t.inertia, t.cognitive, t.social, t.repulsion]
             .iter()
             .enumerate()
@@ -484,21 +484,21 @@ impl Playground {
             s[slot::TERMS + 2 * k] = v.x;
             s[slot::TERMS + 2 * k + 1] = v.y;
         }
-        s[slot::RUN_CLEARANCE] = w.min_clearance;
-        s[slot::RUN_SEPARATION] = w.min_separation;
+        s[slot::RUN_CLEARANCE] = w.min_clearance();
+        s[slot::RUN_SEPARATION] = w.min_separation();
         s[slot::AGENTS] = w.agents() as f64;
-        s[slot::PHASE_TICKS] = (w.tick - w.phase_start) as f64;
+        s[slot::PHASE_TICKS] = (w.tick() - w.phase_start()) as f64;
     }
 
     /// Path length per AUV so far, m (for the metrics panel, a few times a second).
     #[wasm_bindgen(js_name = pathLengths)]
     pub fn path_lengths(&self) -> Vec<f64> {
-        self.world.path_lengths.clone()
+        self.world.path_lengths().clone()
     }
 
     /// Event `k` as JSON `{"tick", "phase", "change", "why"}` (fetched only when the count grows).
     pub fn event(&self, k: usize) -> String {
-        self.world.events.get(k).map_or_else(String::new, |e| {
+        self.world.events().get(k).map_or_else(String::new, |e| {
             serde_json::json!({
                 "tick": e.tick,
                 "phase": e.phase.name(),
@@ -511,13 +511,13 @@ impl Playground {
 
     /// The current phase's name.
     pub fn phase(&self) -> String {
-        self.world.phase.name().to_string()
+        self.world.phase().name().to_string()
     }
 
     /// The step of Algorithm 2 the current phase carries out.
     #[wasm_bindgen(js_name = algorithmStep)]
     pub fn algorithm_step(&self) -> String {
-        self.world.phase.algorithm_step().to_string()
+        self.world.phase().algorithm_step().to_string()
     }
 
     /// Sets the canvas size in CSS pixels.
@@ -548,7 +548,7 @@ impl Playground {
     }
 
     fn view(&self) -> View {
-        View::fit(self.world.scenario.bounds, self.width, self.height, 12.0)
+        View::fit(self.world.bounds(), self.width, self.height, 12.0)
     }
 
     /// Draws the world on a 2D context whose transform already maps CSS pixels (the page scales it
@@ -666,17 +666,17 @@ impl Playground {
                 .obstacles
                 .get(j)
                 .map_or(Vec2::ZERO, |o| o.center()),
-            Pick::Goal => self.world.scenario.goal,
+            Pick::Goal => self.world.goal(),
             Pick::Start => self.initial.start.leader,
         }
     }
 
     fn hit(&self, at: Vec2) -> Option<Pick> {
         let tol = 10.0 / self.view().scale;
-        if at.distance(self.world.scenario.goal) <= tol {
+        if at.distance(self.world.goal()) <= tol {
             return Some(Pick::Goal);
         }
-        for (j, o) in self.world.obstacles.iter().enumerate().rev() {
+        for (j, o) in self.world.obstacles().iter().enumerate().rev() {
             if o.distance(at) <= tol * 0.5 {
                 return Some(Pick::Obstacle(j));
             }
@@ -724,7 +724,7 @@ impl Playground {
                 .filter(|(_, d)| *d <= tol)
                 .min_by(|a, b| a.1.total_cmp(&b.1))
             {
-                self.world.watch = i;
+                self.world.watch() = i;
             }
         }
         Ok(())
@@ -743,7 +743,7 @@ impl Playground {
                 self.set_obstacle(j, o)
             }
             Pick::Goal => {
-                let g = self.world.scenario.goal + delta;
+                let g = self.world.goal() + delta;
                 self.world.set_goal(g).map_err(js_err)?;
                 self.initial.goal = g;
                 Ok(())
@@ -789,7 +789,7 @@ impl Playground {
     /// Selects the next object (Tab): obstacles in order, then the goal, then the start.
     #[wasm_bindgen(js_name = selectNext)]
     pub fn select_next(&mut self) -> String {
-        let m = self.world.obstacles.len();
+        let m = self.world.obstacles().len();
         let order: Vec<Pick> = (0..m)
             .map(Pick::Obstacle)
             .chain([Pick::Goal, Pick::Start])
@@ -843,7 +843,7 @@ impl Playground {
     /// (or where it fits) and selects it.
     #[wasm_bindgen(js_name = addObstacle)]
     pub fn add_obstacle(&mut self, kind: &str) -> Result<String, JsError> {
-        let b = self.world.scenario.bounds;
+        let b = self.world.bounds();
         let c = (b.min + b.max) * 0.5 + Vec2::new(0.0, (b.max.y - b.min.y) * 0.3);
         let o = match kind {
             "circle" => Obstacle::Circle {
@@ -909,7 +909,7 @@ impl Playground {
     #[wasm_bindgen(js_name = worldRectPx)]
     pub fn world_rect_px(&self) -> Vec<f64> {
         let v = self.view();
-        let b = self.world.scenario.bounds;
+        let b = self.world.bounds();
         let (a, c) = (
             v.px(Vec2::new(b.min.x, b.max.y)),
             v.px(Vec2::new(b.max.x, b.min.y)),

@@ -1,0 +1,116 @@
+//! Changes a user makes to a running world: obstacles moved, resized, added or removed, the goal
+//! moved, parameters changed. Each is checked first; a refused edit returns the field-naming
+//! [`Error`] and changes nothing, so the run goes on bit for bit as before.
+
+use super::obstacles::{dry_run, Slot};
+use super::world::{nearest_limit, World};
+use crate::apf;
+use crate::error::Error;
+use crate::obstacle::{Obstacle, Prepared};
+use crate::params::{Assignment, Params};
+use crate::scenario::{MAX_OBSTACLES, MAX_OPTIMAL_AGENTS};
+use crate::Vec2;
+
+impl World {
+    /// Replaces obstacle `j` (it stays met and keeps its vortex sense). Refused, with nothing
+    /// changed, when the new obstacle is invalid or would sit on an AUV or on the goal.
+    pub fn set_obstacle(&mut self, j: usize, o: Obstacle) -> Result<(), Error> {
+        let Some(old) = self.slots.get(j) else {
+            return Err(Error::field(
+                "obstacle",
+                format!("no obstacle {j}: there are {}", self.slots.len()),
+            ));
+        };
+        self.check_obstacle(j, &o)?;
+        self.slots[j] = old.replaced(o);
+        self.refresh_view();
+        Ok(())
+    }
+
+    /// Adds an obstacle (same checks as [`World::set_obstacle`]). Returns its index.
+    pub fn add_obstacle(&mut self, o: Obstacle) -> Result<usize, Error> {
+        let j = self.slots.len();
+        if j >= MAX_OBSTACLES {
+            return Err(Error::field(
+                "obstacles",
+                format!("at most {MAX_OBSTACLES} obstacles"),
+            ));
+        }
+        self.check_obstacle(j, &o)?;
+        self.slots.push(Slot::new(o));
+        self.refresh_view();
+        Ok(j)
+    }
+
+    /// Removes obstacle `j`.
+    pub fn remove_obstacle(&mut self, j: usize) -> Result<(), Error> {
+        if j >= self.slots.len() {
+            return Err(Error::field("obstacle", format!("no obstacle {j}")));
+        }
+        self.slots.remove(j);
+        self.refresh_view();
+        Ok(())
+    }
+
+    fn check_obstacle(&self, j: usize, o: &Obstacle) -> Result<(), Error> {
+        let path = format!("obstacles[{j}]");
+        o.validate(&path)?;
+        let prep = Prepared::new(o);
+        let r = self.params().auv_radius;
+        for (i, x) in self.swarm.positions.iter().enumerate() {
+            if prep.distance(*x) < r {
+                return Err(Error::field(
+                    path,
+                    format!(
+                        "would sit on AUV {i} at ({:.1}, {:.1}); an obstacle must stay at least r_auv = {r} m clear of every AUV",
+                        x.x, x.y
+                    ),
+                ));
+            }
+        }
+        if prep.distance(self.setup.goal) < r {
+            return Err(Error::field(path, "would cover the goal"));
+        }
+        Ok(())
+    }
+
+    /// Moves the goal. Refused when it would lie inside an obstacle or outside the coordinate range.
+    pub fn set_goal(&mut self, goal: Vec2) -> Result<(), Error> {
+        let mut s = self.scenario();
+        s.goal = goal;
+        s.start.leader = self.formation.leader_key;
+        s.validate()?;
+        self.setup.goal = goal;
+        self.refresh_view();
+        Ok(())
+    }
+
+    /// Replaces the parameters mid-run. Refused, with the running values kept, when invalid.
+    pub fn set_params(&mut self, p: Params) -> Result<(), Error> {
+        p.validate()?;
+        if p.assignment == Assignment::Optimal && self.agents() > MAX_OPTIMAL_AGENTS {
+            return Err(Error::field(
+                "params.assignment",
+                format!("optimal assignment takes at most {MAX_OPTIMAL_AGENTS} AUVs"),
+            ));
+        }
+        let spacing_changed = p.spacing != self.params().spacing;
+        self.setup.params = p;
+        if spacing_changed {
+            self.formation.respace(self.setup.params.spacing);
+        }
+        self.guidance.restart_window(self.setup.params.stall_window);
+        Ok(())
+    }
+
+    /// Recomputes what the view shows of the leader (its field and nearest obstacle) after an
+    /// edit, so a paused run reacts at once. The trajectory does not depend on it: both are
+    /// recomputed before use on the next tick, and the vortex senses are left as they were.
+    fn refresh_view(&mut self) {
+        let p = &self.setup.params;
+        let q = self.formation.leader_key;
+        self.nearest = apf::nearest(&self.slots, q, p, nearest_limit(p));
+        let mut dry = dry_run(&self.slots);
+        self.field = apf::leader_field(&mut dry, q, self.current_goal(), p);
+    }
+}

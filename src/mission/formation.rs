@@ -1,0 +1,294 @@
+//! The virtual formation as the mission moves it (the paper's §2.1 and formula 4): the leader key
+//! point and the filtered heading, the offsets in force (at once, or blended by the smooth morph),
+//! which AUV tracks which key point, the switch between shapes, and the `trail` option's path.
+
+use super::step::Stepper;
+use super::world::World;
+use crate::formation::Shape;
+use crate::geometry::{smoothstep, Planar, Vec2};
+use crate::params::{Assignment, Params};
+use crate::scenario::Scenario;
+
+/// Most points of the leader key point's path kept for the `trail` option.
+const TRAIL_CAPACITY: usize = 8192;
+
+/// The virtual formation's state.
+#[derive(Clone, Debug)]
+pub(super) struct Formation {
+    /// The leader key point `Tar_0`.
+    pub leader_key: Vec2,
+    /// The filtered heading `psi`, rad.
+    pub heading: f64,
+    /// The shape it has now (the scenario's, or the line).
+    pub shape_now: Shape,
+    /// `slot_of[i]`: the key point AUV i tracks.
+    pub slot_of: Vec<usize>,
+    /// Key points `Tar_k`, by slot.
+    pub key_points: Vec<Vec2>,
+    /// `targets[i] = key_points[slot_of[i]]`.
+    pub targets: Vec<Vec2>,
+    /// The offsets the formation is heading for, by slot.
+    pub offsets_to: Vec<Vec2>,
+    /// The offsets a morph started from.
+    pub offsets_from: Vec<Vec2>,
+    /// The tick the last morph began.
+    pub morph_start: u64,
+    /// The goal direction fixed when the line began: "past the obstacles" is measured along it.
+    pub past_dir: Vec2,
+    /// The leader key point's recent path (`trail` option).
+    pub trail: Trail,
+}
+
+impl Formation {
+    /// The formation at the start of a scenario: its shape, heading towards the goal.
+    pub fn new(s: &Scenario) -> Formation {
+        let n = s.agents;
+        let p = &s.params;
+        let mut offsets_to = Vec::with_capacity(n);
+        s.shape.offsets_into(n, p.spacing, &mut offsets_to);
+        Formation {
+            leader_key: s.start.leader,
+            heading: s.initial_heading(),
+            shape_now: s.shape.clone(),
+            slot_of: (0..n).collect(),
+            key_points: vec![Vec2::ZERO; n],
+            targets: vec![Vec2::ZERO; n],
+            offsets_from: offsets_to.clone(),
+            offsets_to,
+            morph_start: 0,
+            past_dir: (s.goal - s.start.leader).unit_or_zero(),
+            trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
+        }
+    }
+
+    /// The offsets in force at `tick` (mid-morph they blend the two shapes), into `out`.
+    pub fn offsets_now(&self, tick: u64, morph_ticks: u32, out: &mut Vec<Vec2>) {
+        out.clear();
+        let m = morph_ticks;
+        if m == 0 || tick >= self.morph_start + m as u64 {
+            out.extend_from_slice(&self.offsets_to);
+        } else {
+            let t = smoothstep((tick - self.morph_start) as f64 / m as f64);
+            for (a, b) in self.offsets_from.iter().zip(&self.offsets_to) {
+                out.push(a.lerp_monotonic(*b, t));
+            }
+        }
+    }
+
+    /// Re-scales the offsets for a new spacing (a parameter edit mid-run).
+    pub fn respace(&mut self, spacing: f64) {
+        let n = self.slot_of.len();
+        let mut o = Vec::with_capacity(n);
+        self.shape_now.offsets_into(n, spacing, &mut o);
+        self.offsets_from.clone_from(&o);
+        self.offsets_to = o;
+    }
+
+    /// Line followers on the leader key point's past path, slot k at arc length k·spacing.
+    fn trail_key_points(&mut self, spacing: f64) {
+        let n = self.key_points.len();
+        let s = spacing;
+        let mut k = 1;
+        let mut walked = 0.0;
+        let mut cur = self.leader_key;
+        let mut back = Vec2::from_heading(self.heading) * -1.0;
+        for prev in self.trail.newest_first() {
+            if k >= n {
+                break;
+            }
+            let seg = cur.distance(prev);
+            while k < n && walked + seg >= k as f64 * s {
+                let t = if seg > 0.0 {
+                    (k as f64 * s - walked) / seg
+                } else {
+                    0.0
+                };
+                self.key_points[k] = cur.lerp_monotonic(prev, t);
+                k += 1;
+            }
+            if seg > 0.0 {
+                back = (prev - cur) / seg;
+            }
+            walked += seg;
+            cur = prev;
+        }
+        while k < n {
+            self.key_points[k] = cur + back * (k as f64 * s - walked);
+            k += 1;
+        }
+    }
+}
+
+/// A ring buffer of the leader key point's path, fixed in size when the run begins.
+#[derive(Clone, Debug)]
+pub(super) struct Trail {
+    points: Vec<Vec2>,
+    head: usize,
+    cap: usize,
+}
+
+impl Trail {
+    fn new(cap: usize) -> Trail {
+        let cap = cap.max(1);
+        Trail {
+            points: Vec::with_capacity(cap),
+            head: 0,
+            cap,
+        }
+    }
+
+    /// Adds the newest point (over the oldest once full).
+    pub fn push(&mut self, p: Vec2) {
+        if self.points.len() < self.cap {
+            self.points.push(p);
+        } else {
+            self.points[self.head] = p;
+            self.head = (self.head + 1) % self.cap;
+        }
+    }
+
+    /// The points, newest first.
+    fn newest_first(&self) -> impl Iterator<Item = Vec2> + '_ {
+        let len = self.points.len();
+        (0..len).map(move |step| self.points[(self.head + len - 1 - step) % len])
+    }
+}
+
+/// The trail's length in points: enough for N·spacing of path at `step_len` a tick (1 when off).
+fn trail_need(n: usize, p: &Params) -> usize {
+    if !p.trail {
+        return 1;
+    }
+    let need = (n as f64 * p.spacing / p.step_len.max(1e-3)) as usize + 16;
+    need.max(16)
+}
+
+impl World {
+    /// Places the key points for this tick (formula 4's offsets about the leader key point) and
+    /// each AUV's target.
+    pub(super) fn update_key_points(&mut self, st: &mut Stepper) {
+        let p = &self.setup.params;
+        let f = &mut self.formation;
+        f.offsets_now(self.tick, p.morph_ticks, &mut st.offsets);
+        let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
+        for (k, o) in st.offsets.iter().enumerate() {
+            f.key_points[k] = f.leader_key + o.rotate_cs(c, s);
+        }
+        let morphing = p.morph_ticks as u64 + f.morph_start > self.tick;
+        if p.trail && f.shape_now == Shape::Line && !morphing {
+            f.trail_key_points(p.spacing);
+        }
+        for (i, t) in f.targets.iter_mut().enumerate() {
+            *t = f.key_points[f.slot_of[i]];
+        }
+    }
+
+    /// Changes the virtual formation to `shape`: assignment, offsets (at once or by morph), and a
+    /// pbest reset when the key points jump.
+    pub(super) fn switch_shape(&mut self, st: &mut Stepper, shape: Shape) {
+        let n = self.agents();
+        let p = &self.setup.params;
+        let f = &mut self.formation;
+        f.offsets_now(self.tick, p.morph_ticks, &mut st.points);
+        f.offsets_from.clone_from(&st.points);
+        shape.offsets_into(n, p.spacing, &mut st.offsets);
+        match p.assignment {
+            Assignment::Fixed => {
+                if shape == Shape::Line {
+                    // Leader keeps slot 0; followers ordered by how far back their slot was.
+                    st.order.clear();
+                    st.order.extend((0..n).filter(|&i| f.slot_of[i] != 0));
+                    let from = &f.offsets_to;
+                    let slot_of = &f.slot_of;
+                    st.order.sort_by(|&a, &b| {
+                        from[slot_of[b]]
+                            .x
+                            .total_cmp(&from[slot_of[a]].x)
+                            .then(slot_of[a].cmp(&slot_of[b]))
+                    });
+                    for (rank, &i) in st.order.iter().enumerate() {
+                        f.slot_of[i] = rank + 1;
+                    }
+                } else {
+                    for (i, s) in f.slot_of.iter_mut().enumerate() {
+                        *s = i;
+                    }
+                }
+            }
+            Assignment::Optimal => {
+                let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
+                st.points.clear();
+                st.points.extend(
+                    st.offsets
+                        .iter()
+                        .skip(1)
+                        .map(|o| f.leader_key + o.rotate_cs(c, s)),
+                );
+                st.previous.clear();
+                st.previous.extend_from_slice(&self.swarm.positions[1..]);
+                st.order.clear();
+                st.order.resize(n - 1, 0);
+                st.hungarian.assign(&st.previous, &st.points, &mut st.order);
+                f.slot_of[0] = 0;
+                for (i, &slot) in st.order.iter().enumerate() {
+                    f.slot_of[i + 1] = slot + 1;
+                }
+            }
+        }
+        f.offsets_to.clone_from(&st.offsets);
+        f.morph_start = self.tick;
+        f.shape_now = shape;
+        self.converged_run = 0;
+        if p.morph_ticks == 0 {
+            self.swarm.pbest.clone_from_slice(&self.swarm.positions);
+        }
+        self.update_key_points(st);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_trail_keeps_the_newest_points() {
+        let mut t = Trail::new(3);
+        for k in 0..5 {
+            t.push(Vec2::new(k as f64, 0.0));
+        }
+        let xs: Vec<f64> = t.newest_first().map(|p| p.x).collect();
+        assert_eq!(xs, [4.0, 3.0, 2.0]);
+    }
+
+    #[test]
+    fn followers_sit_on_the_path_at_whole_spacings() {
+        let s = crate::scenario::preset("paper").unwrap();
+        let mut f = Formation::new(&s);
+        f.leader_key = Vec2::new(10.0, 0.0);
+        f.heading = 0.0;
+        f.trail = Trail::new(64);
+        for k in 0..=10 {
+            f.trail.push(Vec2::new(k as f64, 0.0));
+        }
+        f.trail_key_points(4.0);
+        assert_eq!(f.key_points[1], Vec2::new(6.0, 0.0));
+        assert_eq!(f.key_points[2], Vec2::new(2.0, 0.0));
+        // Past the kept path, straight back along the last direction.
+        assert_eq!(f.key_points[3], Vec2::new(-2.0, 0.0));
+    }
+
+    #[test]
+    fn a_morph_blends_from_one_shape_to_the_other() {
+        let s = crate::scenario::preset("paper").unwrap();
+        let mut f = Formation::new(&s);
+        f.offsets_from = vec![Vec2::ZERO; 4];
+        f.morph_start = 100;
+        let mut out = Vec::new();
+        f.offsets_now(100, 20, &mut out);
+        assert_eq!(out, f.offsets_from);
+        f.offsets_now(120, 20, &mut out);
+        assert_eq!(out, f.offsets_to);
+        f.offsets_now(110, 20, &mut out);
+        assert_eq!(out[2], f.offsets_to[2] * 0.5);
+    }
+}

@@ -1,0 +1,383 @@
+//! Why each event happened, as data: the numbers a switch was decided on. `Display` gives the words
+//! the banner, the phase log and the CLI show; the JSON report carries both (`"why"` and `"reason"`,
+//! tagged by `"kind"`), so a test or a script reads the numbers, not the prose.
+
+use crate::geometry::Vec2;
+use serde::Serialize;
+use std::fmt;
+
+/// What converged, for [`Reason::Converged`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Progress {
+    /// The scenario's shape formed at the start (forming → tracking).
+    Formed,
+    /// The line formed (transforming → line).
+    LineFormed,
+    /// The scenario's shape is back (restoring → tracking).
+    Restored,
+}
+
+/// The free corridor ahead of the leader against the width the formation needs (width-aware switch).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Corridor {
+    /// Free width across the corridor ahead, m.
+    pub width: f64,
+    /// The formation's width with the AUVs' hulls, m.
+    pub formation: f64,
+    /// The margin added to it, m.
+    pub margin: f64,
+}
+
+impl Corridor {
+    /// Whether the corridor is too narrow for the formation (then it collapses to the line).
+    pub fn too_narrow(&self) -> bool {
+        self.width < self.formation + self.margin
+    }
+}
+
+/// A stall: the leader's goal distance did not fall by `progress` over `window` ticks.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Stall {
+    /// The goal distance now, m.
+    pub goal_distance: f64,
+    /// The goal distance `window` ticks ago, m.
+    pub before: f64,
+    /// The fall it had to make, m (`stall_progress`).
+    pub progress: f64,
+    /// The window, ticks (`stall_window`).
+    pub window: u32,
+    /// Where the leader key point is, m.
+    pub at: Vec2,
+}
+
+/// Why an event happened.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Reason {
+    /// The run began: N AUVs, given or random starts, which tracker forms which shape.
+    Start {
+        /// N.
+        agents: usize,
+        /// Start positions from the scenario (else random in the start box).
+        given: bool,
+        /// The tracker's name.
+        tracker: &'static str,
+        /// The shape's name.
+        shape: &'static str,
+    },
+    /// Every tracking error stayed below eps for K ticks.
+    Converged {
+        /// What converged.
+        what: Progress,
+        /// The shape's name.
+        shape: &'static str,
+        /// The largest tracking error now, m.
+        max_error: f64,
+        /// eps, m.
+        eps: f64,
+        /// K, ticks.
+        ticks: u32,
+    },
+    /// The leader came within Q* of an obstacle: the formation becomes the line.
+    Collapse {
+        /// The obstacle's index.
+        obstacle: usize,
+        /// Its kind.
+        obstacle_kind: &'static str,
+        /// The leader's hull distance to it, m.
+        distance: f64,
+        /// Q*, m.
+        q_star: f64,
+        /// With the width-aware switch: the corridor that was too narrow.
+        corridor: Option<Corridor>,
+    },
+    /// The leader stayed clear of the obstacles for K ticks and every AUV is past them.
+    Restore {
+        /// The leader's hull distance to the nearest obstacle, m (`None`: none near).
+        distance: Option<f64>,
+        /// Q* + hysteresis, m.
+        threshold: f64,
+        /// K, ticks.
+        ticks: u32,
+        /// The shape restored.
+        shape: &'static str,
+    },
+    /// The leader key point is at the goal and the formation has converged.
+    Arrived {
+        /// The goal tolerance, m.
+        tolerance: f64,
+        /// eps, m.
+        eps: f64,
+        /// K, ticks.
+        ticks: u32,
+    },
+    /// A stall, and a virtual sub-goal to escape it (a note).
+    Escape {
+        /// The stall.
+        stall: Stall,
+        /// This escape's number…
+        escape: u32,
+        /// …of at most this many (`max_escapes`).
+        of: u32,
+        /// The sub-goal, m.
+        sub_goal: Vec2,
+    },
+    /// A sub-goal was reached but the goal is still hidden: the next one (a note).
+    NextSubGoal {
+        /// The next sub-goal, m.
+        sub_goal: Vec2,
+    },
+    /// The escape is over: the sub-goal was reached, or not within the window (a note).
+    SubGoalDone {
+        /// Reached (else given up after `window` ticks).
+        reached: bool,
+        /// The window, ticks.
+        window: u32,
+    },
+    /// A stall with no escape left: the run ends.
+    Stalled {
+        /// The stall.
+        stall: Stall,
+        /// Whether escaping was on.
+        escape_on: bool,
+        /// Escapes tried.
+        tried: u32,
+    },
+}
+
+impl fmt::Display for Stall {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "leader's goal distance {:.2} m did not fall by {} m over {} ticks (from {:.2} m): APF local minimum or oscillation at ({:.1}, {:.1})",
+            self.goal_distance, self.progress, self.window, self.before, self.at.x, self.at.y
+        )
+    }
+}
+
+impl fmt::Display for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Reason::Start {
+                agents,
+                given,
+                tracker,
+                shape,
+            } => write!(
+                f,
+                "{agents} AUVs from {} starts; {tracker} forms the {shape} shape at the start",
+                if *given { "given" } else { "random" }
+            ),
+            Reason::Converged {
+                what,
+                shape,
+                max_error,
+                eps,
+                ticks,
+            } => {
+                write!(
+                    f,
+                    "max error {max_error:.3} m < eps = {eps:.2} m for {ticks} ticks: "
+                )?;
+                match what {
+                    Progress::Formed => write!(f, "the {shape} shape has formed"),
+                    Progress::LineFormed => f.write_str("the line has formed"),
+                    Progress::Restored => write!(f, "the {shape} shape is restored"),
+                }
+            }
+            Reason::Collapse {
+                obstacle,
+                obstacle_kind,
+                distance,
+                q_star,
+                corridor,
+            } => {
+                write!(
+                    f,
+                    "leader {distance:.1} m from obstacle {obstacle} ({obstacle_kind}) ≤ Q* = {q_star} m"
+                )?;
+                if let Some(c) = corridor {
+                    write!(
+                        f,
+                        "; corridor {:.1} m {} formation {:.1} m + margin {} m",
+                        c.width,
+                        if c.too_narrow() { "<" } else { "≥" },
+                        c.formation,
+                        c.margin
+                    )?;
+                }
+                f.write_str(" → line")
+            }
+            Reason::Restore {
+                distance,
+                threshold,
+                ticks,
+                shape,
+            } => {
+                match distance {
+                    Some(d) => write!(f, "leader {d:.1} m from the nearest obstacle")?,
+                    None => f.write_str("leader clear of obstacles")?,
+                }
+                write!(
+                    f,
+                    " > Q* + hysteresis = {threshold} m for {ticks} ticks and every AUV past the obstacles → {shape}"
+                )
+            }
+            Reason::Arrived {
+                tolerance,
+                eps,
+                ticks,
+            } => write!(
+                f,
+                "leader key point at the goal (within {tolerance} m), every error below eps = {eps:.2} m for {ticks} ticks"
+            ),
+            Reason::Escape {
+                stall,
+                escape,
+                of,
+                sub_goal,
+            } => write!(
+                f,
+                "{stall}; escape {escape}/{of}: virtual sub-goal ({:.1}, {:.1})",
+                sub_goal.x, sub_goal.y
+            ),
+            Reason::NextSubGoal { sub_goal } => write!(
+                f,
+                "sub-goal reached but the goal is still hidden: next sub-goal ({:.1}, {:.1})",
+                sub_goal.x, sub_goal.y
+            ),
+            Reason::SubGoalDone { reached, window } => {
+                if *reached {
+                    f.write_str("sub-goal reached; heading for the goal again")
+                } else {
+                    write!(
+                        f,
+                        "sub-goal not reached in {window} ticks; heading for the goal again"
+                    )
+                }
+            }
+            Reason::Stalled {
+                stall,
+                escape_on,
+                tried,
+            } => {
+                if *escape_on {
+                    write!(f, "{stall}; {tried} escapes tried, no free sub-goal left")
+                } else {
+                    write!(f, "{stall}; escape is off")
+                }
+            }
+        }
+    }
+}
+
+impl Reason {
+    /// The reason's kind, as in its JSON (`"collapse"`, `"stalled"`, …).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Reason::Start { .. } => "start",
+            Reason::Converged { .. } => "converged",
+            Reason::Collapse { .. } => "collapse",
+            Reason::Restore { .. } => "restore",
+            Reason::Arrived { .. } => "arrived",
+            Reason::Escape { .. } => "escape",
+            Reason::NextSubGoal { .. } => "next_sub_goal",
+            Reason::SubGoalDone { .. } => "sub_goal_done",
+            Reason::Stalled { .. } => "stalled",
+        }
+    }
+
+    /// The reason as a JSON value: `{"kind": …, <numbers>}`.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(self).unwrap_or(serde_json::Value::Null)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn words_and_numbers_agree() {
+        let r = Reason::Collapse {
+            obstacle: 1,
+            obstacle_kind: "rectangle",
+            distance: 7.96,
+            q_star: 8.0,
+            corridor: Some(Corridor {
+                width: 5.0,
+                formation: 7.4,
+                margin: 1.0,
+            }),
+        };
+        assert_eq!(
+            r.to_string(),
+            "leader 8.0 m from obstacle 1 (rectangle) ≤ Q* = 8 m; corridor 5.0 m < formation 7.4 m + margin 1 m → line"
+        );
+        let j = r.to_json();
+        assert_eq!(j["kind"], "collapse");
+        assert_eq!(j["kind"], r.kind());
+        assert_eq!(j["distance"], 7.96);
+        assert_eq!(j["corridor"]["width"], 5.0);
+    }
+
+    #[test]
+    fn every_kind_matches_its_json_tag() {
+        let stall = Stall {
+            goal_distance: 20.0,
+            before: 20.1,
+            progress: 0.5,
+            window: 300,
+            at: Vec2::new(1.0, 2.0),
+        };
+        let all = [
+            Reason::Start {
+                agents: 4,
+                given: false,
+                tracker: "pso",
+                shape: "rigid",
+            },
+            Reason::Converged {
+                what: Progress::Formed,
+                shape: "rigid",
+                max_error: 0.1,
+                eps: 0.2,
+                ticks: 10,
+            },
+            Reason::Restore {
+                distance: None,
+                threshold: 9.0,
+                ticks: 10,
+                shape: "rigid",
+            },
+            Reason::Arrived {
+                tolerance: 0.2,
+                eps: 0.2,
+                ticks: 10,
+            },
+            Reason::Escape {
+                stall,
+                escape: 1,
+                of: 3,
+                sub_goal: Vec2::ZERO,
+            },
+            Reason::NextSubGoal {
+                sub_goal: Vec2::ZERO,
+            },
+            Reason::SubGoalDone {
+                reached: false,
+                window: 300,
+            },
+            Reason::Stalled {
+                stall,
+                escape_on: false,
+                tried: 0,
+            },
+        ];
+        for r in all {
+            assert_eq!(r.to_json()["kind"], r.kind(), "{r}");
+            assert!(!r.to_string().is_empty());
+        }
+    }
+}

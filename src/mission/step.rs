@@ -1,0 +1,259 @@
+//! One tick of Algorithm 2: the leader key point's step (formula 4 with the APF), the key points, the
+//! tracker (the improved PSO, or SOM), the measurements, the phase switches, the stall monitor.
+//! [`Stepper`] owns only scratch buffers: a fresh one mid-run changes nothing.
+
+use super::obstacles::dry_run;
+use super::world::{nearest_limit, World, FNV_OFFSET};
+use crate::apf::{self, FieldObstacle, LeaderField};
+use crate::assignment::Hungarian;
+use crate::geometry::{wrap_angle, Planar, Vec2};
+use crate::metrics::{formation_error, Sample, SeparationGrid};
+use crate::params::Params;
+use crate::pso;
+use crate::scenario::Tracker;
+use crate::som::{self, SomScratch};
+
+/// Reusable scratch buffers for stepping a [`World`].
+#[derive(Clone, Debug, Default)]
+pub struct Stepper {
+    pub(super) offsets: Vec<Vec2>,
+    pub(super) previous: Vec<Vec2>,
+    pub(super) order: Vec<usize>,
+    pub(super) points: Vec<Vec2>,
+    pub(super) hungarian: Hungarian,
+    som: SomScratch,
+    grid: SeparationGrid,
+}
+
+const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
+
+#[inline]
+fn fnv(h: u64, word: u64) -> u64 {
+    (h ^ word).wrapping_mul(FNV_PRIME)
+}
+
+/// One step of formula (4) for the leader key point at `q` towards `target`: `step_len` along the APF
+/// force, or onto the target when it is within a step (and the field, if any, points at it).
+pub(super) fn leader_step<O: FieldObstacle>(
+    obstacles: &mut [O],
+    q: Vec2,
+    target: Vec2,
+    p: &Params,
+    nearest: Option<(usize, f64)>,
+) -> (Vec2, LeaderField) {
+    let field = apf::leader_field(obstacles, q, target, p);
+    let rho = q.distance(target);
+    let in_range = nearest.is_some_and(|(_, d)| d <= p.influence_distance);
+    let toward = field.total.dot(target - q) > 0.0;
+    let next = if rho <= p.step_len && (!in_range || toward) {
+        target
+    } else {
+        q + field.total.unit_or_zero() * p.step_len
+    };
+    (next, field)
+}
+
+impl Stepper {
+    /// A stepper with empty scratch (it grows on the first steps, then stays).
+    pub fn new() -> Stepper {
+        Stepper::default()
+    }
+
+    /// Advances the world by one tick. Does nothing once the run has ended.
+    pub fn step(&mut self, w: &mut World) {
+        if w.is_done() {
+            return;
+        }
+        if w.tick >= w.params().max_ticks as u64 {
+            w.timed_out = true;
+            return;
+        }
+        w.tick += 1;
+        if w.phase != super::Phase::Forming {
+            w.advance_leader();
+        }
+        w.update_key_points(self);
+        self.previous.clear();
+        self.previous.extend_from_slice(&w.swarm.positions);
+        let p = &w.setup.params;
+        let s = &mut w.swarm;
+        match w.setup.tracker {
+            Tracker::Pso => {
+                let inertia = p.inertia(w.tick - w.phase_start);
+                let swarm = pso::Swarm {
+                    positions: &mut s.positions,
+                    velocities: &mut s.velocities,
+                    pbest: &mut s.pbest,
+                    errors: &mut s.errors,
+                    clearance: &mut s.clearance,
+                };
+                w.record.quarantined += pso::step(
+                    swarm,
+                    &w.formation.targets,
+                    &w.slots,
+                    p,
+                    inertia,
+                    &mut w.rng,
+                    w.watch,
+                    &mut w.terms,
+                ) as u64;
+            }
+            Tracker::Som | Tracker::SomExclusive => {
+                som::step(
+                    &mut s.positions,
+                    &w.formation.key_points,
+                    w.setup.tracker == Tracker::SomExclusive,
+                    w.tick - w.phase_start,
+                    &w.slots,
+                    p,
+                    &mut self.som,
+                    &mut s.clearance,
+                );
+                for (v, (x, x0)) in s
+                    .velocities
+                    .iter_mut()
+                    .zip(s.positions.iter().zip(&self.previous))
+                {
+                    *v = *x - *x0;
+                }
+            }
+        }
+        for (l, (x, x0)) in s
+            .path_lengths
+            .iter_mut()
+            .zip(s.positions.iter().zip(&self.previous))
+        {
+            *l += x.distance(*x0);
+        }
+        w.measure(self);
+        w.transitions(self);
+        w.stall_monitor();
+    }
+
+    /// Steps until the run ends (arrived, stalled or timed out).
+    pub fn run_to_end(&mut self, w: &mut World) {
+        while !w.is_done() {
+            self.step(w);
+        }
+    }
+}
+
+impl World {
+    /// Moves the leader key point by formula (4), turns the heading, marks the obstacles met.
+    fn advance_leader(&mut self) {
+        let target = self.current_goal();
+        let p = &self.setup.params;
+        let f = &mut self.formation;
+        let q = f.leader_key;
+        let (next, field) = leader_step(&mut self.slots, q, target, p, self.nearest);
+        self.field = field;
+        let moved = next - q;
+        if moved.length_squared() > 0.0 && next.is_finite() {
+            f.leader_key = next;
+            // A leader key point that steps backwards (oscillating in a trap) does not turn the
+            // formation round: only headings within ±90° of the current one are followed (ours).
+            let turn = wrap_angle(moved.heading() - f.heading);
+            if turn.abs() < std::f64::consts::FRAC_PI_2 {
+                f.heading = wrap_angle(f.heading + p.heading_gain * turn);
+            }
+            if p.trail {
+                f.trail.push(next);
+            }
+        }
+        self.nearest = apf::nearest(&self.slots, f.leader_key, p, nearest_limit(p));
+        for o in &mut self.slots {
+            if !o.met() && apf::hull_probe(o.body(), f.leader_key, p).is_some() {
+                o.set_met(true);
+            }
+        }
+    }
+
+    /// The path the leader key point would take from here under the APF as it stands (formula 4
+    /// repeated), up to `max_steps` or the goal: what an obstacle drag changes at once, paused or not.
+    /// Writes into `out` (cleared first); the world is not changed.
+    pub fn leader_preview(&self, max_steps: usize, out: &mut Vec<Vec2>) {
+        out.clear();
+        let p = &self.setup.params;
+        let target = self.current_goal();
+        let mut dry = dry_run(&self.slots);
+        let mut q = self.formation.leader_key;
+        out.push(q);
+        for _ in 0..max_steps {
+            let nearest = apf::nearest(&dry, q, p, nearest_limit(p));
+            let (next, _) = leader_step(&mut dry, q, target, p, nearest);
+            if !next.is_finite() || next == q {
+                break;
+            }
+            q = next;
+            out.push(q);
+            if q == target {
+                break;
+            }
+        }
+    }
+
+    /// Measures this tick: errors, clearance, separation, convergence, the history and the hash.
+    pub(super) fn measure(&mut self, st: &mut Stepper) {
+        let p = &self.setup.params;
+        let s = &mut self.swarm;
+        let key_points = &self.formation.key_points;
+        let som = self.setup.tracker != Tracker::Pso;
+        let mut max_e: f64 = 0.0;
+        let mut sum_e = 0.0;
+        let cap = p.influence_distance + p.auv_radius;
+        let mut min_c = cap;
+        let mut hits = 0u32;
+        for i in 0..s.positions.len() {
+            let e = if som {
+                let e = som::nearest_error(s.positions[i], key_points);
+                s.errors[i] = e;
+                e
+            } else {
+                s.errors[i]
+            };
+            max_e = max_e.max(e);
+            sum_e += e;
+            let c = s.clearance[i];
+            if c < p.auv_radius {
+                hits += 1;
+            }
+            min_c = min_c.min(c);
+        }
+        let n = s.positions.len();
+        let r = &mut self.record;
+        let hint = r.sample.min_separation + 2.0 * p.v_max;
+        let sep = st.grid.min_separation(&s.positions, p.spacing, hint);
+        let unmatched = if som {
+            som::unmatched(&s.positions, key_points, p.eps()) as u32
+        } else {
+            0
+        };
+        r.sample = Sample {
+            tick: self.tick,
+            max_error: max_e,
+            mean_error: sum_e / n as f64,
+            formation_error: formation_error(&s.positions, &self.formation.targets),
+            min_clearance: min_c,
+            min_separation: sep,
+            collisions: hits,
+            unmatched,
+        };
+        r.collisions += hits as u64;
+        r.min_clearance = r.min_clearance.min(min_c);
+        r.min_separation = r.min_separation.min(sep);
+        if max_e < p.eps() {
+            self.converged_run = self.converged_run.saturating_add(1);
+        } else {
+            self.converged_run = 0;
+        }
+        r.history
+            .record(r.sample, &s.errors, &s.positions, self.formation.leader_key);
+        // Two independent FNV lanes (x bits, y bits) so the multiplies do not wait on each other.
+        let (mut hx, mut hy) = (fnv(r.hash, self.tick), FNV_OFFSET);
+        for x in &s.positions {
+            hx = fnv(hx, x.x.to_bits());
+            hy = fnv(hy, x.y.to_bits());
+        }
+        r.hash = fnv(hx, hy);
+    }
+}

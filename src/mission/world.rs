@@ -1,0 +1,505 @@
+//! The whole state of one run, [`World`]: fields private to the mission, grouped by concern, read
+//! through accessors. A caller cannot lengthen a vector the stepper relies on, or move an obstacle
+//! without the checks of [`World::set_obstacle`].
+
+use super::escape::Guidance;
+use super::formation::Formation;
+use super::obstacles::Slot;
+use super::{Outcome, Phase, Reason};
+use crate::apf::{self, LeaderField};
+use crate::error::Error;
+use crate::formation::Shape;
+use crate::geometry::{Bounds, Vec2};
+use crate::metrics::{History, Sample, TRACKED_AUVS};
+use crate::obstacle::Obstacle;
+use crate::params::Params;
+use crate::pso::Terms;
+use crate::rng::SimRng;
+use crate::scenario::{Scenario, Start, Tracker};
+
+/// Something that happened, with its reason.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Event {
+    /// The tick it happened at.
+    pub tick: u64,
+    /// The phase from this tick on.
+    pub phase: Phase,
+    /// A phase change (else a note, such as a sub-goal escape).
+    pub change: bool,
+    /// Why, with the numbers it was decided on.
+    pub reason: Reason,
+    /// AUV positions at that tick (the first [`TRACKED_AUVS`]).
+    pub positions: Vec<Vec2>,
+    /// Key points at that tick, by slot (the first [`TRACKED_AUVS`]).
+    pub key_points: Vec<Vec2>,
+    /// The virtual formation's shape from that tick on.
+    pub shape: Shape,
+}
+
+impl Event {
+    /// Why, in words (the banner's, the log's and the CLI's text).
+    pub fn why(&self) -> String {
+        self.reason.to_string()
+    }
+}
+
+/// Most events kept; later ones are counted in [`World::events_dropped`].
+pub const MAX_EVENTS: usize = 256;
+
+/// The AUVs: every vector has one entry per AUV, for the whole run.
+#[derive(Clone, Debug)]
+pub(super) struct Swarm {
+    /// Positions `x_i`, m.
+    pub positions: Vec<Vec2>,
+    /// Per-tick displacements `v_i`, m/tick.
+    pub velocities: Vec<Vec2>,
+    /// Each AUV's best position `pbest_i`.
+    pub pbest: Vec<Vec2>,
+    /// Tracking error now, m.
+    pub errors: Vec<f64>,
+    /// Obstacle clearance now (centre to surface, capped at `Q* + r_auv`), m.
+    pub clearance: Vec<f64>,
+    /// Path length so far, m.
+    pub path_lengths: Vec<f64>,
+}
+
+impl Swarm {
+    fn new(positions: Vec<Vec2>) -> Swarm {
+        let n = positions.len();
+        Swarm {
+            velocities: vec![Vec2::ZERO; n],
+            pbest: positions.clone(),
+            positions,
+            errors: vec![0.0; n],
+            clearance: vec![0.0; n],
+            path_lengths: vec![0.0; n],
+        }
+    }
+}
+
+/// What has been measured so far, and the events.
+#[derive(Clone, Debug)]
+pub(super) struct Record {
+    /// AUV-ticks with clearance below `r_auv`.
+    pub collisions: u64,
+    /// Smallest clearance seen (capped), m.
+    pub min_clearance: f64,
+    /// Smallest separation seen (capped at `spacing`), m.
+    pub min_separation: f64,
+    /// This tick's measurements.
+    pub sample: Sample,
+    /// The decimated history.
+    pub history: History,
+    /// Phase changes and notes.
+    pub events: Vec<Event>,
+    /// Events not kept because the list was full.
+    pub events_dropped: u64,
+    /// AUV updates dropped as non-finite.
+    pub quarantined: u64,
+    /// FNV-1a over the bits of every position at every tick (see `step.rs`).
+    pub hash: u64,
+}
+
+/// The whole state of one run.
+#[derive(Clone, Debug)]
+pub struct World {
+    /// The scenario as it is now, but for its obstacles, which live in `slots` (its `obstacles` is
+    /// kept empty; [`World::scenario`] puts them back).
+    pub(super) setup: Scenario,
+    pub(super) slots: Vec<Slot>,
+    pub(super) tick: u64,
+    pub(super) phase: Phase,
+    pub(super) phase_start: u64,
+    pub(super) timed_out: bool,
+    /// Consecutive ticks with every error below eps.
+    pub(super) converged_run: u32,
+    /// Consecutive ticks with the leader beyond `Q* + hysteresis` (in the line).
+    pub(super) clear_run: u32,
+    pub(super) swarm: Swarm,
+    pub(super) formation: Formation,
+    /// The APF on the leader key point at the last tick.
+    pub(super) field: LeaderField,
+    /// The nearest obstacle to the leader key point and its hull distance.
+    pub(super) nearest: Option<(usize, f64)>,
+    /// The last PSO terms of the watched AUV.
+    pub(super) terms: Terms,
+    pub(super) watch: usize,
+    pub(super) guidance: Guidance,
+    pub(super) record: Record,
+    pub(super) rng: SimRng,
+}
+
+pub(super) const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+impl World {
+    /// A world at tick 0 for a scenario (validated here).
+    pub fn new(mut scenario: Scenario) -> Result<World, Error> {
+        scenario.validate()?;
+        let slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
+            .into_iter()
+            .map(Slot::new)
+            .collect();
+        let n = scenario.agents;
+        let mut rng = SimRng::new(scenario.seed);
+        let positions = match &scenario.start.positions {
+            Some(ps) => ps.clone(),
+            None => random_starts(&scenario, &slots, &mut rng),
+        };
+        let formation = Formation::new(&scenario);
+        let p = &scenario.params;
+        let guidance = Guidance::new(p);
+        let mut w = World {
+            slots,
+            tick: 0,
+            phase: Phase::Forming,
+            phase_start: 0,
+            timed_out: false,
+            converged_run: 0,
+            clear_run: 0,
+            swarm: Swarm::new(positions),
+            formation,
+            field: LeaderField::default(),
+            nearest: None,
+            terms: Terms::default(),
+            watch: 0,
+            guidance,
+            record: Record {
+                collisions: 0,
+                min_clearance: f64::INFINITY,
+                min_separation: f64::INFINITY,
+                sample: Sample::default(),
+                history: History::new(n),
+                events: Vec::with_capacity(16),
+                events_dropped: 0,
+                quarantined: 0,
+                hash: FNV_OFFSET,
+            },
+            rng,
+            setup: scenario,
+        };
+        let mut st = super::Stepper::default();
+        w.update_key_points(&mut st);
+        let p = &w.setup.params;
+        w.nearest = apf::nearest(&w.slots, w.formation.leader_key, p, nearest_limit(p));
+        let cap = p.influence_distance + p.auv_radius;
+        let s = &mut w.swarm;
+        for i in 0..n {
+            s.errors[i] = s.positions[i].distance(w.formation.targets[i]);
+            s.clearance[i] = w
+                .slots
+                .iter()
+                .map(|o| o.body().distance(s.positions[i]))
+                .fold(cap, f64::min);
+        }
+        w.record.sample.min_separation = p.spacing;
+        w.measure(&mut st);
+        let reason = Reason::Start {
+            agents: n,
+            given: w.setup.start.positions.is_some(),
+            tracker: w.setup.tracker.name(),
+            shape: w.setup.shape.name(),
+        };
+        w.record_event(Phase::Forming, true, reason);
+        Ok(w)
+    }
+
+    /// The scenario as it is now (with every edit of obstacles, goal and parameters).
+    pub fn scenario(&self) -> Scenario {
+        Scenario {
+            obstacles: self.slots.iter().map(|s| s.obstacle().clone()).collect(),
+            ..self.setup.clone()
+        }
+    }
+
+    /// The run's parameters.
+    pub fn params(&self) -> &Params {
+        &self.setup.params
+    }
+
+    /// The scenario's name.
+    pub fn name(&self) -> &str {
+        &self.setup.name
+    }
+
+    /// The seed.
+    pub fn seed(&self) -> u64 {
+        self.setup.seed
+    }
+
+    /// The tracker.
+    pub fn tracker(&self) -> Tracker {
+        self.setup.tracker
+    }
+
+    /// The scenario's shape (the one restored after the line).
+    pub fn shape(&self) -> &Shape {
+        &self.setup.shape
+    }
+
+    /// The shape the virtual formation has now (the scenario's, or the line).
+    pub fn shape_now(&self) -> &Shape {
+        &self.formation.shape_now
+    }
+
+    /// The goal of the leader key point.
+    pub fn goal(&self) -> Vec2 {
+        self.setup.goal
+    }
+
+    /// The world rectangle.
+    pub fn bounds(&self) -> Bounds {
+        self.setup.bounds
+    }
+
+    /// Where the run started.
+    pub fn start(&self) -> &Start {
+        &self.setup.start
+    }
+
+    /// The obstacles, each with what the mission remembers of it.
+    pub fn obstacles(&self) -> &[Slot] {
+        &self.slots
+    }
+
+    /// Obstacle `j` as the scenario gives it.
+    pub fn obstacle(&self, j: usize) -> Option<&Obstacle> {
+        self.slots.get(j).map(Slot::obstacle)
+    }
+
+    /// Number of AUVs.
+    pub fn agents(&self) -> usize {
+        self.swarm.positions.len()
+    }
+
+    /// Ticks run so far.
+    pub fn tick(&self) -> u64 {
+        self.tick
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The tick the current phase began.
+    pub fn phase_start(&self) -> u64 {
+        self.phase_start
+    }
+
+    /// AUV positions `x_i`, m.
+    pub fn positions(&self) -> &[Vec2] {
+        &self.swarm.positions
+    }
+
+    /// AUV per-tick displacements `v_i`, m/tick.
+    pub fn velocities(&self) -> &[Vec2] {
+        &self.swarm.velocities
+    }
+
+    /// Each AUV's best position `pbest_i`.
+    pub fn pbest(&self) -> &[Vec2] {
+        &self.swarm.pbest
+    }
+
+    /// Current tracking error per AUV, m.
+    pub fn errors(&self) -> &[f64] {
+        &self.swarm.errors
+    }
+
+    /// Current obstacle clearance per AUV (centre to surface, capped at `Q* + r_auv`), m.
+    pub fn clearance(&self) -> &[f64] {
+        &self.swarm.clearance
+    }
+
+    /// Path length per AUV so far, m.
+    pub fn path_lengths(&self) -> &[f64] {
+        &self.swarm.path_lengths
+    }
+
+    /// Key points `Tar_k`, by slot.
+    pub fn key_points(&self) -> &[Vec2] {
+        &self.formation.key_points
+    }
+
+    /// Each AUV's target: `targets()[i] = key_points()[slot_of()[i]]`.
+    pub fn targets(&self) -> &[Vec2] {
+        &self.formation.targets
+    }
+
+    /// `slot_of()[i]`: the key point AUV i tracks.
+    pub fn slot_of(&self) -> &[usize] {
+        &self.formation.slot_of
+    }
+
+    /// The leader key point `Tar_0`.
+    pub fn leader_key(&self) -> Vec2 {
+        self.formation.leader_key
+    }
+
+    /// The filtered formation heading `psi`, rad.
+    pub fn heading(&self) -> f64 {
+        self.formation.heading
+    }
+
+    /// The APF on the leader key point at the last tick.
+    pub fn field(&self) -> &LeaderField {
+        &self.field
+    }
+
+    /// The nearest obstacle to the leader key point and its hull distance (`None`: none within
+    /// twice `Q* + hysteresis`).
+    pub fn nearest(&self) -> Option<(usize, f64)> {
+        self.nearest
+    }
+
+    /// The last PSO terms of the watched AUV.
+    pub fn terms(&self) -> &Terms {
+        &self.terms
+    }
+
+    /// The AUV whose PSO terms are recorded.
+    pub fn watch(&self) -> usize {
+        self.watch
+    }
+
+    /// Watches AUV `i`'s PSO terms from the next tick on (ignored when there is no AUV `i`). The
+    /// trajectory does not depend on it.
+    pub fn set_watch(&mut self, i: usize) {
+        if i < self.agents() {
+            self.watch = i;
+        }
+    }
+
+    /// AUV-ticks with clearance below `r_auv`.
+    pub fn collisions(&self) -> u64 {
+        self.record.collisions
+    }
+
+    /// Smallest clearance seen (capped at `Q* + r_auv`), m.
+    pub fn min_clearance(&self) -> f64 {
+        self.record.min_clearance
+    }
+
+    /// Smallest separation seen (capped at `spacing`), m.
+    pub fn min_separation(&self) -> f64 {
+        self.record.min_separation
+    }
+
+    /// This tick's measurements.
+    pub fn sample(&self) -> &Sample {
+        &self.record.sample
+    }
+
+    /// The decimated history of the run.
+    pub fn history(&self) -> &History {
+        &self.record.history
+    }
+
+    /// Phase changes and notes, in order.
+    pub fn events(&self) -> &[Event] {
+        &self.record.events
+    }
+
+    /// Events not kept because the list was full.
+    pub fn events_dropped(&self) -> u64 {
+        self.record.events_dropped
+    }
+
+    /// AUV updates dropped as non-finite.
+    pub fn quarantined(&self) -> u64 {
+        self.record.quarantined
+    }
+
+    /// Hash of the trajectory so far: FNV-1a over the bits of every position at every tick (two
+    /// lanes, x and y, folded together each tick).
+    pub fn hash(&self) -> u64 {
+        self.record.hash
+    }
+
+    /// The goal the leader key point is attracted to now (a sub-goal while escaping).
+    pub fn current_goal(&self) -> Vec2 {
+        self.guidance.sub_goal.unwrap_or(self.setup.goal)
+    }
+
+    /// The escape sub-goal, while one is active.
+    pub fn sub_goal(&self) -> Option<Vec2> {
+        self.guidance.sub_goal
+    }
+
+    /// How the run stands.
+    pub fn outcome(&self) -> Outcome {
+        match self.phase {
+            Phase::Arrived => Outcome::Arrived,
+            Phase::Stalled => Outcome::Stalled,
+            _ if self.timed_out => Outcome::Timeout,
+            _ => Outcome::Running,
+        }
+    }
+
+    /// Whether the run has ended (arrived, stalled or timed out).
+    pub fn is_done(&self) -> bool {
+        self.outcome() != Outcome::Running
+    }
+
+    /// The phase changes so far.
+    pub fn phase_changes(&self) -> impl Iterator<Item = &Event> {
+        self.record.events.iter().filter(|e| e.change)
+    }
+
+    pub(super) fn record_event(&mut self, phase: Phase, change: bool, reason: Reason) {
+        if change {
+            self.phase = phase;
+            self.phase_start = self.tick;
+        }
+        let r = &mut self.record;
+        if r.events.len() >= MAX_EVENTS {
+            r.events_dropped += 1;
+            return;
+        }
+        let k = self.swarm.positions.len().min(TRACKED_AUVS);
+        r.events.push(Event {
+            tick: self.tick,
+            phase,
+            change,
+            reason,
+            positions: self.swarm.positions[..k].to_vec(),
+            key_points: self.formation.key_points[..k].to_vec(),
+            shape: self.formation.shape_now.clone(),
+        });
+    }
+
+    pub(super) fn converged(&self) -> bool {
+        self.converged_run >= self.setup.params.converge_ticks
+    }
+}
+
+/// How far the leader looks for its nearest obstacle: beyond twice `Q* + hysteresis` no switch can
+/// depend on it, and the banner just says "clear".
+pub(super) fn nearest_limit(p: &Params) -> f64 {
+    2.0 * (p.influence_distance + p.hysteresis)
+}
+
+/// Random starts in the scenario's start box: each at least 2.5·r_auv from the others and 2·r_auv
+/// clear of obstacles when that can be found in 64 tries.
+fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> Vec<Vec2> {
+    let r = s.params.auv_radius;
+    let (c, h) = (s.start.area_center, s.start.area_half);
+    let mut out: Vec<Vec2> = Vec::with_capacity(s.agents);
+    for _ in 0..s.agents {
+        let mut pick = c;
+        for _ in 0..64 {
+            let cand = Vec2::new(
+                rng.range(c.x - h.x, c.x + h.x),
+                rng.range(c.y - h.y, c.y + h.y),
+            );
+            pick = cand;
+            let apart = out.len() > 256 || out.iter().all(|o| o.distance(cand) >= 2.5 * r);
+            let clear = slots.iter().all(|o| o.body().distance(cand) >= 2.0 * r);
+            if apart && clear {
+                break;
+            }
+        }
+        out.push(pick);
+    }
+    out
+}
