@@ -33,6 +33,7 @@ pub mod params;
 pub mod pso;
 pub mod rng;
 pub mod scenario;
+pub mod session;
 pub mod som;
 
 pub use error::Error;
@@ -42,6 +43,7 @@ pub use mission::{Event, Outcome, Phase, Stepper, World};
 pub use obstacle::Obstacle;
 pub use params::Params;
 pub use scenario::{preset, Scenario, Tracker, PRESETS};
+pub use session::Session;
 pub mod figures;
 pub mod plot;
 pub mod report;

@@ -51,6 +51,8 @@ mod cli {
         },
         /// List the presets.
         Presets,
+        /// List every parameter: name, symbol, default, allowed values, unit, what it is.
+        Params,
         /// Write the paper's Figs. 1–5 as SVG files.
         Figures {
             /// Output folder (created if missing).
@@ -146,25 +148,11 @@ mod cli {
                 s.agents = n;
                 s.start.positions = None;
             }
-            if !self.params.is_empty() {
-                let mut v =
-                    serde_json::to_value(&s.params).map_err(|e| Error::input(e.to_string()))?;
-                for kv in &self.params {
-                    let (k, val) = kv.split_once('=').ok_or_else(|| {
-                        Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
-                    })?;
-                    if v.get(k).is_none() {
-                        return Err(Error::field(
-                            format!("params.{k}"),
-                            "no such parameter (see `shoal scenario` for the list)",
-                        ));
-                    }
-                    let parsed: serde_json::Value = serde_json::from_str(val)
-                        .unwrap_or_else(|_| serde_json::Value::String(val.to_string()));
-                    v[k] = parsed;
-                }
-                s.params = serde_json::from_value(v)
-                    .map_err(|e| Error::field("--param", e.to_string()))?;
+            for kv in &self.params {
+                let (k, val) = kv.split_once('=').ok_or_else(|| {
+                    Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
+                })?;
+                s.params = s.params.set(k, val)?;
             }
             s.validate()?;
             Ok(s)
@@ -199,6 +187,31 @@ mod cli {
             Command::Presets => {
                 for (name, what) in PRESETS {
                     w(&mut out, &format!("{name:<14} {what}\n"));
+                }
+            }
+            Command::Params => {
+                let d = serde_json::to_value(shoal::Params::default())
+                    .map_err(|e| Error::input(e.to_string()))?;
+                for i in shoal::params::TABLE {
+                    use shoal::params::Kind;
+                    let allowed = match i.kind {
+                        Kind::Real { lo, hi } => format!("[{lo}, {hi}]"),
+                        Kind::MaybeReal { lo, hi } => format!("[{lo}, {hi}] or none"),
+                        Kind::Count { lo, hi } => format!("whole [{lo}, {hi}]"),
+                        Kind::Switch => "true | false".to_string(),
+                        Kind::Choice { of } => of.join(" | "),
+                    };
+                    let line = format!(
+                        "{:<20} {:<15} {:<9} {:<26} {:<7} {} ({})\n",
+                        i.name,
+                        i.symbol,
+                        d[i.name].to_string(),
+                        allowed,
+                        i.unit,
+                        i.what,
+                        i.formula
+                    );
+                    w(&mut out, &line);
                 }
             }
             Command::Figures { out: dir, seed } => {

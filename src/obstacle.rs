@@ -88,6 +88,48 @@ impl Obstacle {
         }
     }
 
+    /// The obstacle kinds, as [`Obstacle::kind`] and [`Obstacle::example`] name them.
+    pub const KINDS: [&'static str; 4] = ["circle", "ellipse", "rectangle", "polygon"];
+
+    /// An example obstacle of a kind (one of [`Obstacle::KINDS`]) about `c`: what the page's "add"
+    /// buttons place.
+    pub fn example(kind: &str, c: Vec2) -> Result<Obstacle, Error> {
+        Ok(match kind {
+            "circle" => Obstacle::Circle {
+                center: c,
+                radius: 3.0,
+            },
+            "ellipse" => Obstacle::Ellipse {
+                center: c,
+                semi_axes: Vec2::new(5.0, 2.5),
+                angle: 0.3,
+            },
+            "rectangle" => Obstacle::Rectangle {
+                center: c,
+                size: Vec2::new(6.0, 4.0),
+                angle: 0.0,
+            },
+            "polygon" => Obstacle::Polygon {
+                vertices: vec![
+                    c + Vec2::new(-4.0, -3.0),
+                    c + Vec2::new(4.0, -3.0),
+                    c + Vec2::new(4.0, 3.0),
+                    c + Vec2::new(0.0, 0.5),
+                    c + Vec2::new(-4.0, 3.0),
+                ],
+            },
+            _ => {
+                return Err(Error::field(
+                    "obstacle",
+                    format!(
+                        "unknown obstacle kind {kind:?}; expected {}",
+                        Self::KINDS.join(", ")
+                    ),
+                ))
+            }
+        })
+    }
+
     /// Short name of the kind, as in scenario files.
     pub fn kind(&self) -> &'static str {
         match self {

@@ -670,6 +670,45 @@ impl Default for Overlays {
     }
 }
 
+impl Overlays {
+    /// The overlays' names, as the page and [`Overlays::set`] use them.
+    pub const NAMES: [&'static str; 8] = [
+        "trails",
+        "formation",
+        "rings",
+        "field",
+        "labels",
+        "heat",
+        "forces",
+        "pso",
+    ];
+
+    /// Switches an overlay by its name (one of [`Overlays::NAMES`]).
+    pub fn set(&mut self, name: &str, on: bool) -> Result<(), crate::Error> {
+        let flag = match name {
+            "trails" => &mut self.trails,
+            "formation" => &mut self.formation,
+            "rings" => &mut self.rings,
+            "field" => &mut self.field_direction,
+            "labels" => &mut self.labels,
+            "heat" => &mut self.heat_map,
+            "forces" => &mut self.forces,
+            "pso" => &mut self.pso_terms,
+            _ => {
+                return Err(crate::Error::field(
+                    "overlay",
+                    format!(
+                        "unknown overlay {name:?}; expected one of {}",
+                        Self::NAMES.join(", ")
+                    ),
+                ))
+            }
+        };
+        *flag = on;
+        Ok(())
+    }
+}
+
 /// The world as a scene: obstacles, rings, trails, the virtual formation, AUVs, the goal, the APF
 /// direction of the leader key point and a phase caption.
 pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scene {

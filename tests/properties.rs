@@ -4,7 +4,7 @@
 
 use proptest::prelude::*;
 use shoal::mission::{Stepper, World};
-use shoal::params::{Assignment, RANGES, SAFE_ENVELOPE};
+use shoal::params::{Assignment, Kind, SAFE_ENVELOPE, TABLE};
 use shoal::scenario::{preset, Scenario, Tracker};
 use shoal::Planar;
 use shoal::{Obstacle, Shape, Vec2};
@@ -139,11 +139,23 @@ proptest! {
     }
 
     #[test]
-    fn out_of_range_parameters_are_refused_by_name(k in 0usize..RANGES.len(), below in any::<bool>(), by in 0.001..1000.0f64) {
-        let (field, lo, hi, _) = RANGES[k];
+    fn out_of_range_parameters_are_refused_by_name(k in 0usize..TABLE.len(), below in any::<bool>(), by in 0.001..1000.0f64) {
+        let (field, lo, hi) = match TABLE[k].kind {
+            Kind::Real { lo, hi } | Kind::MaybeReal { lo, hi } => (TABLE[k].name, lo, hi),
+            Kind::Count { lo, hi } => (TABLE[k].name, lo as f64, hi as f64),
+            Kind::Switch | Kind::Choice { .. } => return Ok(()),
+        };
         let mut v = serde_json::to_value(preset("paper").unwrap()).unwrap();
-        let bad = if below { lo - by } else { hi + by };
-        v["params"][field] = serde_json::json!(bad);
+        v["params"][field] = if let Kind::Count { .. } = TABLE[k].kind {
+            // Whole numbers stay whole; below 0 is a type error, not a range error.
+            if below && lo < 1.0 {
+                return Ok(());
+            }
+            let bad = if below { lo - 1.0 } else { hi + by.ceil() };
+            serde_json::json!(bad as u64)
+        } else {
+            serde_json::json!(if below { lo - by } else { hi + by })
+        };
         let e = Scenario::from_json(&v.to_string()).unwrap_err();
         prop_assert_eq!(e.field.as_deref(), Some(&*format!("params.{field}")), "{}", e);
     }

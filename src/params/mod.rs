@@ -2,8 +2,13 @@
 //!
 //! Units: metres, and ticks (one PSO iteration and one key-point update, formula 4). The defaults were
 //! chosen by measurement (`shoal trials` over 1,000 seeds of the `paper` preset; the table is in the
-//! README). Each field says which formula it belongs to; the ranges in [`Params::validate`] are the ones
-//! the property tests sample from (`tests/properties.rs`).
+//! README). Each field says which formula it belongs to. What each may take, its symbol and words live
+//! in one place, [`TABLE`]: validation, `--param`, the page's controls and the property tests all read
+//! it.
+
+mod table;
+
+pub use table::{info, Info, Kind, TABLE};
 
 use crate::error::{check_count, check_range, Error};
 use serde::{Deserialize, Serialize};
@@ -169,49 +174,6 @@ impl Default for Params {
     }
 }
 
-/// The allowed range of each numeric field: `(field, lo, hi, unit)`. One table, read by
-/// [`Params::validate`], by the CLI's help and by the property tests.
-pub const RANGES: &[(&str, f64, f64, &str)] = &[
-    ("auv_radius", 0.01, 10.0, "m"),
-    ("v_max", 0.001, 10.0, "m/tick"),
-    ("spacing", 0.1, 100.0, "m"),
-    ("step_len", 0.001, 5.0, "m/tick"),
-    ("heading_gain", 0.01, 1.0, ""),
-    ("w", 0.0, 1.2, ""),
-    ("w_final", 0.0, 1.2, ""),
-    ("c1", 0.0, 4.0, ""),
-    ("c2", 0.05, 4.0, ""),
-    ("eps_ratio", 0.001, 1.0, ""),
-    ("xi", 0.001, 1000.0, ""),
-    ("d_star", 0.1, 10000.0, "m"),
-    ("eta", 0.0, 10000.0, ""),
-    ("influence_distance", 0.1, 1000.0, "m"),
-    ("d_min", 0.001, 1.0, "m"),
-    ("k_rep", 0.0, 10.0, ""),
-    ("ge_cui_n", 0.0, 4.0, ""),
-    ("vortex_gain", 0.0, 10.0, ""),
-    ("stall_progress", 0.0, 1000.0, "m"),
-    ("hysteresis", 0.0, 100.0, "m"),
-    ("width_margin", 0.0, 100.0, "m"),
-    ("goal_tolerance", 0.001, 100.0, "m"),
-    ("som_beta", 0.001, 1.0, ""),
-    ("som_radius", 0.0, 1000.0, "m"),
-    ("som_gain", 0.001, 1000.0, "m"),
-    ("som_alpha", 0.0, 0.99, ""),
-    ("som_snap", 0.0, 10.0, "m"),
-];
-
-/// The allowed range of each whole-number field: `(field, lo, hi)`.
-pub const COUNT_RANGES: &[(&str, u64, u64)] = &[
-    ("morph_ticks", 0, 10_000),
-    ("w_decay_ticks", 1, 1_000_000),
-    ("converge_ticks", 1, 10_000),
-    ("stall_window", 10, 1_000_000),
-    ("max_escapes", 0, 100),
-    ("max_ticks", 1, 100_000_000),
-    ("som_shrink_ticks", 1, 1_000_000),
-];
-
 /// The envelope within which the engine promises that no AUV ever comes closer than `r_auv` to an
 /// obstacle and that no state goes NaN or infinite, for any obstacle layout that leaves the start box
 /// and the goal free (`tests/properties.rs` samples exactly these ranges, with every option on or off,
@@ -269,8 +231,9 @@ impl Params {
         })
     }
 
-    fn get_count(&self, field: &str) -> u64 {
-        match field {
+    /// The value of a whole-number field by name.
+    pub fn get_count(&self, field: &str) -> Option<u64> {
+        Some(match field {
             "morph_ticks" => self.morph_ticks as u64,
             "w_decay_ticks" => self.w_decay_ticks as u64,
             "converge_ticks" => self.converge_ticks as u64,
@@ -278,20 +241,28 @@ impl Params {
             "max_escapes" => self.max_escapes as u64,
             "max_ticks" => self.max_ticks as u64,
             "som_shrink_ticks" => self.som_shrink_ticks as u64,
-            _ => 0,
-        }
+            _ => return None,
+        })
     }
 
-    /// Checks every field against [`RANGES`] and the rules between fields. The message names the
+    /// Checks every field against [`TABLE`] and the rules between fields. The message names the
     /// field (as `params.NAME`) and the allowed range.
     pub fn validate(&self) -> Result<(), Error> {
-        for &(field, lo, hi, unit) in RANGES {
-            if let Some(v) = self.get(field) {
-                check_range(&format!("params.{field}"), v, lo, hi, unit)?;
+        for i in TABLE {
+            let field = format!("params.{}", i.name);
+            match i.kind {
+                Kind::Real { lo, hi } | Kind::MaybeReal { lo, hi } => {
+                    if let Some(v) = self.get(i.name) {
+                        check_range(&field, v, lo, hi, i.unit)?;
+                    }
+                }
+                Kind::Count { lo, hi } => {
+                    if let Some(v) = self.get_count(i.name) {
+                        check_count(&field, v, lo, hi)?;
+                    }
+                }
+                Kind::Switch | Kind::Choice { .. } => {}
             }
-        }
-        for &(field, lo, hi) in COUNT_RANGES {
-            check_count(&format!("params.{field}"), self.get_count(field), lo, hi)?;
         }
         if self.v_max < MIN_VMAX_OVER_STEP * self.step_len {
             return Err(Error::field(
@@ -316,6 +287,64 @@ impl Params {
         Ok(())
     }
 
+    /// These parameters with one changed by name, from text as a person types it: a number (`0.3`,
+    /// `1e-2`), a whole number, `true`/`false`, a choice's name, or (where a value may be absent)
+    /// `none`, `null` or nothing. The one way the CLI's `--param` and the page's controls set a
+    /// parameter. Refused with a message naming `params.NAME` when the name is unknown, the text does
+    /// not parse, or the result is invalid (range, or a rule between fields); `self` is unchanged.
+    pub fn set(&self, name: &str, text: &str) -> Result<Params, Error> {
+        let field = format!("params.{name}");
+        let Some(i) = info(name) else {
+            return Err(Error::field(
+                field,
+                "no such parameter (`shoal params` lists them)",
+            ));
+        };
+        let t = text.trim();
+        let value = match i.kind {
+            Kind::Real { .. } => serde_json::Value::from(parse_real(&field, t)?),
+            Kind::MaybeReal { .. } => match t {
+                "" | "none" | "null" => serde_json::Value::Null,
+                _ => serde_json::Value::from(parse_real(&field, t)?),
+            },
+            Kind::Count { lo, hi } => match t.parse::<u64>() {
+                Ok(v) if (lo..=hi).contains(&v) => serde_json::Value::from(v),
+                _ => {
+                    return Err(Error::field(
+                        field,
+                        format!("must be a whole number in [{lo}, {hi}], got {t:?}"),
+                    ))
+                }
+            },
+            Kind::Switch => match t {
+                "true" | "on" | "1" => serde_json::Value::Bool(true),
+                "false" | "off" | "0" => serde_json::Value::Bool(false),
+                _ => {
+                    return Err(Error::field(
+                        field,
+                        format!("must be true or false, got {t:?}"),
+                    ))
+                }
+            },
+            Kind::Choice { of } => {
+                let t = t.trim_matches('"');
+                if !of.contains(&t) {
+                    return Err(Error::field(
+                        field,
+                        format!("must be one of {}, got {t:?}", of.join(", ")),
+                    ));
+                }
+                serde_json::Value::from(t)
+            }
+        };
+        let mut v = serde_json::to_value(self).map_err(|e| Error::field(&*field, e.to_string()))?;
+        v[name] = value;
+        let p: Params =
+            serde_json::from_value(v).map_err(|e| Error::field(&*field, e.to_string()))?;
+        p.validate()?;
+        Ok(p)
+    }
+
     /// The convergence threshold `eps`, m.
     pub fn eps(&self) -> f64 {
         self.eps_ratio * self.spacing
@@ -333,6 +362,17 @@ impl Params {
     }
 }
 
+/// A finite number from text, or an error naming the field.
+fn parse_real(field: &str, t: &str) -> Result<f64, Error> {
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(Error::field(
+            field,
+            format!("must be a finite number, got {t:?}"),
+        )),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -344,13 +384,75 @@ mod tests {
 
     #[test]
     fn every_range_names_its_field() {
-        for &(field, lo, _, _) in RANGES {
+        for i in TABLE {
+            let Kind::Real { lo, .. } = i.kind else {
+                continue;
+            };
             let mut json = serde_json::to_value(Params::default()).unwrap();
-            json[field] = serde_json::json!(lo - 1.0);
+            json[i.name] = serde_json::json!(lo - 1.0);
             let p: Params = serde_json::from_value(json).unwrap();
             let e = p.validate().unwrap_err();
-            assert_eq!(e.field.as_deref(), Some(&*format!("params.{field}")), "{e}");
+            assert_eq!(
+                e.field.as_deref(),
+                Some(&*format!("params.{}", i.name)),
+                "{e}"
+            );
         }
+    }
+
+    #[test]
+    fn the_table_covers_every_field_once() {
+        let json = serde_json::to_value(Params::default()).unwrap();
+        let fields = json.as_object().unwrap();
+        assert_eq!(fields.len(), TABLE.len());
+        for i in TABLE {
+            assert!(fields.contains_key(i.name), "{} is not a field", i.name);
+            assert_eq!(TABLE.iter().filter(|j| j.name == i.name).count(), 1);
+            // Every default is allowed, and sits within the page's slider.
+            let d = Params::default();
+            if let (Some(v), Some((lo, hi, _))) = (d.get(i.name), i.page) {
+                assert!(
+                    v >= lo && v <= hi,
+                    "{}: default {v} outside its slider",
+                    i.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn set_parses_every_kind_and_names_the_field() {
+        let p = Params::default();
+        assert_eq!(p.set("w", " 0.7 ").unwrap().w, 0.7);
+        assert_eq!(p.set("w_final", "0.4").unwrap().w_final, Some(0.4));
+        assert_eq!(p.set("w_final", "").unwrap().w_final, None);
+        assert_eq!(p.set("morph_ticks", "20").unwrap().morph_ticks, 20);
+        assert!(p.set("vortex", "true").unwrap().vortex);
+        assert_eq!(
+            p.set("assignment", "optimal").unwrap().assignment,
+            Assignment::Optimal
+        );
+        for (name, text) in [
+            ("w", "abc"),
+            ("w", ""),
+            ("w", "1e309"),
+            ("w", "NaN"),
+            ("w", "2"),
+            ("morph_ticks", "-1"),
+            ("morph_ticks", "1.5"),
+            ("vortex", "yes"),
+            ("assignment", "best"),
+            ("v_max", "0.1"),
+        ] {
+            let e = p.set(name, text).unwrap_err();
+            assert_eq!(
+                e.field.as_deref(),
+                Some(&*format!("params.{name}")),
+                "{name}={text}: {e}"
+            );
+        }
+        let e = p.set("nope", "1").unwrap_err().to_string();
+        assert!(e.starts_with("params.nope: no such parameter"), "{e}");
     }
 
     #[test]

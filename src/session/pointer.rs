@@ -1,0 +1,231 @@
+//! Pointer and keyboard editing: what is under a pointer, dragging it, the keyboard's moves,
+//! resizes, rotations and deletions of the selection, adding obstacles, placing key points. Pointer
+//! positions are canvas pixels (CSS); the tolerances are in pixels, so hitting feels the same at any
+//! scale.
+
+use super::Session;
+use crate::error::Error;
+use crate::formation::MAX_SHAPE_POINTS;
+use crate::geometry::Vec2;
+use crate::obstacle::Obstacle;
+use crate::scenario::Scenario;
+
+/// What a pointer or the keyboard has selected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pick {
+    /// Obstacle `j`.
+    Obstacle(usize),
+    /// The goal.
+    Goal,
+    /// The start (the leader's start and the start box with it).
+    Start,
+}
+
+/// Pick radius around the goal and the start, px; obstacles are hit within half of it.
+const HIT_PX: f64 = 10.0;
+/// Hover radius around an AUV (to watch its PSO terms), px.
+const HOVER_PX: f64 = 12.0;
+/// The keyboard's move, m (with Shift: [`BIG_MOVE_M`]).
+const MOVE_M: f64 = 0.5;
+const BIG_MOVE_M: f64 = 5.0;
+/// The keyboard's resize factor and rotation.
+const SCALE: f64 = 1.1;
+const TURN_DEG: f64 = 10.0;
+
+impl Session {
+    /// What lies under world point `at` within the pick tolerance: the goal first, then the
+    /// obstacles from the top (last drawn) down, then the start.
+    pub fn hit(&self, at: Vec2) -> Option<Pick> {
+        let tol = HIT_PX / self.view().scale;
+        if at.distance(self.world.goal()) <= tol {
+            return Some(Pick::Goal);
+        }
+        for (j, o) in self.world.obstacles().iter().enumerate().rev() {
+            if o.body().distance(at) <= tol * 0.5 {
+                return Some(Pick::Obstacle(j));
+            }
+        }
+        if at.distance(self.initial.start.leader) <= tol {
+            return Some(Pick::Start);
+        }
+        None
+    }
+
+    /// The selection.
+    pub fn selected(&self) -> Option<Pick> {
+        self.selected
+    }
+
+    /// Where a pick is, m.
+    pub(super) fn pick_point(&self, pick: Pick) -> Vec2 {
+        match pick {
+            Pick::Obstacle(j) => self.world.obstacle(j).map_or(Vec2::ZERO, |o| o.center()),
+            Pick::Goal => self.world.goal(),
+            Pick::Start => self.initial.start.leader,
+        }
+    }
+
+    /// Pointer pressed at canvas pixel `px`: while placing, adds a key point; otherwise selects and
+    /// starts dragging what is under it. Returns what happened in words (`"obstacle 1 (rectangle)"`,
+    /// `"goal"`, `"start"`, `"key point 3 placed"`), or an empty string.
+    pub fn pointer_down(&mut self, px: Vec2) -> String {
+        let at = self.view().world(px);
+        if let Some(pts) = &mut self.placing {
+            if pts.len() < MAX_SHAPE_POINTS {
+                pts.push(at);
+            }
+            return format!("key point {} placed", pts.len());
+        }
+        self.selected = self.hit(at);
+        self.drag = self.selected.map(|p| (p, at));
+        self.describe()
+    }
+
+    /// Pointer moved to canvas pixel `px`: moves what is dragged, or (not dragging) watches the AUV
+    /// under it. A refused move (an obstacle onto an AUV, the goal into an obstacle) returns the
+    /// reason; the object stays where it was and the drag goes on from there.
+    pub fn pointer_move(&mut self, px: Vec2) -> Result<(), Error> {
+        let at = self.view().world(px);
+        if let Some((pick, from)) = self.drag {
+            self.move_pick(pick, at - from)?;
+            self.drag = Some((pick, at));
+            return Ok(());
+        }
+        let tol = HOVER_PX / self.view().scale;
+        let under = self
+            .world
+            .positions()
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i, p.distance(at)))
+            .filter(|(_, d)| *d <= tol)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, _)) = under {
+            self.world.set_watch(i);
+        }
+        Ok(())
+    }
+
+    /// Pointer released: the drag ends.
+    pub fn pointer_up(&mut self) {
+        self.drag = None;
+    }
+
+    fn move_pick(&mut self, pick: Pick, delta: Vec2) -> Result<(), Error> {
+        match pick {
+            Pick::Obstacle(j) => {
+                let o = self.obstacle(j)?.translated(delta);
+                self.edit(|w| w.set_obstacle(j, o))
+            }
+            Pick::Goal => {
+                let g = self.world.goal() + delta;
+                self.edit(|w| w.set_goal(g))
+            }
+            Pick::Start => {
+                let mut s: Scenario = self.initial.clone();
+                s.start.leader += delta;
+                s.start.area_center += delta;
+                if let Some(ps) = &mut s.start.positions {
+                    ps.iter_mut().for_each(|p| *p += delta);
+                }
+                let sel = self.selected;
+                self.restart(s)?;
+                self.selected = sel;
+                Ok(())
+            }
+        }
+    }
+
+    fn obstacle(&self, j: usize) -> Result<&Obstacle, Error> {
+        self.world
+            .obstacle(j)
+            .ok_or_else(|| Error::field("obstacle", format!("no obstacle {j}")))
+    }
+
+    /// What is selected, in words (empty when nothing is).
+    pub fn describe(&self) -> String {
+        match self.selected {
+            Some(Pick::Obstacle(j)) => self
+                .world
+                .obstacle(j)
+                .map_or_else(String::new, |o| format!("obstacle {j} ({})", o.kind())),
+            Some(Pick::Goal) => "goal".into(),
+            Some(Pick::Start) => "start".into(),
+            None => String::new(),
+        }
+    }
+
+    /// Selects the next object (Tab): obstacles in order, then the goal, then the start, then round.
+    pub fn select_next(&mut self) -> String {
+        let m = self.world.obstacles().len();
+        let k = match self.selected {
+            None => 0,
+            Some(Pick::Obstacle(j)) => j + 1,
+            Some(Pick::Goal) => m + 1,
+            Some(Pick::Start) => 0,
+        };
+        self.selected = Some(match k {
+            k if k < m => Pick::Obstacle(k),
+            k if k == m => Pick::Goal,
+            _ => Pick::Start,
+        });
+        self.describe()
+    }
+
+    /// A keyboard edit of the selection: `ArrowLeft/Right/Up/Down` move it by 0.5 m (with `big`,
+    /// 5 m); on an obstacle `+`/`-` scale it by 10 %, `r`/`R` rotate it by ±10°, `Delete` removes it.
+    /// Other keys, or no selection, change nothing.
+    pub fn key(&mut self, key: &str, big: bool) -> Result<(), Error> {
+        let Some(pick) = self.selected else {
+            return Ok(());
+        };
+        let d = if big { BIG_MOVE_M } else { MOVE_M };
+        let delta = match key {
+            "ArrowLeft" => Some(Vec2::new(-d, 0.0)),
+            "ArrowRight" => Some(Vec2::new(d, 0.0)),
+            "ArrowUp" => Some(Vec2::new(0.0, d)),
+            "ArrowDown" => Some(Vec2::new(0.0, -d)),
+            _ => None,
+        };
+        if let Some(delta) = delta {
+            return self.move_pick(pick, delta);
+        }
+        let Pick::Obstacle(j) = pick else {
+            return Ok(());
+        };
+        let o = self.obstacle(j)?;
+        let turn = TURN_DEG.to_radians();
+        let changed = match key {
+            "+" | "=" => o.scaled(SCALE),
+            "-" | "_" => o.scaled(1.0 / SCALE),
+            "r" => o.rotated(turn),
+            "R" => o.rotated(-turn),
+            "Delete" | "Backspace" => {
+                self.edit(|w| w.remove_obstacle(j))?;
+                self.selected = None;
+                return Ok(());
+            }
+            _ => return Ok(()),
+        };
+        self.edit(|w| w.set_obstacle(j, changed))
+    }
+
+    /// Adds an example obstacle of a kind (`circle`, `ellipse`, `rectangle`, `polygon`) above the
+    /// middle of the world and selects it. Returns the selection in words.
+    pub fn add_obstacle(&mut self, kind: &str) -> Result<String, Error> {
+        let b = self.world.bounds();
+        let c = (b.min + b.max) * 0.5 + Vec2::new(0.0, (b.max.y - b.min.y) * 0.3);
+        let o = Obstacle::example(kind, c)?;
+        let j = self.edit(|w| w.add_obstacle(o))?;
+        self.selected = Some(Pick::Obstacle(j));
+        Ok(self.describe())
+    }
+
+    /// Starts placing key points by clicks: each [`Session::pointer_down`] then adds one (the first
+    /// is the leader's) instead of selecting.
+    pub fn start_placing(&mut self) {
+        self.placing = Some(Vec::new());
+        self.selected = None;
+        self.drag = None;
+    }
+}
