@@ -1,104 +1,94 @@
-// The parameter controls: a slider and a number field per numeric parameter, each labelled with its
-// symbol and the formula it belongs to; switches for the options. The engine validates every value;
-// a refused one shows its message beside the field and the run keeps the last good value.
+// The parameter controls, built from the engine's own table (`paramTable()`: name, symbol, words,
+// formula, unit, allowed values, slider span): a slider and a number field per numeric parameter the
+// page shows, a switch per option, a choice list for the assignment. The engine parses and validates
+// every value; a refused one shows its message beside the field and the run keeps the last good one.
+import { app } from './engine.js';
+import { paramTable } from './pkg/shoal.js';
 
-// [name in the scenario file, symbol, what it is, slider min, max, step]
-export const PARAMS = [
-  ['xi', 'ξ', 'attractive gain, formula (2)', 0.1, 5, 0.1],
-  ['d_star', 'd*', 'attraction bound distance, formula (2), m', 1, 40, 0.5],
-  ['eta', 'η', 'repulsive gain, formula (3)', 0, 100, 1],
-  ['influence_distance', 'Q*', 'obstacle-effect distance, formula (3) and Algorithm 2, m', 1, 20, 0.5],
-  ['d_min', 'd_min', 'smallest distance in the repulsion, m', 0.01, 0.5, 0.01],
-  ['k_rep', 'k_rep', 'repulsion every AUV feels', 0, 0.1, 0.001],
-  ['step_len', 'step', 'key-point step per tick, formula (4), m', 0.02, 0.5, 0.01],
-  ['v_max', 'v_max', 'largest AUV step per tick (≥ 1.5 × step), m', 0.03, 1, 0.01],
-  ['w', 'w', 'PSO inertia weight', 0, 1.2, 0.01],
-  ['c1', 'c1', 'PSO cognitive gain (towards pbest)', 0, 4, 0.05],
-  ['c2', 'c2', 'PSO social gain (towards the own key point)', 0.05, 4, 0.05],
-  ['spacing', 's', 'key-point spacing of every shape, m', 1, 10, 0.1],
-  ['auv_radius', 'r_auv', 'AUV safety radius, m', 0.1, 2, 0.05],
-  ['hysteresis', 'h', 'restore only beyond Q* + h, m', 0, 10, 0.5],
-  ['morph_ticks', 'M', 'smooth morph length, ticks (0: switch at once, the paper)', 0, 200, 1],
-];
-
-const SWITCHES = [
-  ['ge_cui', 'Ge–Cui goal-aware repulsion'],
-  ['vortex', 'Vortex (rotational) repulsion'],
-  ['escape', 'Escape stalls by a virtual sub-goal'],
-  ['trail', 'Line followers on the leader’s path'],
-  ['width_aware', 'Collapse only where the corridor is too narrow'],
-];
+let table = [];
 
 function id(name) { return `param-${name}`; }
 
-export function buildParams(box, pg, attempt, changed) {
-  for (const [name, sym, what, lo, hi, step] of PARAMS) {
-    const row = document.createElement('div');
-    row.className = 'param';
-    const label = document.createElement('label');
-    label.htmlFor = id(name);
-    label.textContent = `${sym} — ${what}`;
-    const range = document.createElement('input');
-    range.type = 'range';
-    Object.assign(range, { min: lo, max: hi, step });
-    range.setAttribute('aria-label', `${sym} slider`);
-    const num = document.createElement('input');
-    num.type = 'number';
-    num.id = id(name);
-    num.step = String(step);
-    const err = document.createElement('span');
-    err.className = 'param-error';
-    err.setAttribute('aria-live', 'polite');
-    const set = (text) => {
-      try {
-        pg.setParam(name, text);
-        err.textContent = '';
-        changed();
-      } catch (e) {
-        err.textContent = String(e.message || e);
-      }
-      refreshParams(pg);
-    };
-    range.addEventListener('input', () => set(range.value));
-    num.addEventListener('change', () => set(num.value === '' ? 'null' : num.value));
-    row.append(label, range, num, err);
+function label(p) {
+  const unit = p.unit ? `, ${p.unit}` : '';
+  return p.symbol === p.name ? `${p.what} (${p.formula})` : `${p.symbol} — ${p.what}, ${p.formula}${unit}`;
+}
+
+function errorBox() {
+  const err = document.createElement('span');
+  err.className = 'param-error';
+  err.setAttribute('aria-live', 'polite');
+  return err;
+}
+
+export function buildParams(box, changed) {
+  table = JSON.parse(paramTable()).filter((p) => p.page);
+  const set = (name, text, err) => {
+    try {
+      app.pg.setParam(name, text);
+      err.textContent = '';
+      changed();
+    } catch (e) {
+      err.textContent = String(e.message || e);
+    }
+    refreshParams();
+  };
+  for (const p of table) {
+    const t = p.kind.type;
+    const row = document.createElement(t === 'switch' ? 'label' : 'div');
+    const err = errorBox();
+    if (t === 'real' || t === 'count') {
+      const [lo, hi, step] = p.page;
+      row.className = 'param';
+      const l = document.createElement('label');
+      l.htmlFor = id(p.name);
+      l.textContent = label(p);
+      const range = document.createElement('input');
+      range.type = 'range';
+      Object.assign(range, { min: lo, max: hi, step });
+      range.setAttribute('aria-label', `${p.symbol} slider`);
+      const num = document.createElement('input');
+      num.type = 'number';
+      num.id = id(p.name);
+      num.step = String(step);
+      Object.assign(num, { min: p.kind.lo, max: p.kind.hi });
+      range.addEventListener('input', () => set(p.name, range.value, err));
+      num.addEventListener('change', () => set(p.name, num.value, err));
+      row.append(l, range, num, err);
+    } else if (t === 'choice') {
+      row.className = 'param';
+      const l = document.createElement('label');
+      l.htmlFor = id(p.name);
+      l.textContent = label(p);
+      const sel = document.createElement('select');
+      sel.id = id(p.name);
+      sel.append(...p.kind.of.map((v) => new Option(v, v)));
+      sel.addEventListener('change', () => set(p.name, sel.value, err));
+      row.append(l, sel, err);
+    } else {
+      row.className = 'switch';
+      const c = document.createElement('input');
+      c.type = 'checkbox';
+      c.id = id(p.name);
+      c.addEventListener('change', () => set(p.name, String(c.checked), err));
+      row.append(c, ` ${label(p)}`, err);
+    }
     box.append(row);
-  }
-  const assignment = document.createElement('div');
-  assignment.className = 'param';
-  const al = document.createElement('label');
-  al.htmlFor = id('assignment');
-  al.textContent = 'Assignment of AUVs to key points';
-  const sel = document.createElement('select');
-  sel.id = id('assignment');
-  sel.append(new Option('fixed (the paper)', 'fixed'), new Option('optimal (Hungarian)', 'optimal'));
-  sel.addEventListener('change', () => attempt(() => { pg.setParam('assignment', JSON.stringify(sel.value)); changed(); }));
-  assignment.append(al, sel);
-  box.append(assignment);
-  for (const [name, text] of SWITCHES) {
-    const l = document.createElement('label');
-    l.className = 'switch';
-    const c = document.createElement('input');
-    c.type = 'checkbox';
-    c.id = id(name);
-    c.addEventListener('change', () => attempt(() => { pg.setParam(name, String(c.checked)); changed(); }));
-    l.append(c, ` ${text}`);
-    box.append(l);
   }
 }
 
-export function refreshParams(pg) {
-  const p = JSON.parse(pg.paramsJson());
-  for (const [name] of PARAMS) {
-    const num = document.getElementById(id(name));
-    if (!num) continue;
-    num.value = String(p[name]);
-    num.previousElementSibling.value = String(p[name]);
+/** Shows the running values (after any change, refused or not). */
+export function refreshParams() {
+  const v = JSON.parse(app.pg.paramsJson());
+  for (const p of table) {
+    const el = document.getElementById(id(p.name));
+    if (!el) continue;
+    const t = p.kind.type;
+    if (t === 'switch') el.checked = Boolean(v[p.name]);
+    else if (t === 'choice') el.value = v[p.name];
+    else {
+      el.value = String(v[p.name]);
+      el.previousElementSibling.value = String(v[p.name]);
+    }
   }
-  for (const [name] of SWITCHES) {
-    const c = document.getElementById(id(name));
-    if (c) c.checked = Boolean(p[name]);
-  }
-  const a = document.getElementById(id('assignment'));
-  if (a) a.value = p.assignment;
 }

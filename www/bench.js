@@ -1,0 +1,47 @@
+// `?bench` exposes timing hooks for benches/page.mjs (frame cost, step cost); nothing else uses them.
+import { app } from './engine.js';
+import { canvases } from './loop.js';
+import { updateEvents, updatePanels } from './panels.js';
+
+const OVERLAYS = ['trails', 'formation', 'rings', 'field', 'labels', 'heat', 'forces', 'pso'];
+
+export function installBench() {
+  const { pg } = app;
+  globalThis.shoalBench = {
+    // Average ms of one frame's work as the loop does it: one tick, the world drawn, the plot and the
+    // text panels every 6th frame; with the split by part. Frames are real animation frames, so the
+    // canvas is presented between them as in use.
+    async frame(agents, frames, off = []) {
+      pg.setAgents(String(agents));
+      for (const o of OVERLAYS) pg.setOverlay(o, !off.includes(o));
+      pg.step(300);
+      const parts = { step: 0, world: 0, plot: 0, panels: 0 };
+      let total = 0;
+      for (let k = 0; k < frames; k++) {
+        await new Promise((r) => requestAnimationFrame(r));
+        const t0 = performance.now();
+        let t = t0;
+        pg.step(1);
+        parts.step += performance.now() - t; t = performance.now();
+        pg.draw(canvases.world);
+        parts.world += performance.now() - t; t = performance.now();
+        if (k % 6 === 0) pg.drawPlot(canvases.plot, canvases.plotW, canvases.plotH);
+        parts.plot += performance.now() - t; t = performance.now();
+        updateEvents();
+        if (k % 6 === 0) updatePanels();
+        parts.panels += performance.now() - t;
+        total += performance.now() - t0;
+      }
+      for (const key of Object.keys(parts)) parts[key] /= frames;
+      return { total: total / frames, parts };
+    },
+    // ns per AUV-step of the engine alone in wasm, after a 10-tick warm-up.
+    step(agents, steps) {
+      pg.setAgents(String(agents));
+      pg.step(10);
+      const t0 = performance.now();
+      const ran = pg.step(steps);
+      return ((performance.now() - t0) * 1e6) / (ran * agents);
+    },
+  };
+}

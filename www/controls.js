@@ -1,0 +1,140 @@
+// The controls: pointer and keyboard on the canvas, the run's buttons, the scenario's choices, the
+// obstacle buttons, overlays, sharing and exports. Each forwards to the engine; a refusal is shown
+// and nothing else changes.
+import { $, app, attempt, say } from './engine.js';
+import { clock, draw, layout, setPlaying } from './loop.js';
+import { refreshParams } from './params.js';
+import { resetPanels } from './panels.js';
+import { download, writeShared } from './share.js';
+import { presetList, randomSeed } from './pkg/shoal.js';
+
+const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
+
+/** The controls show the running scenario (after a restart of any kind). */
+export function syncControls() {
+  const { pg } = app;
+  $('seed').value = pg.seed();
+  $('shape').value = pg.shapeName();
+  $('tracker').value = pg.trackerName();
+  $('agents').value = String(JSON.parse(pg.scenarioCompact()).agents);
+  refreshParams();
+  resetPanels();
+  writeShared(pg);
+}
+
+export function showAbout() {
+  const found = JSON.parse(presetList()).find(([n]) => n === $('preset').value);
+  $('preset-about').textContent = found ? found[1] : '';
+}
+
+function pointerXY(ev) {
+  const r = $('world').getBoundingClientRect();
+  return [ev.clientX - r.left, ev.clientY - r.top];
+}
+
+function wireCanvas() {
+  const { pg } = app;
+  const canvas = $('world');
+  canvas.addEventListener('pointerdown', (ev) => {
+    canvas.setPointerCapture(ev.pointerId);
+    canvas.focus();
+    $('selection').textContent = pg.pointerDown(...pointerXY(ev));
+  });
+  canvas.addEventListener('pointermove', (ev) => {
+    try { pg.pointerMove(...pointerXY(ev)); } catch (e) { say(String(e.message || e)); }
+  });
+  const up = () => { pg.pointerUp(); writeShared(pg); };
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+  canvas.addEventListener('keydown', (ev) => {
+    if (ev.key === 'Tab' && !ev.shiftKey) {
+      const before = $('selection').textContent;
+      const now = pg.selectNext();
+      // After the last object, let Tab leave the canvas.
+      if (before === 'start' && now !== 'start') return;
+      $('selection').textContent = now;
+      ev.preventDefault();
+      return;
+    }
+    if (EDIT_KEYS.includes(ev.key)) {
+      ev.preventDefault();
+      if (attempt(() => pg.key(ev.key, ev.shiftKey))) writeShared(pg);
+      $('selection').textContent = pg.describe();
+    }
+  });
+}
+
+/** A control whose change restarts the run: on success the controls follow the new scenario. */
+function restartOn(id, event, fn) {
+  $(id).addEventListener(event, () => { if (attempt(fn)) syncControls(); });
+}
+
+export function wire() {
+  const { pg } = app;
+  wireCanvas();
+  $('play').addEventListener('click', () => setPlaying(!clock.playing));
+  $('step').addEventListener('click', () => { setPlaying(false); pg.step(1); });
+  restartOn('reset', 'click', () => pg.reset());
+  restartOn('seed', 'change', () => pg.setSeed($('seed').value));
+  restartOn('newseed', 'click', () => pg.setSeed(randomSeed()));
+  $('speed').addEventListener('change', () => { clock.speed = Number($('speed').value); });
+  $('preset').addEventListener('change', () => {
+    if (attempt(() => pg.loadPreset($('preset').value))) syncControls();
+    showAbout();
+  });
+  restartOn('shape', 'change', () => pg.setShape($('shape').value));
+  restartOn('custom-apply', 'click', () => pg.setCustomShape($('custom').value));
+  $('place').addEventListener('click', () => {
+    const placing = pg.placedCount() < 0;
+    $('place').textContent = placing ? 'Done placing' : 'Place key points';
+    $('place').setAttribute('aria-pressed', String(placing));
+    if (placing) pg.startPlacing();
+    else if (attempt(() => pg.finishPlacing())) syncControls();
+  });
+  const agents = $('agents');
+  agents.max = String(app.LIMITS.agents);
+  $('agents-limit').textContent = `1–${app.LIMITS.agents}`;
+  restartOn('agents', 'change', () => pg.setAgents(agents.value));
+  restartOn('tracker', 'change', () => pg.setTracker($('tracker').value));
+  document.querySelectorAll('[data-add]').forEach((b) => b.addEventListener('click', () => {
+    attempt(() => { $('selection').textContent = pg.addObstacle(b.dataset.add); });
+    writeShared(pg);
+  }));
+  document.querySelectorAll('[data-key]').forEach((b) => b.addEventListener('click', () => {
+    if (!pg.describe()) { say('Select an obstacle first (click it, or Select next).'); return; }
+    if (attempt(() => pg.key(b.dataset.key, false))) writeShared(pg);
+  }));
+  $('select-next').addEventListener('click', () => { $('selection').textContent = pg.selectNext(); });
+  $('delete').addEventListener('click', () => {
+    attempt(() => pg.key('Delete', false));
+    $('selection').textContent = pg.describe();
+    writeShared(pg);
+  });
+  document.querySelectorAll('[data-overlay]').forEach((c) => c.addEventListener('change', () => {
+    attempt(() => pg.setOverlay(c.dataset.overlay, c.checked));
+    draw(false);
+  }));
+  $('paper-values').addEventListener('click', () => { attempt(() => pg.paperParams()); refreshParams(); writeShared(pg); });
+  wireSharing();
+  window.addEventListener('resize', layout);
+}
+
+function wireSharing() {
+  const { pg } = app;
+  $('copy-link').addEventListener('click', async () => {
+    writeShared(pg);
+    try { await navigator.clipboard.writeText(location.href); say('Link copied.'); } catch { say(`Link: ${location.href}`); }
+  });
+  $('export-json').addEventListener('click', () => download('shoal-scenario.json', pg.scenarioJson(), 'application/json'));
+  $('export-svg').addEventListener('click', () => download('shoal-view.svg', pg.exportSvg(), 'image/svg+xml'));
+  $('export-csv').addEventListener('click', () => download('shoal-metrics.csv', pg.metricsCsv(), 'text/csv'));
+  $('export-png').addEventListener('click', () => $('world').toBlob((b) => download('shoal-view.png', b, 'image/png')));
+  $('import-json').addEventListener('change', async (ev) => {
+    const f = ev.target.files[0];
+    if (!f) return;
+    const text = await f.text();
+    if (attempt(() => pg.loadJson(text))) syncControls();
+    else say(`Import refused, the running scenario stays: ${$('message').textContent}`);
+    ev.target.value = '';
+  });
+}
