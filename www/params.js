@@ -10,8 +10,9 @@ let table = [];
 function id(name) { return `param-${name}`; }
 
 function label(p) {
+  if (p.kind.type === 'switch') return `${p.what} (${p.formula})`;
   const unit = p.unit ? `, ${p.unit}` : '';
-  return p.symbol === p.name ? `${p.what} (${p.formula})` : `${p.symbol} — ${p.what}, ${p.formula}${unit}`;
+  return `${p.symbol} — ${p.what}; ${p.formula}${unit}`;
 }
 
 function errorBox() {
