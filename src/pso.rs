@@ -51,7 +51,10 @@ pub struct Swarm<'a> {
 /// One PSO iteration for every AUV. `targets[i]` is AUV i's key point. `watch` selects the AUV whose
 /// terms are written to `terms`. Returns how many AUVs were quarantined (a non-finite update is
 /// dropped: velocity zeroed, position kept).
-#[allow(clippy::too_many_arguments)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "each input is a separate borrow of the world (the swarm mutably, the rest shared); a struct of them would only move the list"
+)]
 pub fn step(
     swarm: Swarm<'_>,
     targets: &[Vec2],

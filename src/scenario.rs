@@ -163,17 +163,7 @@ impl Scenario {
         check_count("agents", self.agents as u64, 1, MAX_AGENTS as u64)?;
         self.params.validate()?;
         self.shape.validate()?;
-        if self.params.assignment == crate::params::Assignment::Optimal
-            && self.agents > MAX_OPTIMAL_AGENTS
-        {
-            return Err(Error::field(
-                "params.assignment",
-                format!(
-                    "optimal assignment takes at most {MAX_OPTIMAL_AGENTS} AUVs, got {}",
-                    self.agents
-                ),
-            ));
-        }
+        self.params.check_agents(self.agents)?;
         let b = &self.bounds;
         check_point("bounds.min", b.min)?;
         check_point("bounds.max", b.max)?;

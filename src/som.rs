@@ -29,7 +29,10 @@ pub struct SomScratch {
 }
 
 /// One SOM sweep over all key points.
-#[allow(clippy::too_many_arguments)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "each input is a separate borrow of the world; a struct of them would only move the list"
+)]
 pub fn step(
     positions: &mut [Vec2],
     key_points: &[Vec2],

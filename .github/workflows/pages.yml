@@ -1,5 +1,6 @@
-# Publishes the playground as a static site on GitHub Pages: `cargo xtask dist` writes dist/ (relative
-# URLs only, so it works under the repository's sub-path).
+# Publishes the playground as a static site on GitHub Pages, after every test has passed: `bash .ci/run`
+# (the README's test command), then `cargo xtask dist` writes dist/ (relative URLs only, so it works
+# under the repository's sub-path).
 name: pages
 on:
   push:
@@ -13,7 +14,13 @@ concurrency:
   group: pages
   cancel-in-progress: true
 jobs:
+  test:
+    runs-on: ubuntu-latest
+    steps:
+      - uses: actions/checkout@v4
+      - run: sudo bash .ci/run
   build:
+    needs: test
     runs-on: ubuntu-latest
     steps:
       - uses: actions/checkout@v4

@@ -7,8 +7,8 @@ use super::world::{nearest_limit, World};
 use crate::apf;
 use crate::error::Error;
 use crate::obstacle::{Obstacle, Prepared};
-use crate::params::{Assignment, Params};
-use crate::scenario::{MAX_OBSTACLES, MAX_OPTIMAL_AGENTS};
+use crate::params::Params;
+use crate::scenario::MAX_OBSTACLES;
 use crate::Vec2;
 
 impl World {
@@ -88,12 +88,7 @@ impl World {
     /// Replaces the parameters mid-run. Refused, with the running values kept, when invalid.
     pub fn set_params(&mut self, p: Params) -> Result<(), Error> {
         p.validate()?;
-        if p.assignment == Assignment::Optimal && self.agents() > MAX_OPTIMAL_AGENTS {
-            return Err(Error::field(
-                "params.assignment",
-                format!("optimal assignment takes at most {MAX_OPTIMAL_AGENTS} AUVs"),
-            ));
-        }
+        p.check_agents(self.agents())?;
         let spacing_changed = p.spacing != self.params().spacing;
         self.setup.params = p;
         if spacing_changed {

@@ -287,6 +287,19 @@ impl Params {
         Ok(())
     }
 
+    /// The rules between these parameters and the number of AUVs: the optimal (Hungarian, O(N³))
+    /// assignment takes at most [`crate::scenario::MAX_OPTIMAL_AGENTS`].
+    pub fn check_agents(&self, agents: usize) -> Result<(), Error> {
+        use crate::scenario::MAX_OPTIMAL_AGENTS;
+        if self.assignment == Assignment::Optimal && agents > MAX_OPTIMAL_AGENTS {
+            return Err(Error::field(
+                "params.assignment",
+                format!("optimal assignment takes at most {MAX_OPTIMAL_AGENTS} AUVs, got {agents}"),
+            ));
+        }
+        Ok(())
+    }
+
     /// These parameters with one changed by name, from text as a person types it: a number (`0.3`,
     /// `1e-2`), a whole number, `true`/`false`, a choice's name, or (where a value may be absent)
     /// `none`, `null` or nothing. The one way the CLI's `--param` and the page's controls set a

@@ -1,0 +1,336 @@
+//! The pieces of a world as scene primitives: obstacles and their Q* rings, the virtual formation,
+//! vehicles, thinned paths, axes in metres, the goal.
+
+use super::{palette, Anchor, Color, Layer, Prim, Scene, Style, View};
+use crate::formation::Shape;
+use crate::geometry::{Planar, Vec2};
+use crate::metrics::History;
+use crate::obstacle::{Obstacle, Prepared};
+
+/// Points around an obstacle's boundary pushed out by `offset` metres along the normal (the level
+/// set `sd = offset`), in world coordinates. For circles, ellipses and rectangles this is the exact
+/// parallel curve; at a polygon's concave corners points that land off the level set are dropped.
+pub fn outline(o: &Obstacle, offset: f64, samples: usize) -> Vec<Vec2> {
+    let prep = Prepared::new(o);
+    let raw: Vec<Vec2> = match o {
+        Obstacle::Circle { center, radius } => (0..samples)
+            .map(|k| {
+                *center
+                    + Vec2::from_heading(std::f64::consts::TAU * k as f64 / samples as f64)
+                        * (radius + offset)
+            })
+            .collect(),
+        Obstacle::Ellipse {
+            center,
+            semi_axes,
+            angle,
+        } => (0..samples)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / samples as f64;
+                let local = Vec2::new(semi_axes.x * libm::cos(t), semi_axes.y * libm::sin(t));
+                let n = Vec2::new(libm::cos(t) / semi_axes.x, libm::sin(t) / semi_axes.y)
+                    .unit_or_zero();
+                *center + (local + n * offset).rotated_by(*angle)
+            })
+            .collect(),
+        Obstacle::Rectangle {
+            center,
+            size,
+            angle,
+        } => {
+            let h = *size * 0.5;
+            let corners = [
+                Vec2::new(h.x, h.y),
+                Vec2::new(-h.x, h.y),
+                Vec2::new(-h.x, -h.y),
+                Vec2::new(h.x, -h.y),
+            ];
+            let per = (samples / 4).max(2);
+            let mut pts = Vec::new();
+            for (k, c) in corners.iter().enumerate() {
+                let a0 = std::f64::consts::FRAC_PI_2 * k as f64;
+                for j in 0..=per {
+                    let a = a0 + std::f64::consts::FRAC_PI_2 * j as f64 / per as f64;
+                    pts.push(*center + (*c + Vec2::from_heading(a) * offset).rotated_by(*angle));
+                }
+            }
+            pts
+        }
+        Obstacle::Polygon { vertices } => {
+            // Counter-clockwise order makes the outward normal of edge a→b equal to (e.y, −e.x).
+            let mut vs = vertices.clone();
+            if crate::obstacle::signed_area(&vs) < 0.0 {
+                vs.reverse();
+            }
+            let n = vs.len();
+            let normal = |i: usize| {
+                let e = (vs[(i + 1) % n] - vs[i]).unit_or_zero();
+                Vec2::new(e.y, -e.x)
+            };
+            let per = (samples / n).max(4);
+            let mut pts = Vec::new();
+            for i in 0..n {
+                let (a, b) = (vs[i], vs[(i + 1) % n]);
+                // The corner arc from the previous edge's normal to this one's.
+                let (a0, a1) = (normal((i + n - 1) % n).heading(), normal(i).heading());
+                let da = crate::geometry::wrap_angle(a1 - a0);
+                for s in 0..8 {
+                    pts.push(a + Vec2::from_heading(a0 + da * s as f64 / 8.0) * offset);
+                }
+                for j in 0..per {
+                    pts.push(a.lerp_monotonic(b, j as f64 / per as f64) + normal(i) * offset);
+                }
+            }
+            pts
+        }
+    };
+    if offset <= 0.0 {
+        return raw;
+    }
+    raw.into_iter()
+        .filter(|p| (prep.distance(*p) - offset).abs() <= 0.01 * offset.max(1.0))
+        .collect()
+}
+
+/// Adds an obstacle, filled, in world coordinates mapped by `view`.
+pub fn push_obstacle(scene: &mut Scene, view: &View, o: &Obstacle, highlight: bool) {
+    let pts: Vec<Vec2> = outline(o, 0.0, 96)
+        .into_iter()
+        .map(|p| view.px(p))
+        .collect();
+    let pts = match o {
+        Obstacle::Polygon { vertices } => vertices.iter().map(|p| view.px(*p)).collect(),
+        _ => pts,
+    };
+    let style = Style::fill(palette::OBSTACLE.alpha(if highlight { 255 } else { 230 }))
+        .with_stroke(
+            if highlight {
+                palette::INK
+            } else {
+                palette::OBSTACLE_EDGE
+            },
+            if highlight { 2.5 } else { 1.2 },
+        );
+    scene.push(
+        Layer::Obstacles,
+        Prim::Path {
+            points: pts,
+            closed: true,
+        },
+        style,
+    );
+}
+
+/// Adds the Q* ring of an obstacle: the level set at hull distance Q* (centre distance Q* + r_auv).
+pub fn push_ring(scene: &mut Scene, view: &View, o: &Obstacle, distance: f64) {
+    let pts: Vec<Vec2> = outline(o, distance, 160)
+        .into_iter()
+        .map(|p| view.px(p))
+        .collect();
+    if pts.len() > 2 {
+        scene.push(
+            Layer::Rings,
+            Prim::Path {
+                points: pts,
+                closed: true,
+            },
+            Style::stroke(palette::RING, 1.0).dashed(5.0, 4.0),
+        );
+    }
+}
+
+/// Adds a virtual formation: its dashed edges between `key_points` and the key points themselves.
+pub fn push_formation(scene: &mut Scene, view: &View, shape: &Shape, key_points: &[Vec2]) {
+    let n = key_points.len();
+    let mut seg = Vec::new();
+    for (a, b) in shape.edges(n) {
+        seg.push(view.px(key_points[a]));
+        seg.push(view.px(key_points[b]));
+    }
+    scene.push(
+        Layer::Formation,
+        Prim::Segments { points: seg },
+        Style::stroke(palette::KEY, 1.3).dashed(6.0, 4.0),
+    );
+    for k in key_points {
+        scene.push(
+            Layer::Formation,
+            Prim::Circle {
+                center: view.px(*k),
+                radius: 2.5,
+            },
+            Style::fill(palette::KEY),
+        );
+    }
+}
+
+/// Adds AUVs as discs of their true radius with their index.
+pub fn push_vehicles(
+    scene: &mut Scene,
+    view: &View,
+    positions: &[Vec2],
+    velocities: Option<&[Vec2]>,
+    radius: f64,
+    labels: bool,
+) {
+    let r = view.len(radius).max(2.5);
+    for (i, x) in positions.iter().enumerate() {
+        let c = view.px(*x);
+        scene.push(
+            Layer::Vehicles,
+            Prim::Circle {
+                center: c,
+                radius: r,
+            },
+            Style::fill(palette::auv(i)).with_stroke(Color::rgb(255, 255, 255), 1.0),
+        );
+        if let Some(v) = velocities {
+            let d = Vec2::new(v[i].x, -v[i].y).unit_or_zero();
+            if d != Vec2::ZERO {
+                scene.push(
+                    Layer::Vehicles,
+                    Prim::Segments {
+                        points: vec![c, c + d * (r * 1.8)],
+                    },
+                    Style::stroke(palette::INK, 1.5),
+                );
+            }
+        }
+        if labels && positions.len() <= 64 {
+            scene.text(
+                c + Vec2::new(r + 2.0, -r - 1.0),
+                format!("{}", i + 1),
+                11.0,
+                Anchor::Start,
+            );
+        }
+    }
+}
+
+/// Most points drawn per path (longer histories are thinned evenly, keeping the last point).
+pub const MAX_PATH_POINTS: usize = 512;
+
+/// Adds a world-coordinate path as a polyline, thinned evenly to at most [`MAX_PATH_POINTS`] (the
+/// last point kept).
+pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: Style) {
+    let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
+    let mut pts: Vec<Vec2> = path.iter().step_by(stride).map(|p| view.px(*p)).collect();
+    if let Some(last) = path.last() {
+        if (path.len() - 1) % stride != 0 {
+            pts.push(view.px(*last));
+        }
+    }
+    if pts.len() > 1 {
+        scene.push(
+            Layer::Paths,
+            Prim::Path {
+                points: pts,
+                closed: false,
+            },
+            style,
+        );
+    }
+}
+
+/// Adds each tracked AUV's path from a history.
+pub fn push_paths(scene: &mut Scene, view: &View, history: &History, upto: usize) {
+    for (i, path) in history.paths.iter().enumerate() {
+        let path = &path[..path.len().min(upto)];
+        push_thinned_path(
+            scene,
+            view,
+            path,
+            Style::stroke(palette::auv(i).alpha(200), 1.4),
+        );
+    }
+}
+
+/// Adds a metre scale around a map view: a frame on the world bounds, ticks and labels on its bottom
+/// and left edges, and the axis names.
+pub fn push_axes(scene: &mut Scene, view: &View) {
+    let b = view.bounds;
+    let (bl, tr) = (view.px(b.min), view.px(b.max));
+    scene.push(
+        Layer::Overlay,
+        Prim::Path {
+            points: vec![bl, Vec2::new(tr.x, bl.y), tr, Vec2::new(bl.x, tr.y)],
+            closed: true,
+        },
+        Style::stroke(palette::INK, 1.0),
+    );
+    let mut ticks = Vec::new();
+    for t in crate::plot::nice_ticks(b.min.x, b.max.x, 10) {
+        let x = view.px(Vec2::new(t, b.min.y)).x;
+        ticks.extend([Vec2::new(x, bl.y), Vec2::new(x, bl.y + 5.0)]);
+        scene.text(
+            Vec2::new(x, bl.y + 17.0),
+            format!("{t:.0}"),
+            10.0,
+            Anchor::Middle,
+        );
+    }
+    for t in crate::plot::nice_ticks(b.min.y, b.max.y, 6) {
+        let y = view.px(Vec2::new(b.min.x, t)).y;
+        ticks.extend([Vec2::new(bl.x - 5.0, y), Vec2::new(bl.x, y)]);
+        scene.text(
+            Vec2::new(bl.x - 8.0, y + 3.5),
+            format!("{t:.0}"),
+            10.0,
+            Anchor::End,
+        );
+    }
+    scene.push(
+        Layer::Overlay,
+        Prim::Segments { points: ticks },
+        Style::stroke(palette::INK, 1.0),
+    );
+    scene.text(
+        Vec2::new((bl.x + tr.x) / 2.0, bl.y + 32.0),
+        "x (m)",
+        11.0,
+        Anchor::Middle,
+    );
+    scene.vertical_text(Vec2::new(bl.x - 34.0, (bl.y + tr.y) / 2.0), "y (m)", 11.0);
+}
+
+/// Adds the goal marker.
+pub fn push_goal(scene: &mut Scene, view: &View, goal: Vec2) {
+    let g = view.px(goal);
+    scene.push(
+        Layer::Formation,
+        Prim::Circle {
+            center: g,
+            radius: 6.0,
+        },
+        Style::stroke(palette::GOAL, 2.0),
+    );
+    scene.push(
+        Layer::Formation,
+        Prim::Segments {
+            points: vec![
+                g + Vec2::new(-9.0, 0.0),
+                g + Vec2::new(9.0, 0.0),
+                g + Vec2::new(0.0, -9.0),
+                g + Vec2::new(0.0, 9.0),
+            ],
+        },
+        Style::stroke(palette::GOAL, 1.5),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rings_lie_on_the_level_set() {
+        for o in crate::scenario::preset("paper").unwrap().obstacles {
+            let prep = Prepared::new(&o);
+            let pts = outline(&o, 8.5, 160);
+            assert!(pts.len() > 100);
+            for p in pts {
+                assert!((prep.distance(p) - 8.5).abs() < 1e-6, "{o:?} at {p:?}");
+            }
+        }
+    }
+}

@@ -1,0 +1,344 @@
+//! A whole world as a scene: the world's rectangle, obstacles, rings, trails, the virtual formation,
+//! AUVs, the goal, the leader's APF direction, and the overlays a user switches on (the potential
+//! field's heat map, force arrows, PSO terms).
+
+use super::*;
+use crate::geometry::Planar;
+use crate::mission::{Phase, World};
+
+/// What [`world_scene`] draws beyond obstacles, AUVs and the goal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Overlays {
+    /// AUV trails.
+    pub trails: bool,
+    /// Key points and the dashed virtual formation.
+    pub formation: bool,
+    /// Q* rings.
+    pub rings: bool,
+    /// The leader's APF direction.
+    pub field_direction: bool,
+    /// AUV indices.
+    pub labels: bool,
+    /// The potential-field heat map, `U(q)` of formula (1) on a grid, log-scaled.
+    pub heat_map: bool,
+    /// Force arrows: every AUV's step, and `F_att`, `F_rep` at the leader key point.
+    pub forces: bool,
+    /// PSO terms: each AUV's `pbest` and a line to its key point; the watched AUV's four terms.
+    pub pso_terms: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Overlays {
+            trails: true,
+            formation: true,
+            rings: true,
+            field_direction: true,
+            labels: true,
+            heat_map: false,
+            forces: false,
+            pso_terms: false,
+        }
+    }
+}
+
+impl Overlays {
+    /// The overlays' names, as the page and [`Overlays::set`] use them.
+    pub const NAMES: [&'static str; 8] = [
+        "trails",
+        "formation",
+        "rings",
+        "field",
+        "labels",
+        "heat",
+        "forces",
+        "pso",
+    ];
+
+    /// Switches an overlay by its name (one of [`Overlays::NAMES`]).
+    pub fn set(&mut self, name: &str, on: bool) -> Result<(), crate::Error> {
+        let flag = match name {
+            "trails" => &mut self.trails,
+            "formation" => &mut self.formation,
+            "rings" => &mut self.rings,
+            "field" => &mut self.field_direction,
+            "labels" => &mut self.labels,
+            "heat" => &mut self.heat_map,
+            "forces" => &mut self.forces,
+            "pso" => &mut self.pso_terms,
+            _ => {
+                return Err(crate::Error::field(
+                    "overlay",
+                    format!(
+                        "unknown overlay {name:?}; expected one of {}",
+                        Self::NAMES.join(", ")
+                    ),
+                ))
+            }
+        };
+        *flag = on;
+        Ok(())
+    }
+}
+
+/// The world as a scene: obstacles, rings, trails, the virtual formation, AUVs, the goal, the APF
+/// direction of the leader key point and a phase caption.
+pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scene {
+    let mut scene = Scene::new(width, height);
+    let view = View::fit(world.bounds(), width, height, 12.0);
+    draw_world(&mut scene, &view, world, ov);
+    scene
+}
+
+/// Draws a world into `scene` with `view`.
+pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
+    let p = world.params();
+    let b = world.bounds();
+    scene.push(
+        Layer::Background,
+        Prim::Path {
+            points: vec![
+                view.px(b.min),
+                view.px(Vec2::new(b.max.x, b.min.y)),
+                view.px(b.max),
+                view.px(Vec2::new(b.min.x, b.max.y)),
+            ],
+            closed: true,
+        },
+        Style::fill(Color::rgb(0xf3, 0xf8, 0xfc)).with_stroke(palette::GRID, 1.0),
+    );
+    if ov.heat_map {
+        push_heat_map(scene, view, world);
+    }
+    for o in world.obstacles().iter().map(|s| s.obstacle()) {
+        if ov.rings {
+            push_ring(scene, view, o, p.influence_distance + p.auv_radius);
+        }
+        push_obstacle(scene, view, o, false);
+    }
+    if ov.trails {
+        push_paths(scene, view, world.history(), usize::MAX);
+    }
+    if ov.formation {
+        push_formation(scene, view, world.shape_now(), world.key_points());
+    }
+    push_goal(scene, view, world.goal());
+    if let Some(sg) = world.sub_goal() {
+        scene.push(
+            Layer::Formation,
+            Prim::Circle {
+                center: view.px(sg),
+                radius: 5.0,
+            },
+            Style::stroke(palette::FIELD, 1.5).dashed(3.0, 2.0),
+        );
+    }
+    push_vehicles(
+        scene,
+        view,
+        world.positions(),
+        Some(world.velocities()),
+        p.auv_radius,
+        ov.labels,
+    );
+    if ov.forces {
+        push_forces(scene, view, world);
+    }
+    if ov.pso_terms {
+        push_pso_terms(scene, view, world);
+    }
+    if ov.field_direction {
+        // The leader's planned path under the field as it is now (it moves with every drag).
+        let mut path = Vec::new();
+        let p = world.params();
+        let steps = (4.0 * world.bounds().size().length() / p.step_len) as usize;
+        world.leader_preview(steps.min(4000), &mut path);
+        let style = Style::stroke(palette::FIELD.alpha(170), 1.5).dashed(2.0, 4.0);
+        push_thinned_path(scene, view, &path, style);
+    }
+    if ov.field_direction && world.phase() != Phase::Forming {
+        let d = world.field().total.unit_or_zero();
+        let from = view.px(world.leader_key());
+        let to = view.px(world.leader_key() + d * (2.0 * p.spacing));
+        scene.push(
+            Layer::Overlay,
+            Prim::Arrow { from, to },
+            Style::stroke(palette::FIELD, 2.0),
+        );
+    }
+}
+
+/// Cells across the heat map's longer side.
+pub const HEAT_CELLS: usize = 96;
+
+/// The potential field `U(q)` (formula 1, towards the current goal) as a grid of filled cells behind
+/// everything, log-scaled so both the bowl of the attraction and the walls of the repulsion show.
+pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
+    let b = world.bounds();
+    let size = b.size();
+    let cell = size.x.max(size.y) / HEAT_CELLS as f64;
+    let (nx, ny) = (
+        (size.x / cell).ceil() as usize,
+        (size.y / cell).ceil() as usize,
+    );
+    let goal = world.current_goal();
+    let p = world.params();
+    let mut u = Vec::with_capacity(nx * ny);
+    for j in 0..ny {
+        for i in 0..nx {
+            let q = b.min + Vec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+            u.push(libm::log1p(
+                crate::apf::potential(world.obstacles(), q, goal, p).max(0.0),
+            ));
+        }
+    }
+    let (lo, hi) = u
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let span = (hi - lo).max(1e-12);
+    for j in 0..ny {
+        for i in 0..nx {
+            let t = (u[j * nx + i] - lo) / span;
+            // Half a pixel of overlap hides the anti-aliased seams between cells.
+            let a =
+                view.px(b.min + Vec2::new(i as f64 * cell, j as f64 * cell)) + Vec2::new(-0.5, 0.5);
+            let c = view.px(b.min + Vec2::new((i + 1) as f64 * cell, (j + 1) as f64 * cell))
+                + Vec2::new(0.5, -0.5);
+            // Light blue (low) to deep purple (high).
+            let mix = |lo: f64, hi: f64| (lo + (hi - lo) * t).round() as u8;
+            let color = Color(mix(236.0, 90.0), mix(244.0, 30.0), mix(252.0, 120.0), 255);
+            scene.push(
+                Layer::Field,
+                Prim::Path {
+                    points: vec![a, Vec2::new(c.x, a.y), c, Vec2::new(a.x, c.y)],
+                    closed: true,
+                },
+                Style::fill(color),
+            );
+        }
+    }
+}
+
+/// Every AUV's last step (scaled to a spacing at `v_max`) and the leader's `F_att` and `F_rep`.
+pub fn push_forces(scene: &mut Scene, view: &View, world: &World) {
+    let p = world.params();
+    let k = p.spacing / p.v_max.max(1e-9);
+    for (i, (x, v)) in world.positions().iter().zip(world.velocities()).enumerate() {
+        if v.length_squared() > 0.0 {
+            scene.push(
+                Layer::Overlay,
+                Prim::Arrow {
+                    from: view.px(*x),
+                    to: view.px(*x + *v * k),
+                },
+                Style::stroke(palette::auv(i), 1.5),
+            );
+        }
+    }
+    let f = &world.field();
+    let scale = 2.0 * p.spacing / f.attraction.length().max(f.repulsion.length()).max(1e-9);
+    for (force, color) in [
+        (f.attraction, palette::GOAL),
+        (f.repulsion, palette::OBSTACLE_EDGE),
+    ] {
+        if force.length_squared() > 0.0 {
+            scene.push(
+                Layer::Overlay,
+                Prim::Arrow {
+                    from: view.px(world.leader_key()),
+                    to: view.px(world.leader_key() + force * scale),
+                },
+                Style::stroke(color, 2.0),
+            );
+        }
+    }
+}
+
+/// Each AUV's `pbest` (a small cross) and a thin line to its key point; the watched AUV's four PSO
+/// terms as arrows (scaled like its step).
+pub fn push_pso_terms(scene: &mut Scene, view: &View, world: &World) {
+    let mut lines = Vec::new();
+    let mut crosses = Vec::new();
+    for (i, x) in world.positions().iter().enumerate() {
+        lines.push(view.px(*x));
+        lines.push(view.px(world.targets()[i]));
+        let b = view.px(world.pbest()[i]);
+        crosses.extend([
+            b + Vec2::new(-3.0, -3.0),
+            b + Vec2::new(3.0, 3.0),
+            b + Vec2::new(-3.0, 3.0),
+            b + Vec2::new(3.0, -3.0),
+        ]);
+    }
+    scene.push(
+        Layer::Overlay,
+        Prim::Segments { points: lines },
+        Style::stroke(palette::KEY.alpha(140), 1.0),
+    );
+    scene.push(
+        Layer::Overlay,
+        Prim::Segments { points: crosses },
+        Style::stroke(palette::INK, 1.2),
+    );
+    let p = world.params();
+    let k = p.spacing / p.v_max.max(1e-9);
+    if let Some(x) = world.positions().get(world.watch()) {
+        let t = world.terms();
+        let colors = [
+            palette::INK,
+            palette::auv(1),
+            palette::KEY,
+            palette::OBSTACLE_EDGE,
+        ];
+        for (term, color) in [t.inertia, t.cognitive, t.social, t.repulsion]
+            .into_iter()
+            .zip(colors)
+        {
+            if term.length_squared() > 0.0 {
+                scene.push(
+                    Layer::Overlay,
+                    Prim::Arrow {
+                        from: view.px(*x),
+                        to: view.px(*x + term * k),
+                    },
+                    Style::stroke(color, 2.0),
+                );
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overlays_add_their_primitives() {
+        let mut w = World::new(crate::preset("paper").unwrap()).unwrap();
+        let mut st = crate::Stepper::new();
+        for _ in 0..300 {
+            st.step(&mut w);
+        }
+        let count = |ov: Overlays| world_scene(&w, 800.0, 500.0, ov).items.len();
+        let base = count(Overlays::default());
+        let view = View::fit(w.bounds(), 800.0, 500.0, 12.0);
+        let mut heat = Scene::new(800.0, 500.0);
+        push_heat_map(&mut heat, &view, &w);
+        assert!(heat.items.len() >= 96 * 57, "{} cells", heat.items.len());
+        assert!(
+            count(Overlays {
+                forces: true,
+                ..Overlays::default()
+            }) >= base + 4
+        );
+        // Two sets of segments (lines to the key points, pbest crosses) and the non-zero terms.
+        assert!(
+            count(Overlays {
+                pso_terms: true,
+                ..Overlays::default()
+            }) >= base + 3
+        );
+    }
+}
