@@ -1,4 +1,4 @@
-// Page benchmarks (DESIGN.md §4), not tests: frame time at the paper's scale and with 256 AUVs, the
+// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale and with 256 AUVs, the
 // wasm step cost, and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
 //   node benches/page.mjs [http://127.0.0.1:8000/]
 import { chromium } from 'playwright-core';

@@ -1,4 +1,4 @@
-//! The engine's step cost (DESIGN.md §4): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
+//! The engine's step cost (ARCHITECTURE.md, "Budgets"): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
 //! 20 obstacles, and the paper scenario from start to arrival. Run with `cargo bench`; criterion
 //! reports time per step and, through the element throughput, AUV-steps per second.
 #![allow(missing_docs)] // criterion's macros generate undocumented functions

@@ -1,4 +1,4 @@
-//! The artificial potential field (Khatib 1986; the paper's formulas 1–3, DESIGN.md §1.4).
+//! The artificial potential field (Khatib 1986; the paper's formulas 1–3, docs/METHOD.md §4).
 //!
 //! With `rho = |q − q_goal|`, `D_j(q)` the distance to obstacle j and `n_j` its outward unit normal:
 //!

@@ -1,5 +1,5 @@
 //! Optimal one-to-one assignment of AUVs to key points (the Hungarian method, Kuhn–Munkres with
-//! potentials, O(n³)), minimising the sum of squared distances (DESIGN.md §1.2).
+//! potentials, O(n³)), minimising the sum of squared distances (docs/METHOD.md §2).
 
 use crate::geometry::Vec2;
 

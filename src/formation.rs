@@ -1,4 +1,4 @@
-//! The virtual formation (DESIGN.md §1.2): shapes as offsets in the leader's frame, and the rule by
+//! The virtual formation (docs/METHOD.md §2): shapes as offsets in the leader's frame, and the rule by
 //! which each shape scales to any number of AUVs.
 //!
 //! A shape is a list of offsets `o_k` (+x ahead, +y to the left); key point 0 is the leader's and

@@ -1,8 +1,8 @@
 //! Plane geometry: the vector type, the angle helpers, the world's bounds.
 //!
 //! The vector type is glam's `DVec2` (named [`Vec2`] here: every vector of the method is a point or a
-//! displacement in the plane, in metres). Determinism is pinned bit for bit (DESIGN.md §3, and
-//! `ARCHITECTURE.md`), so the core uses only the part of glam that is plain IEEE arithmetic, correctly
+//! displacement in the plane, in metres). Determinism is pinned bit for bit (`ARCHITECTURE.md`,
+//! "Determinism"), so the core uses only the part of glam that is plain IEEE arithmetic, correctly
 //! rounded on every target: `+ − × ÷`, `sqrt`, `dot`, `length`, `distance`, `perp`, `perp_dot`,
 //! `lerp_monotonic`. glam's trigonometry (`from_angle`, `to_angle`, `rotate_towards`, …) goes through
 //! std, whose precision is unspecified per platform, and its `normalize*` and `clamp_length*` multiply

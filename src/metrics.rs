@@ -1,4 +1,4 @@
-//! Per-tick measurements (DESIGN.md §1.8) and their bounded histories.
+//! Per-tick measurements (docs/METHOD.md §8) and their bounded histories.
 //!
 //! Every tick: each AUV's tracking error (the paper's Figs. 4 and 5), their max and mean, the formation
 //! error (after removing both centroids), the minimum obstacle clearance (centre to surface; a

@@ -1,4 +1,4 @@
-//! Static obstacles (DESIGN.md §1.7): circle, ellipse, rotatable rectangle and simple polygon (convex or
+//! Static obstacles (docs/METHOD.md §7): circle, ellipse, rotatable rectangle and simple polygon (convex or
 //! not), each with a signed distance `D(q)` (negative inside) and its outward unit gradient `n(q)`.
 //!
 //! [`Obstacle`] is the description a scenario file holds; [`Prepared`] is the same shape with what a

@@ -1,4 +1,4 @@
-//! The improved particle swarm tracker (the paper's ref. \[12\], reconstructed; DESIGN.md §1.3).
+//! The improved particle swarm tracker (the paper's ref. \[12\], reconstructed; docs/METHOD.md §3).
 //!
 //! Each AUV is a particle. The swarm's global best is replaced by the AUV's own key point `Tar_i`:
 //!

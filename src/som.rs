@@ -1,4 +1,4 @@
-//! The SOM baseline (the paper's refs. [10, 11]; DESIGN.md §1.6), for the comparison of its §3.3.2.
+//! The SOM baseline (the paper's refs. [10, 11]; docs/METHOD.md §6), for the comparison of its §3.3.2.
 //!
 //! Kohonen-style: the key points are the inputs, the AUVs the neurons (weights = positions). Each tick
 //! is one sweep; for each key point `T` in order:

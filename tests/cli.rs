@@ -250,3 +250,21 @@ fn bench_prints_ns_per_auv_step() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("ns per AUV-step"));
 }
+
+#[test]
+fn params_lists_every_parameter_of_the_table() {
+    let o = shoal(&["params"]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    for i in shoal::params::TABLE {
+        assert!(
+            text.lines().any(|l| l.split_whitespace().next() == Some(i.name)),
+            "{} missing",
+            i.name
+        );
+    }
+    // The same parser as the page: a bad value names its parameter.
+    let o = shoal(&["run", "--preset", "paper", "--param", "w=1e309"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("params.w:"));
+}

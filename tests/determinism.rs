@@ -1,4 +1,4 @@
-//! Determinism (DESIGN.md §3): a trajectory hash per preset, pinned; the same seed twice gives the same
+//! Determinism (ARCHITECTURE.md, "Determinism"): a trajectory hash per preset, pinned; the same seed twice gives the same
 //! hash; different seeds differ. The same pins are checked in the browser build (the wasm tests), so a
 //! platform that computes differently fails here or there.
 

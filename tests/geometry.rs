@@ -1,5 +1,5 @@
 //! Signed distances and gradients of every obstacle kind against brute-force sampling of the
-//! boundary, ellipses up to 10:1 (DESIGN.md §1.7).
+//! boundary, ellipses up to 10:1 (docs/METHOD.md §7).
 
 use shoal::obstacle::{Obstacle, Prepared};
 use shoal::rng::SimRng;

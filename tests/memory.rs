@@ -1,4 +1,4 @@
-//! Bounded memory and no allocation in steady-state stepping (DESIGN.md §2; the issue's "a run of a
+//! Bounded memory and no allocation in steady-state stepping (ARCHITECTURE.md; the issue's "a run of a
 //! million ticks must not grow without bound").
 #![allow(unsafe_code)] // a counting GlobalAlloc wrapper around System: the only unsafe in the project
 

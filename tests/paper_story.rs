@@ -1,4 +1,4 @@
-//! The paper's story, told by the engine over many seeds (DESIGN.md §1.9): the rigid shape forms
+//! The paper's story, told by the engine over many seeds (docs/METHOD.md §9): the rigid shape forms
 //! from random starts, becomes a line before the gap, passes it without collision, restores the shape
 //! after the obstacle area, and arrives. Plus the SOM comparison of §3.3.2 and the APF failure modes.
 

@@ -23,7 +23,7 @@ export function syncControls() {
 }
 
 export function showAbout() {
-  const found = JSON.parse(presetList()).find(([n]) => n === $('preset').value);
+  const found = presetList().find(([n]) => n === $('preset').value);
   $('preset-about').textContent = found ? found[1] : '';
 }
 

@@ -10,11 +10,11 @@ export const app = { wasm: null, pg: null, S: null, PHASES: [], OUTCOMES: [], LI
 
 export async function startEngine() {
   app.wasm = await init();
-  const layout = JSON.parse(stateLayout());
+  const layout = stateLayout();
   app.S = layout.slots;
   app.PHASES = layout.phases;
   app.OUTCOMES = layout.outcomes;
-  app.LIMITS = JSON.parse(limits());
+  app.LIMITS = limits();
   app.pg = new Playground('paper');
   if (app.pg.stateLen() !== layout.len) throw new Error('packed state length differs from its layout');
 }

@@ -20,9 +20,9 @@ async function main() {
   try {
     await startEngine();
     const { pg } = app;
-    const presets = JSON.parse(presetList());
+    const presets = presetList();
     $('preset').replaceChildren(...presets.map(([n]) => new Option(n, n)));
-    $('shape').replaceChildren(...JSON.parse(shapeList()).map((n) => new Option(n, n)), new Option('custom', 'custom'));
+    $('shape').replaceChildren(...shapeList().map((n) => new Option(n, n)), new Option('custom', 'custom'));
     const shared = readShared();
     if (shared) {
       try { pg.loadJson(shared); } catch (e) { say(`The link's scenario was refused (${e.message || e}); showing the paper's.`); }

@@ -23,7 +23,7 @@ function errorBox() {
 }
 
 export function buildParams(box, changed) {
-  table = JSON.parse(paramTable()).filter((p) => p.page);
+  table = paramTable().filter((p) => p.page);
   const set = (name, text, err) => {
     try {
       app.pg.setParam(name, text);

@@ -1,4 +1,4 @@
-//! Stalls and the virtual sub-goal escape (DESIGN.md §1.4; ours where the paper is silent).
+//! Stalls and the virtual sub-goal escape (docs/METHOD.md §4; ours where the paper is silent).
 //!
 //! A stall: the leader key point's goal distance did not fall by `stall_progress` over the last
 //! `stall_window` ticks (an APF local minimum, or an oscillation). Without `escape`, or with every

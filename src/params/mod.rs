@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "snake_case")]
 pub enum Assignment {
     /// The paper: AUV i tracks slot i. On a change to the line, the leader keeps slot 0 and the
-    /// followers are ordered by how far back their previous slot was (DESIGN.md §1.2).
+    /// followers are ordered by how far back their previous slot was (docs/METHOD.md §2).
     #[default]
     Fixed,
     /// The one-to-one assignment that minimises the sum of squared distances (Hungarian method),
@@ -193,7 +193,7 @@ pub const SAFE_ENVELOPE: &[(&str, f64, f64)] = &[
     ("k_rep", 0.0, 0.05),
 ];
 
-/// `v_max` must be at least this multiple of `step_len`, or the AUVs cannot keep up (DESIGN.md §1.3).
+/// `v_max` must be at least this multiple of `step_len`, or the AUVs cannot keep up (docs/METHOD.md §3).
 pub const MIN_VMAX_OVER_STEP: f64 = 1.5;
 
 impl Params {

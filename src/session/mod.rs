@@ -15,7 +15,7 @@ mod pointer;
 mod state;
 
 pub use pointer::Pick;
-pub use state::{layout_json, slot, LAYOUT};
+pub use state::{layout, slot, LAYOUT};
 
 use crate::error::Error;
 use crate::formation::{Shape, MAX_SHAPE_POINTS};
@@ -28,9 +28,9 @@ use crate::scene::{self, Overlays, Scene, View};
 /// Margin around the world in the view, CSS pixels.
 const VIEW_MARGIN: f64 = 12.0;
 
-/// The limits of the core, as JSON for the page (`{"agents": …, "obstacles": …, …}`): the page
-/// allows what the core allows and says the limit.
-pub fn limits_json() -> String {
+/// The limits of the core (`{"agents": …, "obstacles": …, …}`): the page allows what the core
+/// allows and says the limit.
+pub fn limits() -> serde_json::Value {
     serde_json::json!({
         "agents": MAX_AGENTS,
         "optimal_agents": MAX_OPTIMAL_AGENTS,
@@ -38,7 +38,6 @@ pub fn limits_json() -> String {
         "polygon_vertices": MAX_POLYGON_VERTICES,
         "shape_points": MAX_SHAPE_POINTS,
     })
-    .to_string()
 }
 
 /// One playground run and the user's view of it.

@@ -1,5 +1,5 @@
 //! The packed state: what the page reads every frame, as one `f64` buffer in wasm memory (no
-//! serialisation per frame). The page reads the layout once at start ([`layout_json`]), so the two
+//! serialisation per frame). The page reads the layout once at start ([`layout`]), so the two
 //! sides cannot drift apart.
 
 use super::Session;
@@ -91,9 +91,9 @@ pub const LAYOUT: &[(&str, usize, usize)] = &[
     ("PHASE_TICKS", slot::PHASE_TICKS, 1),
 ];
 
-/// The layout as JSON for the page: `{"slots": {NAME: offset, …}, "len": …, "phases": […],
+/// The layout for the page: `{"slots": {NAME: offset, …}, "len": …, "phases": […],
 /// "outcomes": […]}`.
-pub fn layout_json() -> String {
+pub fn layout() -> serde_json::Value {
     let slots: serde_json::Map<String, serde_json::Value> = LAYOUT
         .iter()
         .map(|&(name, at, _)| (name.to_string(), at.into()))
@@ -104,7 +104,6 @@ pub fn layout_json() -> String {
         "phases": Phase::ALL.map(Phase::name),
         "outcomes": Outcome::ALL.map(Outcome::name),
     })
-    .to_string()
 }
 
 impl Session {
@@ -174,7 +173,7 @@ mod tests {
             next = at + width;
         }
         assert_eq!(next, slot::LEN);
-        let v: serde_json::Value = serde_json::from_str(&layout_json()).unwrap();
+        let v = layout();
         assert_eq!(v["slots"]["TERMS"], slot::TERMS);
         assert_eq!(v["phases"][3], "line");
     }

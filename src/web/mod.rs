@@ -5,7 +5,8 @@
 //! the Canvas 2D backend (`canvas.rs`), the heat map cached in an offscreen canvas, the address of
 //! the packed state buffer (read through a fresh `Float64Array` view each frame; layout from
 //! [`state_layout`]), `JsError`s carrying the core's field-naming messages, and a panic hook whose
-//! message the page shows. Scenarios and parameters cross as JSON text.
+//! message the page shows. Scenarios cross as JSON text (the CLI's file format, parsed with
+//! `float_roundtrip`); the tables the page reads at start cross as JS values by serde-wasm-bindgen.
 
 mod canvas;
 
@@ -42,35 +43,42 @@ pub fn last_panic() -> String {
     LAST_PANIC.with(|p| p.borrow().clone())
 }
 
-/// The presets, as a JSON array of `[name, description]`.
+/// A core table as a plain JS value (objects, not `Map`s), by serde-wasm-bindgen: for the tables the
+/// page reads once at start, never per frame.
+fn to_js<T: serde::Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// The presets, as an array of `[name, description]`.
 #[wasm_bindgen(js_name = presetList)]
-pub fn preset_list() -> String {
-    serde_json::to_string(crate::scenario::PRESETS).unwrap_or_default()
+pub fn preset_list() -> Result<JsValue, JsError> {
+    to_js(crate::scenario::PRESETS)
 }
 
-/// The names of the built-in shapes, as a JSON array.
+/// The names of the built-in shapes.
 #[wasm_bindgen(js_name = shapeList)]
-pub fn shape_list() -> String {
-    serde_json::to_string(crate::formation::SHAPE_NAMES).unwrap_or_default()
+pub fn shape_list() -> Result<JsValue, JsError> {
+    to_js(crate::formation::SHAPE_NAMES)
 }
 
-/// Every parameter with its symbol, words, formula, unit, allowed values and slider, as JSON (the
-/// page builds its controls from it).
+/// Every parameter with its symbol, words, formula, unit, allowed values and slider (the page
+/// builds its controls from it).
 #[wasm_bindgen(js_name = paramTable)]
-pub fn param_table() -> String {
-    serde_json::to_string(crate::params::TABLE).unwrap_or_default()
+pub fn param_table() -> Result<JsValue, JsError> {
+    to_js(crate::params::TABLE)
 }
 
-/// The packed state's layout, the phase and outcome names, as JSON (read once at start).
+/// The packed state's layout, and the phase and outcome names (read once at start).
 #[wasm_bindgen(js_name = stateLayout)]
-pub fn state_layout() -> String {
-    session::layout_json()
+pub fn state_layout() -> Result<JsValue, JsError> {
+    to_js(&session::layout())
 }
 
-/// The core's limits (AUVs, obstacles, polygon vertices, shape points), as JSON.
+/// The core's limits (AUVs, obstacles, polygon vertices, shape points).
 #[wasm_bindgen]
-pub fn limits() -> String {
-    session::limits_json()
+pub fn limits() -> Result<JsValue, JsError> {
+    to_js(&session::limits())
 }
 
 /// A fresh random seed (the only use of OS entropy, at the web edge), as decimal text.
