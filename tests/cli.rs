@@ -258,7 +258,8 @@ fn params_lists_every_parameter_of_the_table() {
     let text = stdout(&o);
     for i in shoal::params::TABLE {
         assert!(
-            text.lines().any(|l| l.split_whitespace().next() == Some(i.name)),
+            text.lines()
+                .any(|l| l.split_whitespace().next() == Some(i.name)),
             "{} missing",
             i.name
         );

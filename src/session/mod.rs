@@ -6,7 +6,7 @@
 //! field-naming [`Error`] when refused, and then leaves the run bit-identical: the browser binding
 //! (`src/web/`) only forwards to it, draws its scene and hands the page its packed state.
 //!
-//! Two funnels keep the session's parts in step: [`Session::restart`] (a new world from a scenario:
+//! Two funnels keep the session's parts in step: `Session::restart` (a new world from a scenario:
 //! preset, import, seed, shape, tracker, N, start) and `Session::edit` (a change to the running
 //! world: obstacles, goal, parameters), which writes the change back into the scenario a reset
 //! returns to and bumps the field version.
@@ -108,7 +108,7 @@ impl Session {
 
     /// A new world from `s`; refused with nothing changed when `s` is invalid. The selection and
     /// any placing end.
-    pub fn restart(&mut self, s: Scenario) -> Result<(), Error> {
+    pub(super) fn restart(&mut self, s: Scenario) -> Result<(), Error> {
         self.world = World::new(s.clone())?;
         self.initial = s;
         self.field_version += 1;
@@ -116,6 +116,16 @@ impl Session {
         self.drag = None;
         self.pack();
         Ok(())
+    }
+
+    /// A new world from the scenario as `f` changes it (a copy: refused, nothing changes).
+    pub(super) fn restart_with(
+        &mut self,
+        f: impl FnOnce(&mut Scenario) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        let mut s = self.initial.clone();
+        f(&mut s)?;
+        self.restart(s)
     }
 
     /// A change to the running world; on success it is written back into the scenario a reset
@@ -165,40 +175,36 @@ impl Session {
                 format!("must be a whole number from 0 to {}, got {t:?}", u64::MAX),
             )
         })?;
-        let s = Scenario {
-            seed,
-            ..self.initial.clone()
-        };
-        self.restart(s)
+        self.restart_with(|s| {
+            s.seed = seed;
+            Ok(())
+        })
     }
 
     /// Sets the formation shape by name and restarts on the same seed.
     pub fn set_shape(&mut self, name: &str) -> Result<(), Error> {
-        let s = Scenario {
-            shape: Shape::from_name(name)?,
-            ..self.initial.clone()
-        };
-        self.restart(s)
+        self.restart_with(|s| {
+            s.shape = Shape::from_name(name)?;
+            Ok(())
+        })
     }
 
     /// Sets custom key point offsets (leader frame, m) from JSON `[[x, y], …]` and restarts.
     pub fn set_custom_shape(&mut self, json: &str) -> Result<(), Error> {
         let offsets: Vec<Vec2> = serde_json::from_str(json)
             .map_err(|e| Error::field("shape.custom", format!("{e}; expected [[x, y], …]")))?;
-        let s = Scenario {
-            shape: Shape::Custom(offsets),
-            ..self.initial.clone()
-        };
-        self.restart(s)
+        self.restart_with(|s| {
+            s.shape = Shape::Custom(offsets);
+            Ok(())
+        })
     }
 
     /// Sets the tracker (`pso`, `som`, `som-exclusive`) and restarts on the same seed.
     pub fn set_tracker(&mut self, name: &str) -> Result<(), Error> {
-        let s = Scenario {
-            tracker: Tracker::from_name(name)?,
-            ..self.initial.clone()
-        };
-        self.restart(s)
+        self.restart_with(|s| {
+            s.tracker = Tracker::from_name(name)?;
+            Ok(())
+        })
     }
 
     /// Sets the number of AUVs from text (1 to the core's limit) and restarts with random starts.
@@ -214,10 +220,11 @@ impl Session {
                     format!("must be a whole number from 1 to {MAX_AGENTS}, got {t:?}"),
                 )
             })?;
-        let mut s = self.initial.clone();
-        s.agents = n;
-        s.start.positions = None;
-        self.restart(s)
+        self.restart_with(|s| {
+            s.agents = n;
+            s.start.positions = None;
+            Ok(())
+        })
     }
 
     /// Sets one parameter by name from text, live (see [`crate::Params::set`]). On error the
@@ -405,10 +412,11 @@ impl Session {
             .iter()
             .map(|p| (*p - first).rotated_by(-heading))
             .collect();
-        let mut s = self.initial.clone();
-        s.agents = offsets.len();
-        s.start.positions = None;
-        s.shape = Shape::Custom(offsets);
-        self.restart(s)
+        self.restart_with(|s| {
+            s.agents = offsets.len();
+            s.start.positions = None;
+            s.shape = Shape::Custom(offsets);
+            Ok(())
+        })
     }
 }

@@ -8,7 +8,6 @@ use crate::error::Error;
 use crate::formation::MAX_SHAPE_POINTS;
 use crate::geometry::Vec2;
 use crate::obstacle::Obstacle;
-use crate::scenario::Scenario;
 
 /// What a pointer or the keyboard has selected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -122,14 +121,15 @@ impl Session {
                 self.edit(|w| w.set_goal(g))
             }
             Pick::Start => {
-                let mut s: Scenario = self.initial.clone();
-                s.start.leader += delta;
-                s.start.area_center += delta;
-                if let Some(ps) = &mut s.start.positions {
-                    ps.iter_mut().for_each(|p| *p += delta);
-                }
                 let sel = self.selected;
-                self.restart(s)?;
+                self.restart_with(|s| {
+                    s.start.leader += delta;
+                    s.start.area_center += delta;
+                    if let Some(ps) = &mut s.start.positions {
+                        ps.iter_mut().for_each(|p| *p += delta);
+                    }
+                    Ok(())
+                })?;
                 self.selected = sel;
                 Ok(())
             }
