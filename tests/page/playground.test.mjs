@@ -208,6 +208,31 @@ test('a bad parameter is refused beside its field and the run goes on', async ()
   assert.equal(await field.inputValue(), '0.25');
 });
 
+test('the controls come from the engine: its parameter table, its AUV limit, its refusals', async () => {
+  const table = await page.evaluate(async () => (await import('./pkg/shoal.js')).paramTable());
+  const sliders = table.filter((p) => p.page && (p.kind.type === 'real' || p.kind.type === 'count'));
+  assert.ok(sliders.length >= 10);
+  assert.equal(await page.locator('#params input[type=range]').count(), sliders.length);
+  for (const p of sliders) {
+    assert.equal(await page.locator(`#param-${p.name}`).getAttribute('max'), String(p.kind.hi), p.name);
+  }
+  const limit = await page.evaluate(async () => (await import('./pkg/shoal.js')).limits().agents);
+  assert.equal(await page.getByLabel('AUVs', { exact: true }).getAttribute('max'), String(limit));
+  assert.match(await page.locator('#agents-limit').textContent(), new RegExp(`1–${limit}`));
+  // A seed that is not a whole number is refused by name and the run keeps its seed.
+  const before = await sharedScenario();
+  await page.getByLabel('Seed', { exact: true }).fill('1.5');
+  await page.getByLabel('Seed', { exact: true }).press('Enter');
+  assert.match(await page.locator('#message').textContent(), /^seed: /);
+  assert.equal((await sharedScenario()).seed, before.seed);
+  // A refused parameter names itself beside its field (the engine's parser, as for --param).
+  const w = page.locator('#param-w');
+  await w.fill('7');
+  await w.press('Enter');
+  assert.equal(await page.locator('.param-error').filter({ hasText: 'params.w:' }).count(), 1);
+  assert.equal(await w.inputValue(), '0.5');
+});
+
 test('a broken shared link falls back with a message', async () => {
   const p = await open(`${URL}#s=not-base64-json`);
   assert.match(await p.locator('#message').textContent(), /refused/);
