@@ -375,10 +375,19 @@ impl Params {
     }
 }
 
-/// A finite number from text, or an error naming the field.
+/// A finite number from text (`0.3`, `.3`, `+3`, `3.`, `1e-2`), or an error naming the field. Parsed
+/// by serde_json's float reader, the one scenario files go through (so a typed value and the same
+/// value in a file are the same bits, and the wasm build carries one float parser, not two).
 fn parse_real(field: &str, t: &str) -> Result<f64, Error> {
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
+    let (sign, digits) = match t.strip_prefix('-') {
+        Some(rest) => ("-", rest),
+        None => ("", t.strip_prefix('+').unwrap_or(t)),
+    };
+    let lead = if digits.starts_with('.') { "0" } else { "" };
+    let tail = if digits.ends_with('.') { "0" } else { "" };
+    let json = format!("{sign}{lead}{digits}{tail}");
+    match serde_json::from_str::<f64>(&json) {
+        Ok(v) if v.is_finite() && !digits.starts_with(['-', '+']) => Ok(v),
         _ => Err(Error::field(
             field,
             format!("must be a finite number, got {t:?}"),
@@ -437,6 +446,14 @@ mod tests {
     fn set_parses_every_kind_and_names_the_field() {
         let p = Params::default();
         assert_eq!(p.set("w", " 0.7 ").unwrap().w, 0.7);
+        for (text, want) in [
+            (".25", 0.25),
+            ("+0.25", 0.25),
+            ("1.", 1.0),
+            ("2.5e-1", 0.25),
+        ] {
+            assert_eq!(p.set("w", text).unwrap().w, want, "{text}");
+        }
         assert_eq!(p.set("w_final", "0.4").unwrap().w_final, Some(0.4));
         assert_eq!(p.set("w_final", "").unwrap().w_final, None);
         assert_eq!(p.set("morph_ticks", "20").unwrap().morph_ticks, 20);
@@ -450,6 +467,9 @@ mod tests {
             ("w", ""),
             ("w", "1e309"),
             ("w", "NaN"),
+            ("w", "inf"),
+            ("w", "--1"),
+            ("w", "0x1"),
             ("w", "2"),
             ("morph_ticks", "-1"),
             ("morph_ticks", "1.5"),

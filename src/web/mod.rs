@@ -22,15 +22,28 @@ thread_local! {
     static LAST_PANIC: RefCell<String> = const { RefCell::new(String::new()) };
 }
 
-/// Installs the panic hook (once): the message is kept for [`last_panic`] so the page can show what
-/// broke in place of a frozen picture (the habit of egui's web runner), and the previous hook (the
-/// default one, which prints the message and the stack to the console) still runs.
+#[wasm_bindgen]
+extern "C" {
+    /// The JS `Error` type, for its `stack` (a panic's message keeps where it happened).
+    type JsStack;
+    #[wasm_bindgen(constructor, js_class = "Error")]
+    fn new() -> JsStack;
+    #[wasm_bindgen(method, getter, structural)]
+    fn stack(this: &JsStack) -> String;
+    #[wasm_bindgen(js_namespace = console, js_name = error)]
+    fn console_error(msg: &str);
+}
+
+/// Installs the panic hook (once): the message, with the JS stack where it happened, is kept for
+/// [`last_panic`] so the page can show what broke in place of a frozen picture (the habit of egui's
+/// web runner) and written to the console; then the previous hook runs as it would have.
 fn install_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            let msg = info.to_string();
+            let msg = format!("{info}\n\nStack:\n{}", JsStack::new().stack());
+            console_error(&msg);
             LAST_PANIC.with(|p| *p.borrow_mut() = msg);
             previous(info);
         }));
