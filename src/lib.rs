@@ -52,3 +52,4 @@ pub mod svg;
 pub mod trials;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod worlds;

@@ -75,6 +75,14 @@ mod cli {
             /// Print one JSON object instead of text.
             #[arg(long)]
             json: bool,
+            /// Run generated worlds instead of one scenario's seeds: `random` (see `worlds.rs`);
+            /// `--seed` is the first world's seed, `--count` how many; the other overrides apply
+            /// to every world.
+            #[arg(long, value_parser = ["random"])]
+            worlds: Option<String>,
+            /// How many worlds (with `--worlds`).
+            #[arg(long, default_value_t = 100)]
+            count: u64,
         },
         /// Measure the engine's step cost in ns per AUV-step.
         Bench {
@@ -94,7 +102,7 @@ mod cli {
         },
     }
 
-    #[derive(Args)]
+    #[derive(Args, Clone)]
     struct Pick {
         /// A built-in scenario (see `shoal presets`).
         #[arg(long, conflicts_with = "scenario")]
@@ -135,6 +143,12 @@ mod cli {
                 (Some(name), None) => preset(name)?,
                 (None, None) => preset("paper")?,
             };
+            self.apply(&mut s)?;
+            Ok(s)
+        }
+
+        /// The overrides (seed, tracker, shape, N, parameters) on a scenario, validated.
+        fn apply(&self, s: &mut Scenario) -> Result<(), Error> {
             if let Some(seed) = self.seed {
                 s.seed = seed;
             }
@@ -154,8 +168,7 @@ mod cli {
                 })?;
                 s.params = s.params.set(k, val)?;
             }
-            s.validate()?;
-            Ok(s)
+            s.validate()
         }
     }
 
@@ -230,25 +243,58 @@ mod cli {
                 seeds,
                 first,
                 json,
+                worlds,
+                count,
             } => {
-                let s = pick.load()?;
                 let tty = std::io::stderr().is_terminal();
                 let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
                 let t0 = Instant::now();
+                let (total, what) = if worlds.is_some() {
+                    (count, "worlds")
+                } else {
+                    (seeds, "seeds")
+                };
                 let mut printed = 0;
-                let trials = run_batch(&s, first, seeds, threads, |done| {
+                let progress = |done: u64| {
                     if tty {
-                        eprint!("\r{done}/{seeds} seeds");
-                        if done == seeds {
+                        eprint!("\r{done}/{total} {what}");
+                        if done == total {
                             eprintln!();
                         }
                     } else {
                         while printed + 1000 <= done {
                             printed += 1000;
-                            eprintln!("{printed}/{seeds} seeds");
+                            eprintln!("{printed}/{total} {what}");
                         }
                     }
-                })?;
+                };
+                let (trials, title) = if worlds.is_some() {
+                    let first = pick.seed.unwrap_or(1);
+                    let make = |seed: u64| {
+                        let mut s = shoal::worlds::random_world(seed);
+                        Pick {
+                            seed: None,
+                            ..pick.clone()
+                        }
+                        .apply(&mut s)
+                        .map(|()| s)
+                    };
+                    let trials = shoal::trials::run_many(first, count, threads, progress, make)?;
+                    (trials, format!("random worlds {first}..{}", first + count))
+                } else {
+                    let s = pick.load()?;
+                    let trials = run_batch(&s, first, seeds, threads, progress)?;
+                    let title = format!(
+                        "{} ({} seeds from {}, {}, {} shape, {} AUVs)",
+                        s.name,
+                        seeds,
+                        first,
+                        s.tracker.name(),
+                        s.shape.name(),
+                        s.agents
+                    );
+                    (trials, title)
+                };
                 let stats = Stats::of(&trials);
                 if json {
                     w(
@@ -256,20 +302,11 @@ mod cli {
                         &(serde_json::to_string_pretty(&stats).unwrap_or_default() + "\n"),
                     );
                 } else {
-                    w(
-                        &mut out,
-                        &format!(
-                            "{} ({} seeds from {}, {}, {} shape, {} AUVs) in {:.3} s on {} threads\n",
-                            s.name,
-                            seeds,
-                            first,
-                            s.tracker.name(),
-                            s.shape.name(),
-                            s.agents,
-                            t0.elapsed().as_secs_f64(),
-                            threads
-                        ),
+                    let line = format!(
+                        "{title} in {:.3} s on {threads} threads\n",
+                        t0.elapsed().as_secs_f64()
                     );
+                    w(&mut out, &line);
                     w(&mut out, &stats.to_text());
                 }
             }

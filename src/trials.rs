@@ -24,14 +24,27 @@ pub struct Trial {
     pub form_ticks: u64,
     /// Mean tracking error over the run (time average of the per-tick mean), m.
     pub mean_error: f64,
+    /// Smallest distance between two AUVs (capped at the spacing), m.
+    pub min_separation: f64,
+    /// Whether two hulls overlapped at some tick (separation below 2·r_auv).
+    pub overlap: bool,
+    /// The kind of the reason the run ended with (`"arrived"`, `"stalled"`, …; `"timeout"`).
+    pub reason: &'static str,
 }
 
 /// Runs `scenario` with its seed replaced by `seed`.
 pub fn run_seed(scenario: &Scenario, seed: u64, stepper: &mut Stepper) -> Result<Trial, Error> {
     let mut s = scenario.clone();
     s.seed = seed;
+    run_scenario(s, stepper)
+}
+
+/// Runs a scenario to its end.
+pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> {
+    let seed = s.seed;
     let mut w = World::new(s)?;
     stepper.run_to_end(&mut w);
+    let last = w.phase_changes().last().map(|e| e.reason.kind());
     Ok(Trial {
         seed,
         outcome: w.outcome(),
@@ -47,23 +60,45 @@ pub fn run_seed(scenario: &Scenario, seed: u64, stepper: &mut Stepper) -> Result
             let s = &w.history().samples;
             s.iter().map(|x| x.mean_error).sum::<f64>() / s.len().max(1) as f64
         },
+        min_separation: w.min_separation(),
+        overlap: w.min_separation() < 2.0 * w.params().auv_radius,
+        reason: match w.outcome() {
+            Outcome::Timeout => "timeout",
+            _ => last.unwrap_or("start"),
+        },
     })
 }
 
-/// Runs seeds `first..first + count` on up to `threads` threads (scoped, no pool), calling
-/// `progress(done)` from the calling thread as they finish. The result is in seed order and does not
-/// depend on the thread count: each seed's run is independent and deterministic.
+/// Runs seeds `first..first + count` of `scenario` on up to `threads` threads; see [`run_many`].
 pub fn run_batch(
     scenario: &Scenario,
     first: u64,
     count: u64,
     threads: usize,
+    progress: impl FnMut(u64),
+) -> Result<Vec<Trial>, Error> {
+    run_many(first, count, threads, progress, |seed| {
+        let mut s = scenario.clone();
+        s.seed = seed;
+        Ok(s)
+    })
+}
+
+/// Runs the scenarios `make(seed)` for seeds `first..first + count` on up to `threads` threads
+/// (scoped, no pool), calling `progress(done)` from the calling thread as they finish. The result is
+/// in seed order and does not depend on the thread count: each run is independent and deterministic.
+pub fn run_many(
+    first: u64,
+    count: u64,
+    threads: usize,
     mut progress: impl FnMut(u64),
+    make: impl Fn(u64) -> Result<Scenario, Error> + Sync,
 ) -> Result<Vec<Trial>, Error> {
     use std::sync::atomic::{AtomicU64, Ordering};
     let threads = threads.clamp(1, 64).min(count.max(1) as usize);
     let done = AtomicU64::new(0);
     let chunk = count.div_ceil(threads as u64);
+    let make = &make;
     let results: Vec<Result<Vec<Trial>, Error>> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads as u64)
             .map(|t| {
@@ -74,7 +109,7 @@ pub fn run_batch(
                     let hi = (lo + chunk).min(first + count);
                     let mut out = Vec::with_capacity((hi - lo) as usize);
                     for seed in lo..hi {
-                        out.push(run_seed(scenario, seed, &mut stepper)?);
+                        out.push(run_scenario(make(seed)?, &mut stepper)?);
                         done.fetch_add(1, Ordering::Relaxed);
                     }
                     Ok(out)
@@ -142,6 +177,16 @@ pub struct Stats {
     pub clearance_median: f64,
     /// Largest per-run minimum clearance, m.
     pub clearance_max: f64,
+    /// Runs in which two hulls overlapped (separation below 2·r_auv).
+    pub runs_with_overlap: usize,
+    /// Separation distribution over runs (per-run minimum, capped at the spacing): min, m.
+    pub separation_min: f64,
+    /// 5th percentile of the per-run minimum separation, m.
+    pub separation_p5: f64,
+    /// Median of the per-run minimum separation, m.
+    pub separation_median: f64,
+    /// How many runs ended with each reason kind, by kind.
+    pub reasons: std::collections::BTreeMap<&'static str, usize>,
 }
 
 fn percentile_u(v: &mut [u64], q: f64) -> u64 {
@@ -172,6 +217,11 @@ impl Stats {
             .map(|t| t.ticks)
             .collect();
         let mut clear: Vec<f64> = trials.iter().map(|t| t.min_clearance).collect();
+        let mut sep: Vec<f64> = trials.iter().map(|t| t.min_separation).collect();
+        let mut reasons = std::collections::BTreeMap::new();
+        for t in trials {
+            *reasons.entry(t.reason).or_insert(0) += 1;
+        }
         let arrived = count(Outcome::Arrived);
         Stats {
             runs: trials.len(),
@@ -193,6 +243,11 @@ impl Stats {
             clearance_p5: percentile_f(&mut clear, 0.05),
             clearance_median: percentile_f(&mut clear, 0.5),
             clearance_max: percentile_f(&mut clear, 1.0),
+            runs_with_overlap: trials.iter().filter(|t| t.overlap).count(),
+            separation_min: percentile_f(&mut sep, 0.0),
+            separation_p5: percentile_f(&mut sep, 0.05),
+            separation_median: percentile_f(&mut sep, 0.5),
+            reasons,
         }
     }
 
@@ -203,7 +258,9 @@ impl Stats {
              ticks to arrive: median {}, p95 {}; forming: median {} ticks\n\
              mean tracking error: {:.3} m\n\
              collisions: {} AUV-ticks in {} runs\n\
-             min clearance (m): min {:.3}, p5 {:.3}, median {:.3}, max {:.3}\n",
+             min clearance (m): min {:.3}, p5 {:.3}, median {:.3}, max {:.3}\n\
+             hulls overlapping in {} runs; min separation (m): min {:.3}, p5 {:.3}, median {:.3}\n\
+             ended by: {}\n",
             self.runs,
             self.arrived,
             100.0 * self.success_rate,
@@ -218,7 +275,16 @@ impl Stats {
             self.clearance_min,
             self.clearance_p5,
             self.clearance_median,
-            self.clearance_max
+            self.clearance_max,
+            self.runs_with_overlap,
+            self.separation_min,
+            self.separation_p5,
+            self.separation_median,
+            self.reasons
+                .iter()
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         )
     }
 }
