@@ -68,6 +68,7 @@ fn pso_alone(c: &mut Criterion) {
                             pbest: &mut pb,
                             errors: &mut e,
                             clearance: &mut cl,
+                            push: &[],
                         };
                         shoal::pso::step(
                             swarm,

@@ -244,10 +244,38 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
     } else {
         (near.repulsion(obstacles, x, p) * p.k_rep).clamp_norm(p.v_max)
     };
-    let mut v = (raw + push).clamp_norm(p.v_max);
+    let v = (raw + push).clamp_norm(p.v_max);
     if near.len == 0 && !near.overflow {
         return (v, push, cap);
     }
+    let (v, clearance) = guard_near(obstacles, &near, x, v, p);
+    (v, push, clearance)
+}
+
+/// The no-penetration guard alone (steps 2 and 3 of [`obstacle_step`]) for a step `v` from `x`
+/// that is already within `v_max`: what a step changed after the obstacle step (the AUV pair guard)
+/// goes through again. Returns the guarded step and the clearance after it.
+pub fn guard_step<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    x: Vec2,
+    v: Vec2,
+    p: &Params,
+) -> (Vec2, f64) {
+    let near = Near::probe(obstacles, x, p);
+    if near.len == 0 && !near.overflow {
+        return (v, p.influence_distance + p.auv_radius);
+    }
+    guard_near(obstacles, &near, x, v, p)
+}
+
+fn guard_near<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    near: &Near,
+    x: Vec2,
+    mut v: Vec2,
+    p: &Params,
+) -> (Vec2, f64) {
+    let cap = p.influence_distance + p.auv_radius;
     let guard_one = |v: &mut Vec2, d: f64, n: Vec2| {
         let inward = -v.dot(n);
         let allowed = (d - p.d_min).max(0.0);
@@ -290,7 +318,7 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
             }
         }
         if !enters {
-            return (v, push, clearance);
+            return (v, clearance);
         }
         v *= 0.5;
     }
@@ -298,7 +326,7 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
         .iter()
         .map(|o| o.as_ref().distance(x))
         .fold(cap, f64::min);
-    (Vec2::ZERO, push, clearance)
+    (Vec2::ZERO, clearance)
 }
 
 /// The field acting on the leader key point, term by term (the page shows each).

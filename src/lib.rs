@@ -33,6 +33,7 @@ pub mod params;
 pub mod pso;
 pub mod rng;
 pub mod scenario;
+pub mod separation;
 pub mod session;
 pub mod som;
 

@@ -46,6 +46,8 @@ pub struct Swarm<'a> {
     pub errors: &'a mut [f64],
     /// Written: each AUV's obstacle clearance after the step (capped), m.
     pub clearance: &'a mut [f64],
+    /// Read: each AUV's separation velocity this tick (`separation.rs`; empty: none).
+    pub push: &'a [Vec2],
 }
 
 /// One PSO iteration for every AUV. `targets[i]` is AUV i's key point. `watch` selects the AUV whose
@@ -71,6 +73,7 @@ pub fn step(
         pbest,
         errors,
         clearance,
+        push,
     } = swarm;
     let mut quarantined = 0;
     let n = positions.len();
@@ -92,7 +95,11 @@ pub fn step(
         let inertia = velocities[i] * w;
         let cognitive = (pbest[i] - x) * Vec2::new(r1x, r1y) * p.c1;
         let social = (t - x) * Vec2::new(r2x, r2y) * p.c2;
-        let (v, repulsion, c) = apf::obstacle_step(obstacles, x, inertia + cognitive + social, p);
+        let mut raw = inertia + cognitive + social;
+        if let Some(s) = push.get(i).filter(|_| p.k_sep > 0.0) {
+            raw += *s;
+        }
+        let (v, repulsion, c) = apf::obstacle_step(obstacles, x, raw, p);
         let next = x + v;
         if v.is_finite() && next.is_finite() {
             velocities[i] = v;
@@ -137,6 +144,7 @@ mod tests {
                 pbest: &mut pb,
                 errors: &mut e,
                 clearance: &mut c,
+                push: &[],
             };
             step(
                 swarm,

@@ -48,6 +48,9 @@ pub struct Summary {
     pub steps: u64,
     /// AUV-ticks with clearance below the AUV radius.
     pub collisions: u64,
+    /// AUV-ticks with the AUV's hull overlapping another AUV's (apart from `collisions`, which are
+    /// with obstacles).
+    pub auv_contacts: u64,
     /// Smallest obstacle clearance, centre to surface, m (capped at Q* + r_auv).
     pub min_clearance: f64,
     /// Smallest distance between two AUVs, m (capped at the spacing).
@@ -93,6 +96,7 @@ impl Summary {
             arrived: w.outcome() == crate::mission::Outcome::Arrived,
             steps: w.tick(),
             collisions: w.collisions(),
+            auv_contacts: w.auv_contacts(),
             min_clearance: clean(w.min_clearance()),
             min_separation: clean(w.min_separation()),
             phases,
@@ -150,8 +154,8 @@ impl Summary {
         }
         let _ = writeln!(
             s,
-            "collisions: {} AUV-ticks · min clearance {:.2} m · min separation {:.2} m",
-            self.collisions, self.min_clearance, self.min_separation
+            "collisions: {} AUV-ticks · AUV contacts: {} AUV-ticks · min clearance {:.2} m · min separation {:.2} m",
+            self.collisions, self.auv_contacts, self.min_clearance, self.min_separation
         );
         let list = |v: &[f64]| {
             v.iter()

@@ -318,6 +318,10 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
             // A slow learning rate keeps the shared winner close enough to both of its inputs that it
             // keeps winning both (at 0.2 the AUV on T1 would take T3 over).
             s.params.som_beta = 0.05;
+            // The paper's pure method: Fig. 4's failure is AUV 3 dragged onto T0 with AUV 0, two
+            // AUVs on one key point, which the separation between AUVs would not allow.
+            s.params.k_sep = 0.0;
+            s.params.separation_guard = false;
             // Key points of the rigid shape (heading +x, s = 4): T0 (20, 20), T1 (16, 23.2),
             // T2 (16, 16.8), T3 (12, 23.2). AUV 2 starts nearer to both T2 and T3 than any other AUV,
             // so it wins both and hangs between them. AUV 3 starts beside AUV 0, inside its

@@ -42,6 +42,7 @@ pub fn step(
     p: &Params,
     scratch: &mut SomScratch,
     clearance: &mut [f64],
+    push: &[Vec2],
 ) {
     let n = positions.len();
     scratch.start.clear();
@@ -82,7 +83,11 @@ pub fn step(
         }
     }
     for (i, (x, s)) in positions.iter_mut().zip(&scratch.start).enumerate() {
-        let (disp, _, c) = crate::apf::obstacle_step(obstacles, *s, *x - *s, p);
+        let mut raw = *x - *s;
+        if let Some(v) = push.get(i).filter(|_| p.k_sep > 0.0) {
+            raw += *v;
+        }
+        let (disp, _, c) = crate::apf::obstacle_step(obstacles, *s, raw, p);
         let next = *s + disp;
         *x = if next.is_finite() { next } else { *s };
         clearance[i] = c;
@@ -133,6 +138,7 @@ mod tests {
                 &p,
                 &mut s,
                 &mut [0.0; 2],
+                &[],
             );
         }
         let e = nearest_error(x[0], &keys);
@@ -153,6 +159,7 @@ mod tests {
                 &p,
                 &mut s,
                 &mut [0.0; 2],
+                &[],
             );
         }
         assert_eq!(unmatched(&x, &keys, 0.2), 0);

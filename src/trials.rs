@@ -14,8 +14,10 @@ pub struct Trial {
     pub outcome: Outcome,
     /// Ticks run.
     pub ticks: u64,
-    /// AUV-ticks in collision.
+    /// AUV-ticks in collision with an obstacle.
     pub collisions: u64,
+    /// AUV-ticks with two hulls overlapping.
+    pub auv_contacts: u64,
     /// Smallest clearance, m.
     pub min_clearance: f64,
     /// Largest final tracking error, m.
@@ -50,6 +52,7 @@ pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> 
         outcome: w.outcome(),
         ticks: w.tick(),
         collisions: w.collisions(),
+        auv_contacts: w.auv_contacts(),
         min_clearance: w.min_clearance(),
         max_final_error: w.errors().iter().copied().fold(0.0, f64::max),
         form_ticks: {
@@ -179,6 +182,8 @@ pub struct Stats {
     pub clearance_max: f64,
     /// Runs in which two hulls overlapped (separation below 2·r_auv).
     pub runs_with_overlap: usize,
+    /// AUV-ticks with two hulls overlapping, summed.
+    pub auv_contacts: u64,
     /// Separation distribution over runs (per-run minimum, capped at the spacing): min, m.
     pub separation_min: f64,
     /// 5th percentile of the per-run minimum separation, m.
@@ -244,6 +249,7 @@ impl Stats {
             clearance_median: percentile_f(&mut clear, 0.5),
             clearance_max: percentile_f(&mut clear, 1.0),
             runs_with_overlap: trials.iter().filter(|t| t.overlap).count(),
+            auv_contacts: trials.iter().map(|t| t.auv_contacts).sum(),
             separation_min: percentile_f(&mut sep, 0.0),
             separation_p5: percentile_f(&mut sep, 0.05),
             separation_median: percentile_f(&mut sep, 0.5),
@@ -259,7 +265,7 @@ impl Stats {
              mean tracking error: {:.3} m\n\
              collisions: {} AUV-ticks in {} runs\n\
              min clearance (m): min {:.3}, p5 {:.3}, median {:.3}, max {:.3}\n\
-             hulls overlapping in {} runs; min separation (m): min {:.3}, p5 {:.3}, median {:.3}\n\
+             AUV contacts: {} AUV-ticks in {} runs; min separation (m): min {:.3}, p5 {:.3}, median {:.3}\n\
              ended by: {}\n",
             self.runs,
             self.arrived,
@@ -276,6 +282,7 @@ impl Stats {
             self.clearance_p5,
             self.clearance_median,
             self.clearance_max,
+            self.auv_contacts,
             self.runs_with_overlap,
             self.separation_min,
             self.separation_p5,

@@ -11,6 +11,7 @@ use crate::metrics::{formation_error, Sample, SeparationGrid};
 use crate::params::Params;
 use crate::pso;
 use crate::scenario::Tracker;
+use crate::separation::Separation;
 use crate::som::{self, SomScratch};
 
 /// Reusable scratch buffers for stepping a [`World`].
@@ -23,6 +24,7 @@ pub struct Stepper {
     pub(super) hungarian: Hungarian,
     som: SomScratch,
     grid: SeparationGrid,
+    separation: Separation,
 }
 
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
@@ -77,6 +79,7 @@ impl Stepper {
         self.previous.extend_from_slice(&w.swarm.positions);
         let p = &w.setup.params;
         let s = &mut w.swarm;
+        self.separation.compute(&s.positions, p);
         match w.setup.tracker {
             Tracker::Pso => {
                 let inertia = p.inertia(w.tick - w.phase_start);
@@ -86,6 +89,7 @@ impl Stepper {
                     pbest: &mut s.pbest,
                     errors: &mut s.errors,
                     clearance: &mut s.clearance,
+                    push: &self.separation.push,
                 };
                 w.record.quarantined += pso::step(
                     swarm,
@@ -108,6 +112,7 @@ impl Stepper {
                     p,
                     &mut self.som,
                     &mut s.clearance,
+                    &self.separation.push,
                 );
                 for (v, (x, x0)) in s
                     .velocities
@@ -117,6 +122,23 @@ impl Stepper {
                     *v = *x - *x0;
                 }
             }
+        }
+        self.separation.guard(
+            &self.previous,
+            &mut s.positions,
+            &mut s.velocities,
+            &w.slots,
+            p,
+        );
+        let cap = p.influence_distance + p.auv_radius;
+        for i in self.separation.shortened() {
+            let x = s.positions[i];
+            s.errors[i] = x.distance(w.formation.targets[i]);
+            s.clearance[i] = w
+                .slots
+                .iter()
+                .map(|o| o.body().distance(x))
+                .fold(cap, f64::min);
         }
         for (l, (x, x0)) in s
             .path_lengths
@@ -239,6 +261,9 @@ impl World {
             unmatched,
         };
         r.collisions += hits as u64;
+        if sep < 2.0 * p.auv_radius {
+            r.auv_contacts += st.separation.contacts(&s.positions, p) as u64;
+        }
         r.min_clearance = r.min_clearance.min(min_c);
         r.min_separation = r.min_separation.min(sep);
         if max_e < p.eps() {

@@ -82,6 +82,8 @@ impl Swarm {
 pub(super) struct Record {
     /// AUV-ticks with clearance below `r_auv`.
     pub collisions: u64,
+    /// AUV-ticks with the AUV's hull overlapping another's.
+    pub auv_contacts: u64,
     /// Smallest clearance seen (capped), m.
     pub min_clearance: f64,
     /// Smallest separation seen (capped at `spacing`), m.
@@ -165,6 +167,7 @@ impl World {
             guidance,
             record: Record {
                 collisions: 0,
+                auv_contacts: 0,
                 min_clearance: f64::INFINITY,
                 min_separation: f64::INFINITY,
                 sample: Sample::default(),
@@ -373,6 +376,12 @@ impl World {
     /// AUV-ticks with clearance below `r_auv`.
     pub fn collisions(&self) -> u64 {
         self.record.collisions
+    }
+
+    /// AUV-ticks with the AUV's hull overlapping another AUV's (kept apart from the obstacle
+    /// [`World::collisions`]).
+    pub fn auv_contacts(&self) -> u64 {
+        self.record.auv_contacts
     }
 
     /// Smallest clearance seen (capped at `Q* + r_auv`), m.

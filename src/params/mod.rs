@@ -81,6 +81,16 @@ pub struct Params {
     pub d_min: f64,
     /// Gain of the repulsion every AUV feels (added to its PSO velocity), `k_rep`.
     pub k_rep: f64,
+    /// Gain of the separation between AUVs, `k_sep` (0: off; ours, `separation.rs`).
+    pub k_sep: f64,
+    /// Hull gap below which AUVs push each other apart, `R_sep`, m. Must be below
+    /// `spacing − 2·r_auv`, so a formed shape feels no separation.
+    pub sep_range: f64,
+    /// Smallest hull gap: the separation's clamp, and the gap the pair guard keeps, `e_min`, m.
+    pub sep_min_gap: f64,
+    /// The no-penetration guard on AUV pairs: a step that would bring two hulls closer than
+    /// `sep_min_gap` (and closer than they were) is shortened.
+    pub separation_guard: bool,
     /// Ge & Cui's goal-aware repulsion: `U_rep · (rho/d*)^n` (ours: normalised by `d*`).
     pub ge_cui: bool,
     /// The exponent `n` of the goal-aware repulsion.
@@ -151,6 +161,10 @@ impl Default for Params {
             influence_distance: 8.0,
             d_min: 0.05,
             k_rep: 0.01,
+            k_sep: 0.0,
+            sep_range: 1.0,
+            sep_min_gap: 0.05,
+            separation_guard: false,
             ge_cui: false,
             ge_cui_n: 2.0,
             vortex: false,
@@ -216,6 +230,9 @@ impl Params {
             "influence_distance" => self.influence_distance,
             "d_min" => self.d_min,
             "k_rep" => self.k_rep,
+            "k_sep" => self.k_sep,
+            "sep_range" => self.sep_range,
+            "sep_min_gap" => self.sep_min_gap,
             "ge_cui_n" => self.ge_cui_n,
             "vortex_gain" => self.vortex_gain,
             "stall_progress" => self.stall_progress,
@@ -272,6 +289,16 @@ impl Params {
                      with the key points, got {}",
                     MIN_VMAX_OVER_STEP * self.step_len,
                     self.v_max
+                ),
+            ));
+        }
+        if self.k_sep > 0.0 && self.sep_range + 2.0 * self.auv_radius >= self.spacing {
+            return Err(Error::field(
+                "params.sep_range",
+                format!(
+                    "must be below spacing − 2·r_auv = {} m so a formed shape feels no separation, got {}",
+                    self.spacing - 2.0 * self.auv_radius,
+                    self.sep_range
                 ),
             ));
         }

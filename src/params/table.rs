@@ -318,6 +318,41 @@ pub const TABLE: &[Info] = &[
         10.0,
     )
     .slider(0.0, 0.1, 0.001),
+    real(
+        "k_sep",
+        "k_sep",
+        "separation between AUVs (0: off)",
+        "k_sep·(1/e − 1/R_sep)·(x_i − x_j)/|x_i − x_j|",
+        "",
+        0.0,
+        10.0,
+    )
+    .slider(0.0, 0.5, 0.01),
+    real(
+        "sep_range",
+        "R_sep",
+        "hull gap where AUVs start to push apart",
+        "separation",
+        "m",
+        0.01,
+        50.0,
+    )
+    .slider(0.1, 2.5, 0.05),
+    real(
+        "sep_min_gap",
+        "e_min",
+        "smallest hull gap the pair guard keeps",
+        "separation",
+        "m",
+        0.001,
+        1.0,
+    ),
+    switch(
+        "separation_guard",
+        "no-penetration guard between AUVs",
+        "pair guard",
+        true,
+    ),
     switch(
         "ge_cui",
         "Ge–Cui goal-aware repulsion",

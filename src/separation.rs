@@ -1,0 +1,345 @@
+//! AUVs never overlap (ours; `docs/METHOD.md` §4): a bounded separation velocity between AUVs, and
+//! the no-penetration guard extended to AUV pairs.
+//!
+//! With `e = |x_i − x_j| − 2·r_auv` the hull gap of AUVs i and j (at the start of the tick):
+//!
+//! ```text
+//! v_sep,i = clamp_{v_max}( Σ_{j: e < R_sep} k_sep · (1/max(e, e_min) − 1/R_sep) · (x_i − x_j)/|x_i − x_j| )
+//! ```
+//!
+//! the shape of formula (3), measured between hulls. It is added to each AUV's command like the
+//! obstacle repulsion, before the `v_max` clamp and the obstacle guard. Key points are `spacing`
+//! apart, and `R_sep < spacing − 2·r_auv` is required, so a formed shape feels none of it.
+//!
+//! Then the **pair guard**, after every AUV has moved, in two passes like the obstacle guard's:
+//!
+//! 1. to first order: for each pair close at the start of the tick, the part of their relative step
+//!    that would close the hull gap below `e_min` is removed, half from each AUV (the rest, sliding
+//!    past each other, is kept, so two AUVs meeting head-on go round each other instead of locking);
+//!    a corrected step goes through the obstacle guard again;
+//! 2. exactly: a pair whose hulls still end closer than `e_min`, and closer than they began, has both
+//!    steps halved (from where they began), up to eight times, then cancelled. A shorter step along
+//!    the same direction stays clear of convex obstacles (the obstacle guard's bound holds along the
+//!    whole step), so this pass never pushes an AUV into one.
+//!
+//! Pairs come from a uniform grid of cells at least one cut-off wide, filled by a counting sort, so the
+//! work is O(N) for any layout and the order (hence every sum) is fixed.
+
+use crate::geometry::{Planar, Vec2};
+use crate::obstacle::Prepared;
+use crate::params::Params;
+
+/// Reusable buffers: the grid and the per-AUV results.
+#[derive(Clone, Debug, Default)]
+pub struct Separation {
+    cell_of: Vec<u32>,
+    start: Vec<u32>,
+    order: Vec<u32>,
+    /// The separation velocity of each AUV this tick.
+    pub push: Vec<Vec2>,
+    scale: Vec<f64>,
+    pairs: Vec<(u32, u32)>,
+    fill: Vec<u32>,
+}
+
+/// The grid over `positions` with cells at least `cut` wide: cell of each AUV, and the AUVs sorted by
+/// cell (counting sort). Returns the number of columns and rows.
+fn build(g: &mut Separation, positions: &[Vec2], cut: f64) -> (usize, usize, Vec2, f64) {
+    let n = positions.len();
+    let (mut lo, mut hi) = (positions[0], positions[0]);
+    for p in positions {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
+    }
+    let ext = hi - lo;
+    // At most about 4N cells: wider cells when the swarm is spread thin (still correct: a cell is
+    // never narrower than the cut-off).
+    let mut cell = cut.max(1e-9);
+    let limit = (4 * n).max(16) as f64;
+    while (ext.x / cell + 1.0) * (ext.y / cell + 1.0) > limit {
+        cell *= 2.0;
+    }
+    let cols = (ext.x / cell) as usize + 1;
+    let rows = (ext.y / cell) as usize + 1;
+    g.cell_of.clear();
+    g.start.clear();
+    g.start.resize(cols * rows + 1, 0);
+    for p in positions {
+        let c = (((p.x - lo.x) / cell) as usize).min(cols - 1);
+        let r = (((p.y - lo.y) / cell) as usize).min(rows - 1);
+        let k = r * cols + c;
+        g.cell_of.push(k as u32);
+        g.start[k + 1] += 1;
+    }
+    for k in 0..cols * rows {
+        g.start[k + 1] += g.start[k];
+    }
+    g.order.clear();
+    g.order.resize(n, 0);
+    g.fill.clone_from(&g.start);
+    for (i, &k) in g.cell_of.iter().enumerate() {
+        g.order[g.fill[k as usize] as usize] = i as u32;
+        g.fill[k as usize] += 1;
+    }
+    (cols, rows, lo, cell)
+}
+
+/// Calls `f(i, j)` for every pair `i < j` within `cut` of each other (centre to centre), in a fixed
+/// order.
+fn for_pairs(
+    g: &mut Separation,
+    positions: &[Vec2],
+    cut: f64,
+    mut f: impl FnMut(usize, usize, f64),
+) {
+    let n = positions.len();
+    if n < 2 {
+        return;
+    }
+    let (cols, rows, _, _) = build(g, positions, cut);
+    let cut2 = cut * cut;
+    for i in 0..n {
+        let k = g.cell_of[i] as usize;
+        let (c, r) = (k % cols, k / cols);
+        for rr in r.saturating_sub(1)..(r + 2).min(rows) {
+            for cc in c.saturating_sub(1)..(c + 2).min(cols) {
+                let cell = rr * cols + cc;
+                for &j in &g.order[g.start[cell] as usize..g.start[cell + 1] as usize] {
+                    let j = j as usize;
+                    if j <= i {
+                        continue;
+                    }
+                    let d2 = positions[i].distance_squared(positions[j]);
+                    if d2 < cut2 {
+                        f(i, j, d2);
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl Separation {
+    /// Buffers, empty (they grow on the first ticks, then stay).
+    pub fn new() -> Separation {
+        Separation::default()
+    }
+
+    /// Computes [`Separation::push`] from the positions at the start of the tick.
+    pub fn compute(&mut self, positions: &[Vec2], p: &Params) {
+        let n = positions.len();
+        self.push.clear();
+        self.push.resize(n, Vec2::ZERO);
+        if p.k_sep == 0.0 || n < 2 {
+            return;
+        }
+        let two_r = 2.0 * p.auv_radius;
+        let cut = two_r + p.sep_range;
+        let mut push = std::mem::take(&mut self.push);
+        for_pairs(self, positions, cut, |i, j, d2| {
+            let d = d2.sqrt();
+            let e = (d - two_r).max(p.sep_min_gap);
+            let mag = p.k_sep * (1.0 / e - 1.0 / p.sep_range);
+            if mag > 0.0 {
+                // Coincident AUVs push apart along +x / −x (by index), never along NaN.
+                let dir = if d > 0.0 {
+                    (positions[i] - positions[j]) / d
+                } else {
+                    Vec2::X
+                };
+                push[i] += dir * mag;
+                push[j] -= dir * mag;
+            }
+        });
+        for v in &mut push {
+            *v = v.clamp_norm(p.v_max);
+        }
+        self.push = push;
+    }
+
+    /// The pair guard (see the module docs). `before` are the positions at the start of the tick;
+    /// `positions` and `velocities` are updated in place; [`Separation::shortened`] then lists the
+    /// AUVs whose step changed.
+    pub fn guard(
+        &mut self,
+        before: &[Vec2],
+        positions: &mut [Vec2],
+        velocities: &mut [Vec2],
+        obstacles: &[impl AsRef<Prepared>],
+        p: &Params,
+    ) {
+        let n = positions.len();
+        self.scale.clear();
+        if n < 2 || !p.separation_guard {
+            return;
+        }
+        self.scale.resize(n, 1.0);
+        let two_r = 2.0 * p.auv_radius;
+        let limit = two_r + p.sep_min_gap;
+        // 1. To first order: remove from each close pair's relative step the part that would close
+        //    the gap below e_min, half from each (pairs in a fixed order, each once).
+        let mut pairs = std::mem::take(&mut self.pairs);
+        pairs.clear();
+        for_pairs(self, before, limit + 2.0 * p.v_max, |i, j, _| {
+            pairs.push((i as u32, j as u32));
+        });
+        for &(i, j) in &pairs {
+            let (i, j) = (i as usize, j as usize);
+            let d = before[i].distance(before[j]);
+            let n_ij = if d > 0.0 {
+                (before[i] - before[j]) / d
+            } else {
+                Vec2::X
+            };
+            let v_i = positions[i] - before[i];
+            let v_j = positions[j] - before[j];
+            let approach = -(v_i - v_j).dot(n_ij);
+            let allowed = (d - limit).max(0.0);
+            if approach > allowed {
+                let half = n_ij * (0.5 * (approach - allowed));
+                positions[i] = before[i] + v_i + half;
+                positions[j] = before[j] + v_j - half;
+                self.scale[i] = 0.5;
+                self.scale[j] = 0.5;
+            }
+        }
+        self.pairs = pairs;
+        // The corrected steps go through the obstacle guard again, and stay within v_max.
+        for i in 0..n {
+            if self.scale[i] < 1.0 {
+                let v = (positions[i] - before[i]).clamp_norm(p.v_max);
+                let (v, _) = crate::apf::guard_step(obstacles, before[i], v, p);
+                positions[i] = before[i] + v;
+                velocities[i] = v;
+            }
+        }
+        // 2. Exactly: a pair that still ends closer than e_min, and closer than it began, has both
+        //    steps halved, up to eight times; then the steps of the pairs still closing are
+        //    cancelled, round by round, until none is (every round cancels at least one step, so it
+        //    ends; with both steps cancelled a pair is as far apart as it began).
+        for round in 0.. {
+            let mut pairs = std::mem::take(&mut self.pairs);
+            pairs.clear();
+            for_pairs(self, positions, limit, |i, j, d2| {
+                if d2 < before[i].distance_squared(before[j]) {
+                    pairs.push((i as u32, j as u32));
+                }
+            });
+            let done = pairs.is_empty();
+            for &(i, j) in &pairs {
+                for k in [i as usize, j as usize] {
+                    let step = positions[k] - before[k];
+                    let v = if round < 8 { step * 0.5 } else { Vec2::ZERO };
+                    positions[k] = before[k] + v;
+                    velocities[k] = v;
+                    self.scale[k] = 0.0;
+                }
+            }
+            self.pairs = pairs;
+            if done || round > n + 8 {
+                return;
+            }
+        }
+    }
+}
+
+impl Separation {
+    /// The AUVs whose step the last [`Separation::guard`] shortened, in index order.
+    pub fn shortened(&self) -> impl Iterator<Item = usize> + '_ {
+        self.scale
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| **s < 1.0)
+            .map(|(i, _)| i)
+    }
+
+    /// How many AUVs overlap another (hulls closer than `2·r_auv`) at `positions`.
+    pub fn contacts(&mut self, positions: &[Vec2], p: &Params) -> u32 {
+        let mut hit = std::mem::take(&mut self.scale);
+        hit.clear();
+        hit.resize(positions.len(), 0.0);
+        for_pairs(self, positions, 2.0 * p.auv_radius, |i, j, _| {
+            hit[i] = 1.0;
+            hit[j] = 1.0;
+        });
+        let n = hit.iter().filter(|h| **h > 0.0).count() as u32;
+        hit.clear();
+        self.scale = hit;
+        n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn on() -> Params {
+        Params {
+            k_sep: 0.05,
+            separation_guard: true,
+            ..Params::default()
+        }
+    }
+
+    #[test]
+    fn pairs_are_found_in_any_layout() {
+        let mut g = Separation::new();
+        // A line, a dense cluster, and two far apart: every close pair, no far one.
+        let mut pts: Vec<Vec2> = (0..20).map(|k| Vec2::new(k as f64 * 0.9, 0.0)).collect();
+        pts.extend((0..30).map(|k| Vec2::new(500.0 + (k % 6) as f64 * 0.3, (k / 6) as f64 * 0.3)));
+        pts.push(Vec2::new(1e5, 1e5));
+        let mut found = Vec::new();
+        for_pairs(&mut g, &pts, 1.0, |i, j, _| found.push((i, j)));
+        let mut want = Vec::new();
+        for i in 0..pts.len() {
+            for j in i + 1..pts.len() {
+                if pts[i].distance(pts[j]) < 1.0 {
+                    want.push((i, j));
+                }
+            }
+        }
+        found.sort_unstable();
+        assert_eq!(found, want);
+    }
+
+    #[test]
+    fn the_push_is_bounded_symmetric_and_zero_in_a_formed_shape() {
+        let p = on();
+        let mut g = Separation::new();
+        let close = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
+        g.compute(&close, &p);
+        assert!(g.push[0].x < 0.0 && g.push[1].x > 0.0);
+        assert_eq!(g.push[0], -g.push[1]);
+        assert!(g.push[0].length() <= p.v_max);
+        let on_top = [Vec2::new(3.0, 3.0), Vec2::new(3.0, 3.0)];
+        g.compute(&on_top, &p);
+        assert!(g.push.iter().all(|v| v.is_finite() && v.length() > 0.0));
+        let formed = [Vec2::ZERO, Vec2::new(-p.spacing, 0.0)];
+        g.compute(&formed, &p);
+        assert_eq!(g.push, [Vec2::ZERO; 2]);
+    }
+
+    #[test]
+    fn the_guard_stops_a_pair_before_its_hulls_meet() {
+        let p = on();
+        let mut g = Separation::new();
+        let before = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
+        let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
+        let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p);
+        let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
+        assert!(gap >= p.sep_min_gap, "gap {gap}");
+        assert_eq!(g.shortened().collect::<Vec<_>>(), [0, 1]);
+        assert_eq!(g.contacts(&x, &p), 0);
+        assert_eq!(
+            g.contacts(&[Vec2::ZERO, Vec2::new(0.9, 0.0), Vec2::new(5.0, 0.0)], &p),
+            2
+        );
+        assert_eq!(x[0], before[0] + v[0]);
+        // Moving apart is never shortened.
+        let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
+        let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p);
+        assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
+    }
+}
