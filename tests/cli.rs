@@ -98,6 +98,14 @@ fn run_json_has_the_documented_fields() {
     assert!(collapse["distance"].as_f64().unwrap() <= collapse["q_star"].as_f64().unwrap());
     assert_eq!(v["phases"][3]["reason"]["what"], "line_formed");
     assert_eq!(v["final_errors"].as_array().unwrap().len(), 4);
+    // Hulls never overlap: no AUV contact, and the closest two AUVs keep the guard's gap.
+    assert_eq!(v["auv_contacts"], 0);
+    let r = v["params"]["auv_radius"].as_f64().unwrap_or(0.5);
+    assert!(
+        v["min_separation"].as_f64().unwrap() >= 2.0 * r,
+        "{}",
+        v["min_separation"]
+    );
     assert_eq!(v["path_lengths"].as_array().unwrap().len(), 4);
 }
 

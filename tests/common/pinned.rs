@@ -3,10 +3,10 @@
 
 /// `(preset, seed 1 trajectory hash)`. A change here is a change of behaviour: say why in the commit.
 pub const PINNED: &[(&str, u64)] = &[
-    ("paper", 0xb1ebbf4d4d1b29fd),
-    ("triangle", 0x805af6a1883ab1c0),
+    ("paper", 0x39712eb736d76cf8),
+    ("triangle", 0x098116c56187b9d9),
     ("som-failure", 0xfd345e4a6f320e0c),
-    ("local-minimum", 0x9e8084929c5ca2ab),
-    ("slalom", 0x52a0b1b50a6cadf2),
-    ("gnron", 0xa8b3e68320798139),
+    ("local-minimum", 0xa834464351663393),
+    ("slalom", 0xdadca959cd0b682b),
+    ("gnron", 0xb3f140c5127df727),
 ];
