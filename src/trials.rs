@@ -46,7 +46,7 @@ pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> 
     let seed = s.seed;
     let mut w = World::new(s)?;
     stepper.run_to_end(&mut w);
-    let last = w.phase_changes().last().map(|e| e.reason.kind());
+    let last = w.events().last().map(|e| e.reason.kind());
     Ok(Trial {
         seed,
         outcome: w.outcome(),
@@ -65,10 +65,7 @@ pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> 
         },
         min_separation: w.min_separation(),
         overlap: w.min_separation() < 2.0 * w.params().auv_radius,
-        reason: match w.outcome() {
-            Outcome::Timeout => "timeout",
-            _ => last.unwrap_or("start"),
-        },
+        reason: last.unwrap_or("start"),
     })
 }
 

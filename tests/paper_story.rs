@@ -357,3 +357,54 @@ fn every_shape_forms_for_many_sizes() {
         }
     }
 }
+
+#[test]
+fn the_shape_comes_back_before_arrival_for_long_formations() {
+    use Phase::*;
+    // Formations longer (in line) than the way from the gap to the goal: the tail clears the
+    // obstacles only after the leader has reached the goal.
+    for (shape, n) in [
+        ("wedge", 12),
+        ("rigid", 12),
+        ("diamond", 16),
+        ("square", 9),
+        ("ring", 10),
+    ] {
+        let mut s = preset("paper").unwrap();
+        s.shape = Shape::from_name(shape).unwrap();
+        s.agents = n;
+        let w = run(s);
+        let p = phases(&w);
+        assert_eq!(w.outcome(), Outcome::Arrived, "{shape} × {n}: {p:?}");
+        assert_eq!(
+            &p[p.len() - 3..],
+            [Restoring, Tracking, Arrived],
+            "{shape} × {n}: {p:?}"
+        );
+        assert_eq!(
+            w.shape_now(),
+            w.shape(),
+            "{shape} × {n} arrived in another shape"
+        );
+        assert!(
+            w.errors().iter().all(|e| *e < w.params().eps()),
+            "{shape} × {n}"
+        );
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "{shape} × {n}");
+    }
+}
+
+#[test]
+fn a_goal_inside_the_influence_restores_the_shape_at_the_goal() {
+    let mut s = preset("gnron").unwrap();
+    s.params.ge_cui = true;
+    let w = run(s);
+    assert_eq!(w.outcome(), Outcome::Arrived);
+    let restore = event(&w, Phase::Restoring);
+    assert!(
+        matches!(restore.reason, Reason::RestoreAtGoal { .. }),
+        "{}",
+        restore.why()
+    );
+    assert_eq!(w.shape_now(), w.shape());
+}

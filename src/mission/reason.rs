@@ -103,6 +103,15 @@ pub enum Reason {
         /// The shape restored.
         shape: &'static str,
     },
+    /// The leader is at the goal with the formation still in line: the shape is restored there.
+    RestoreAtGoal {
+        /// The goal tolerance, m.
+        tolerance: f64,
+        /// Whether every AUV is past the obstacles met (else the line had formed at the goal).
+        all_past: bool,
+        /// The shape restored.
+        shape: &'static str,
+    },
     /// The leader key point is at the goal and the formation has converged.
     Arrived {
         /// The goal tolerance, m.
@@ -134,6 +143,19 @@ pub enum Reason {
         reached: bool,
         /// The window, ticks.
         window: u32,
+    },
+    /// `max_ticks` reached before arrival: what was unfinished.
+    Timeout {
+        /// `max_ticks`.
+        max_ticks: u32,
+        /// The leader key point's distance to the goal, m.
+        goal_distance: f64,
+        /// AUVs farther than eps from their key points.
+        behind: usize,
+        /// The farthest of them (index), and its error, m.
+        worst: (usize, f64),
+        /// eps, m.
+        eps: f64,
     },
     /// A stall with no escape left: the run ends.
     Stalled {
@@ -224,6 +246,19 @@ impl fmt::Display for Reason {
                     " > Q* + hysteresis = {threshold} m for {ticks} ticks and every AUV past the obstacles → {shape}"
                 )
             }
+            Reason::RestoreAtGoal {
+                tolerance,
+                all_past,
+                shape,
+            } => write!(
+                f,
+                "leader at the goal (within {tolerance} m) with the formation in line and {} → {shape}",
+                if *all_past {
+                    "every AUV past the obstacles"
+                } else {
+                    "the line formed behind it"
+                }
+            ),
             Reason::Arrived {
                 tolerance,
                 eps,
@@ -257,6 +292,17 @@ impl fmt::Display for Reason {
                     )
                 }
             }
+            Reason::Timeout {
+                max_ticks,
+                goal_distance,
+                behind,
+                worst,
+                eps,
+            } => write!(
+                f,
+                "{max_ticks} ticks without arriving: leader key point {goal_distance:.1} m from the goal; {behind} AUVs farther than eps = {eps:.2} m from their key points (the farthest, AUV {}, {:.2} m)",
+                worst.0, worst.1
+            ),
             Reason::Stalled {
                 stall,
                 escape_on,
@@ -280,10 +326,12 @@ impl Reason {
             Reason::Converged { .. } => "converged",
             Reason::Collapse { .. } => "collapse",
             Reason::Restore { .. } => "restore",
+            Reason::RestoreAtGoal { .. } => "restore_at_goal",
             Reason::Arrived { .. } => "arrived",
             Reason::Escape { .. } => "escape",
             Reason::NextSubGoal { .. } => "next_sub_goal",
             Reason::SubGoalDone { .. } => "sub_goal_done",
+            Reason::Timeout { .. } => "timeout",
             Reason::Stalled { .. } => "stalled",
         }
     }
@@ -356,6 +404,11 @@ mod tests {
                 eps: 0.2,
                 ticks: 10,
             },
+            Reason::RestoreAtGoal {
+                tolerance: 0.2,
+                all_past: false,
+                shape: "wedge",
+            },
             Reason::Escape {
                 stall,
                 escape: 1,
@@ -373,6 +426,13 @@ mod tests {
                 stall,
                 escape_on: false,
                 tried: 0,
+            },
+            Reason::Timeout {
+                max_ticks: 100,
+                goal_distance: 3.0,
+                behind: 1,
+                worst: (2, 0.5),
+                eps: 0.2,
             },
         ];
         for r in all {

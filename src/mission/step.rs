@@ -68,6 +68,8 @@ impl Stepper {
         }
         if w.tick >= w.params().max_ticks as u64 {
             w.timed_out = true;
+            let reason = w.unfinished();
+            w.record_event(w.phase, false, reason);
             return;
         }
         w.tick += 1;
@@ -161,6 +163,24 @@ impl Stepper {
 }
 
 impl World {
+    /// What a run that reached `max_ticks` left unfinished.
+    fn unfinished(&self) -> super::Reason {
+        let eps = self.params().eps();
+        let e = &self.swarm.errors;
+        let worst = e
+            .iter()
+            .copied()
+            .enumerate()
+            .fold((0, 0.0), |a, (i, x)| if x > a.1 { (i, x) } else { a });
+        super::Reason::Timeout {
+            max_ticks: self.params().max_ticks,
+            goal_distance: self.formation.leader_key.distance(self.setup.goal),
+            behind: e.iter().filter(|x| **x >= eps).count(),
+            worst,
+            eps,
+        }
+    }
+
     /// Moves the leader key point by formula (4), turns the heading, marks the obstacles met.
     fn advance_leader(&mut self) {
         let target = self.current_goal();

@@ -15,7 +15,11 @@ impl World {
         let q = self.formation.leader_key;
         let at_goal =
             q.distance(self.setup.goal) <= p.goal_tolerance && self.guidance.sub_goal.is_none();
-        if at_goal && self.converged() && self.phase != Phase::Forming {
+        // Arrival is in the scenario's own shape: a formation still in line at the goal restores
+        // first (below), the leader holding at the goal meanwhile.
+        let in_own_shape = self.formation.shape_now == self.setup.shape;
+        let settled = !matches!(self.phase, Phase::Forming | Phase::Restoring);
+        if at_goal && in_own_shape && self.converged() && settled {
             let reason = Reason::Arrived {
                 tolerance: p.goal_tolerance,
                 eps,
@@ -41,7 +45,8 @@ impl World {
                 }
             }
             Phase::Tracking | Phase::Restoring => {
-                if in_range && self.formation.shape_now != Shape::Line {
+                // At the goal the formation stays as it is (it may have just restored there).
+                if in_range && !at_goal && self.formation.shape_now != Shape::Line {
                     let corridor = p.width_aware.then(|| self.corridor_need(st));
                     if corridor.is_none_or(|c| c.too_narrow()) {
                         let reason = Reason::Collapse {
@@ -72,13 +77,26 @@ impl World {
                 } else {
                     self.clear_run = 0;
                 }
-                if self.clear_run >= k && self.all_past() {
+                // Past the obstacles with the leader clear of them (the paper's step 6); or at the
+                // goal, once everyone is past them or the line has formed there (nothing left to
+                // wait for: the shape then forms at the goal).
+                let clear = self.clear_run >= k;
+                let parked = at_goal && (self.phase == Phase::Line || self.converged());
+                if (clear || at_goal) && (self.all_past() || parked) && !in_own_shape {
                     let shape = self.setup.shape.clone();
-                    let reason = Reason::Restore {
-                        distance: near_d.is_finite().then_some(near_d),
-                        threshold: p.influence_distance + p.hysteresis,
-                        ticks: k,
-                        shape: shape.name(),
+                    let reason = if clear {
+                        Reason::Restore {
+                            distance: near_d.is_finite().then_some(near_d),
+                            threshold: p.influence_distance + p.hysteresis,
+                            ticks: k,
+                            shape: shape.name(),
+                        }
+                    } else {
+                        Reason::RestoreAtGoal {
+                            tolerance: p.goal_tolerance,
+                            all_past: self.all_past(),
+                            shape: shape.name(),
+                        }
                     };
                     self.slots.iter_mut().for_each(|s| s.set_met(false));
                     self.switch_shape(st, shape);
