@@ -32,6 +32,7 @@ pub mod obstacle;
 pub mod params;
 pub mod pso;
 pub mod rng;
+pub mod route;
 pub mod scenario;
 pub mod separation;
 pub mod session;

@@ -244,7 +244,7 @@ pub const PRESETS: &[(&str, &str)] = &[
 
 /// The preset of that name.
 pub fn preset(name: &str) -> Result<Scenario, Error> {
-    let params = Params::default();
+    let params = Params::default().pure();
     let base =
         |name: &str, agents: usize, leader: Vec2, goal: Vec2, bounds: (Vec2, Vec2)| Scenario {
             version: VERSION,

@@ -216,7 +216,7 @@ fn a_parameter_set_by_name_is_live_and_kept_for_reset() {
     s.reset().unwrap();
     assert!(s.world().params().vortex && s.world().params().influence_distance == 9.5);
     s.paper_params().unwrap();
-    assert_eq!(*s.world().params(), shoal::Params::default());
+    assert_eq!(*s.world().params(), shoal::Params::default().pure());
 }
 
 #[test]

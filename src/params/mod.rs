@@ -106,8 +106,18 @@ pub struct Params {
     pub stall_window: u32,
     /// How much the goal distance must shrink over `stall_window`, m.
     pub stall_progress: f64,
-    /// Sub-goal escapes tried before the run ends `stalled`.
+    /// Sub-goal escapes (or routes) tried before the run ends `stalled`.
     pub max_escapes: u32,
+    /// A route when the field fails (`route.rs`): on a stall or an oscillation the leader follows a
+    /// route planned for the line, an AUV left behind follows one of its own, and a world with no
+    /// route for the line ends `unreachable`. Off: the paper's pure APF (with `escape` as the only
+    /// way out).
+    pub route: bool,
+    /// Margin a route keeps beyond the hull, m: the line needs `r_auv + route_margin` each side.
+    pub route_margin: f64,
+    /// Formation feedback: the leader key point waits while an AUV's tracking error exceeds this,
+    /// m (0: never waits).
+    pub wait_bound: f64,
 
     // --- Mission (§1.5, Algorithm 2)
     /// The leader must be farther than `Q* + hysteresis` from every obstacle to restore, m.
@@ -173,6 +183,9 @@ impl Default for Params {
             stall_window: 300,
             stall_progress: 0.5,
             max_escapes: 3,
+            route: true,
+            route_margin: 0.25,
+            wait_bound: 12.0,
             hysteresis: 1.0,
             width_aware: false,
             width_margin: 1.0,
@@ -236,6 +249,8 @@ impl Params {
             "ge_cui_n" => self.ge_cui_n,
             "vortex_gain" => self.vortex_gain,
             "stall_progress" => self.stall_progress,
+            "route_margin" => self.route_margin,
+            "wait_bound" => self.wait_bound,
             "hysteresis" => self.hysteresis,
             "width_margin" => self.width_margin,
             "goal_tolerance" => self.goal_tolerance,
@@ -383,6 +398,17 @@ impl Params {
             serde_json::from_value(v).map_err(|e| Error::field(&*field, e.to_string()))?;
         p.validate()?;
         Ok(p)
+    }
+
+    /// These parameters with the guidance beyond the paper switched off: no route, no formation
+    /// feedback (the separation between AUVs stays: hulls never overlap). The presets that tell the
+    /// paper's story or show the field's traps run this way; `sandbox` runs with everything on.
+    pub fn pure(self) -> Params {
+        Params {
+            route: false,
+            wait_bound: 0.0,
+            ..self
+        }
     }
 
     /// The convergence threshold `eps`, m.

@@ -414,6 +414,31 @@ pub const TABLE: &[Info] = &[
         0,
         100,
     ),
+    switch(
+        "route",
+        "a route when the field fails (stall, oscillation, an AUV left behind)",
+        "route.rs",
+        true,
+    ),
+    real(
+        "route_margin",
+        "route margin",
+        "margin a route keeps beyond the hull",
+        "route",
+        "m",
+        0.0,
+        10.0,
+    ),
+    real(
+        "wait_bound",
+        "wait bound",
+        "the leader waits while an AUV is farther than this from its key point (0: never)",
+        "formation feedback",
+        "m",
+        0.0,
+        1000.0,
+    )
+    .slider(0.0, 40.0, 1.0),
     // Mission
     real(
         "hysteresis",

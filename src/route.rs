@@ -1,0 +1,402 @@
+//! A route when the field fails (ours; `docs/METHOD.md` §4): a global planner beneath the APF.
+//!
+//! The APF stays the local layer. When it fails (a stall, an oscillation, an AUV left behind), a
+//! route is planned over the obstacles' exact shapes, inflated by what the mover needs (`need`: the
+//! hull radius plus a margin, for the line or for one AUV), and its corners become sub-goals of
+//! formula (2), one after the other.
+//!
+//! The method: A* over a uniform grid of cell centres, 8-connected, with the octile distance as the
+//! heuristic. A cell is free when its centre's signed distance to every obstacle is at least
+//! `need + 0.71·h` (h the cell size): the signed distance changes by at most 1 m per metre, so the
+//! whole segment between two free neighbours keeps `need` clear. Cells are tested lazily, only when
+//! the search reaches them, each obstacle culled by its bounding circle first, so a plan costs what
+//! the search explores, not the world's area. The cells' order, the heap's ties (by cell index) and
+//! every float are fixed: the same world gives the same route on every machine. The path is then
+//! pulled tight: from each corner, the farthest later cell still in straight, `need`-clear sight.
+//!
+//! Why a grid and not a visibility graph: the obstacles are ellipses and concave polygons as well as
+//! circles and boxes, and inflating an ellipse exactly is not an ellipse; the signed distances every
+//! kind already has are all a grid needs. When no route exists, [`widest_gap`] finds the bottleneck
+//! that blocks: the largest clearance any path from start to goal can keep, and the two obstacles
+//! that make it.
+
+use crate::geometry::{Bounds, Planar, Vec2};
+use crate::obstacle::Prepared;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// Most cells a grid has; beyond, the cells grow.
+const MAX_CELLS: usize = 160_000;
+/// Most cells one search expands: the work of a plan is bounded for any input.
+const MAX_EXPANSIONS: usize = 160_000;
+/// Margin around the world's rectangle the grid covers, m (a route may go round an obstacle that
+/// touches the edge).
+const BORDER: f64 = 10.0;
+
+/// Why no route was found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum NoRoute {
+    /// Every reachable cell was explored: no route keeps `need` clear.
+    Blocked,
+    /// The search stopped at its bound of work before finding one.
+    TooLarge,
+}
+
+/// The grid and the search's buffers, reused from plan to plan.
+#[derive(Clone, Debug, Default)]
+pub struct Planner {
+    cols: usize,
+    rows: usize,
+    origin: Vec2,
+    h: f64,
+    /// 0 unknown, 1 free, 2 blocked.
+    state: Vec<u8>,
+    g: Vec<f64>,
+    came: Vec<u32>,
+    closed: Vec<bool>,
+    heap: BinaryHeap<Reverse<(u64, u32)>>,
+}
+
+fn clearance<O: AsRef<Prepared>>(obstacles: &[O], q: Vec2, at_least: f64) -> f64 {
+    let mut best = f64::INFINITY;
+    for o in obstacles.iter().map(AsRef::as_ref) {
+        if o.distance_lower_bound(q) >= at_least.min(best) {
+            continue;
+        }
+        best = best.min(o.distance(q));
+    }
+    best
+}
+
+/// Whether a disc of radius `need` goes straight from `a` to `b` clear of every obstacle (sampled
+/// at steps no longer than the clearance left, so nothing thin is skipped).
+pub fn clear_line<O: AsRef<Prepared>>(obstacles: &[O], a: Vec2, b: Vec2, need: f64) -> bool {
+    let len = a.distance(b);
+    let dir = (b - a).unit_or_zero();
+    let mut t: f64 = 0.0;
+    for _ in 0..4096 {
+        let c = clearance(obstacles, a + dir * t.min(len), need + len) - need;
+        if c < 0.0 {
+            return false;
+        }
+        if t >= len {
+            return true;
+        }
+        t += c.max(0.02);
+    }
+    false
+}
+
+impl Planner {
+    /// A planner with empty buffers.
+    pub fn new() -> Planner {
+        Planner::default()
+    }
+
+    fn setup(&mut self, bounds: Bounds, from: Vec2, to: Vec2, need: f64) {
+        let lo = bounds.min.min(from).min(to) - Vec2::splat(BORDER);
+        let hi = bounds.max.max(from).max(to) + Vec2::splat(BORDER);
+        let ext = hi - lo;
+        let mut h = (0.5 * need).clamp(0.2, 2.0);
+        while (ext.x / h + 1.0) * (ext.y / h + 1.0) > MAX_CELLS as f64 {
+            h *= 1.25;
+        }
+        self.h = h;
+        self.origin = lo;
+        self.cols = (ext.x / h) as usize + 1;
+        self.rows = (ext.y / h) as usize + 1;
+        let n = self.cols * self.rows;
+        self.state.clear();
+        self.state.resize(n, 0);
+        self.g.clear();
+        self.g.resize(n, f64::INFINITY);
+        self.came.clear();
+        self.came.resize(n, u32::MAX);
+        self.closed.clear();
+        self.closed.resize(n, false);
+        self.heap.clear();
+    }
+
+    fn cell_of(&self, q: Vec2) -> usize {
+        let c = (((q.x - self.origin.x) / self.h).round().max(0.0) as usize).min(self.cols - 1);
+        let r = (((q.y - self.origin.y) / self.h).round().max(0.0) as usize).min(self.rows - 1);
+        r * self.cols + c
+    }
+
+    fn centre(&self, k: usize) -> Vec2 {
+        self.origin + Vec2::new((k % self.cols) as f64, (k / self.cols) as f64) * self.h
+    }
+
+    fn free<O: AsRef<Prepared>>(&mut self, obstacles: &[O], k: usize, need: f64) -> bool {
+        if self.state[k] == 0 {
+            let want = need + 0.71 * self.h;
+            let c = clearance(obstacles, self.centre(k), want);
+            self.state[k] = if c >= want { 1 } else { 2 };
+        }
+        self.state[k] == 1
+    }
+
+    /// A route for a disc of radius `need` from `from` to `to`, as corners after `from` (the last is
+    /// `to`), into `out`. The start and the goal cells count as free (a mover may begin or end close
+    /// to an obstacle).
+    pub fn plan<O: AsRef<Prepared>>(
+        &mut self,
+        obstacles: &[O],
+        bounds: Bounds,
+        from: Vec2,
+        to: Vec2,
+        need: f64,
+        out: &mut Vec<Vec2>,
+    ) -> Result<(), NoRoute> {
+        out.clear();
+        if clear_line(obstacles, from, to, need) {
+            out.push(to);
+            return Ok(());
+        }
+        self.setup(bounds, from, to, need);
+        let (s, t) = (self.cell_of(from), self.cell_of(to));
+        self.state[s] = 1;
+        self.state[t] = 1;
+        let target = self.centre(t);
+        let octile = |a: Vec2, b: Vec2| {
+            let d = (a - b).abs();
+            let (lo, hi) = (d.x.min(d.y), d.x.max(d.y));
+            hi + (std::f64::consts::SQRT_2 - 1.0) * lo
+        };
+        self.g[s] = 0.0;
+        self.heap.push(Reverse((
+            octile(self.centre(s), target).to_bits(),
+            s as u32,
+        )));
+        let mut expanded = 0;
+        let (cols, rows) = (self.cols as isize, self.rows as isize);
+        while let Some(Reverse((_, k))) = self.heap.pop() {
+            let k = k as usize;
+            if self.closed[k] {
+                continue;
+            }
+            if k == t {
+                return self.finish(obstacles, from, to, need, out);
+            }
+            self.closed[k] = true;
+            expanded += 1;
+            if expanded > MAX_EXPANSIONS {
+                return Err(NoRoute::TooLarge);
+            }
+            let (c, r) = ((k % self.cols) as isize, (k / self.cols) as isize);
+            for (dc, dr) in [
+                (1, 0),
+                (-1, 0),
+                (0, 1),
+                (0, -1),
+                (1, 1),
+                (1, -1),
+                (-1, 1),
+                (-1, -1),
+            ] {
+                let (nc, nr) = (c + dc, r + dr);
+                if nc < 0 || nr < 0 || nc >= cols || nr >= rows {
+                    continue;
+                }
+                let m = (nr * cols + nc) as usize;
+                if self.closed[m] || !self.free(obstacles, m, need) {
+                    continue;
+                }
+                let step = if dc != 0 && dr != 0 {
+                    std::f64::consts::SQRT_2
+                } else {
+                    1.0
+                } * self.h;
+                let g = self.g[k] + step;
+                if g < self.g[m] {
+                    self.g[m] = g;
+                    self.came[m] = k as u32;
+                    let f = g + octile(self.centre(m), target);
+                    self.heap.push(Reverse((f.to_bits(), m as u32)));
+                }
+            }
+        }
+        Err(NoRoute::Blocked)
+    }
+
+    /// The cells from the start to `t`, pulled tight into corners.
+    fn finish<O: AsRef<Prepared>>(
+        &self,
+        obstacles: &[O],
+        from: Vec2,
+        to: Vec2,
+        need: f64,
+        out: &mut Vec<Vec2>,
+    ) -> Result<(), NoRoute> {
+        let mut cells = Vec::new();
+        let mut k = self.cell_of(to);
+        while k != u32::MAX as usize {
+            cells.push(self.centre(k));
+            k = self.came[k] as usize;
+        }
+        cells.reverse();
+        if let Some(last) = cells.last_mut() {
+            *last = to;
+        }
+        let mut at = from;
+        let mut i = 0;
+        while i < cells.len() {
+            // The farthest cell still in sight (at least the next one).
+            let mut j = i;
+            for (k, c) in cells.iter().enumerate().skip(i + 1) {
+                if clear_line(obstacles, at, *c, need) {
+                    j = k;
+                }
+            }
+            at = cells[j];
+            out.push(at);
+            i = j + 1;
+        }
+        Ok(())
+    }
+}
+
+/// The widest way from `from` to `to`: the largest clearance a path can keep all along (so a mover
+/// of radius below it passes), the point where it is narrowest, and the two obstacles nearest that
+/// point. `None` when there is nothing in the way (or no obstacle). Explores at most the grid of
+/// [`Planner`]'s size.
+pub fn widest_gap<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    bounds: Bounds,
+    from: Vec2,
+    to: Vec2,
+    cell: f64,
+) -> Option<(f64, Vec2, (usize, usize))> {
+    if obstacles.is_empty() {
+        return None;
+    }
+    let mut pl = Planner::new();
+    pl.setup(bounds, from, to, 2.0 * cell);
+    let n = pl.cols * pl.rows;
+    let (s, t) = (pl.cell_of(from), pl.cell_of(to));
+    let cap = 1e3;
+    let clear = |k: usize, pl: &Planner| clearance(obstacles, pl.centre(k), cap).min(cap);
+    // Maximin search: pop the cell with the widest way to it so far.
+    let mut best = vec![f64::NEG_INFINITY; n];
+    let mut narrow = vec![s; n];
+    let mut heap: BinaryHeap<(u64, Reverse<u32>)> = BinaryHeap::new();
+    best[s] = cap;
+    heap.push((cap.to_bits(), Reverse(s as u32)));
+    let (cols, rows) = (pl.cols as isize, pl.rows as isize);
+    let mut done = vec![false; n];
+    while let Some((w, Reverse(k))) = heap.pop() {
+        let k = k as usize;
+        if done[k] {
+            continue;
+        }
+        done[k] = true;
+        if k == t {
+            let at = pl.centre(narrow[k]);
+            let mut near: Vec<(f64, usize)> = obstacles
+                .iter()
+                .enumerate()
+                .map(|(j, o)| (o.as_ref().distance(at), j))
+                .collect();
+            near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let pair = (near[0].1, near.get(1).map_or(near[0].1, |x| x.1));
+            return Some((f64::from_bits(w), at, pair));
+        }
+        let (c, r) = ((k % pl.cols) as isize, (k / pl.cols) as isize);
+        for (dc, dr) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+            let (nc, nr) = (c + dc, r + dr);
+            if nc < 0 || nr < 0 || nc >= cols || nr >= rows {
+                continue;
+            }
+            let m = (nr * cols + nc) as usize;
+            if done[m] {
+                continue;
+            }
+            let cm = clear(m, &pl);
+            let wm = f64::from_bits(w).min(cm);
+            if wm > best[m] {
+                best[m] = wm;
+                narrow[m] = if cm < f64::from_bits(w) { m } else { narrow[k] };
+                if wm >= 0.0 {
+                    heap.push((wm.to_bits(), Reverse(m as u32)));
+                }
+            }
+        }
+    }
+    Some((0.0, from, (0, 0)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::obstacle::Obstacle;
+
+    fn world() -> Bounds {
+        Bounds {
+            min: Vec2::ZERO,
+            max: Vec2::new(100.0, 60.0),
+        }
+    }
+
+    fn wall(x: f64, y0: f64, y1: f64) -> Prepared {
+        Prepared::new(&Obstacle::Rectangle {
+            center: Vec2::new(x, 0.5 * (y0 + y1)),
+            size: Vec2::new(2.0, y1 - y0),
+            angle: 0.0,
+        })
+    }
+
+    #[test]
+    fn a_route_goes_round_a_wall_and_keeps_clear() {
+        let obs = [wall(50.0, -20.0, 45.0)];
+        let mut pl = Planner::new();
+        let mut route = Vec::new();
+        let (a, b) = (Vec2::new(20.0, 30.0), Vec2::new(80.0, 30.0));
+        pl.plan(&obs, world(), a, b, 0.75, &mut route).unwrap();
+        assert_eq!(*route.last().unwrap(), b);
+        let mut at = a;
+        for c in &route {
+            assert!(clear_line(&obs, at, *c, 0.75), "{at:?} → {c:?}");
+            at = *c;
+        }
+        // Round the top end of the wall (y = 45), not through it.
+        assert!(route.iter().any(|c| c.y > 45.0));
+        // Same world, same route.
+        let mut again = Vec::new();
+        Planner::new()
+            .plan(&obs, world(), a, b, 0.75, &mut again)
+            .unwrap();
+        assert_eq!(route, again);
+    }
+
+    #[test]
+    fn a_closed_wall_has_no_route_and_its_gap_is_named() {
+        // Two walls leaving a 1 m gap at y = 30: too narrow for need 0.75 (1.5 m), wide enough
+        // for 0.4.
+        let obs = [wall(50.0, -20.0, 29.5), wall(50.0, 30.5, 80.0)];
+        let (a, b) = (Vec2::new(20.0, 30.0), Vec2::new(80.0, 30.0));
+        let mut route = Vec::new();
+        let mut pl = Planner::new();
+        assert_eq!(
+            pl.plan(
+                &obs,
+                Bounds {
+                    min: Vec2::new(0.0, -10.0),
+                    max: Vec2::new(100.0, 70.0)
+                },
+                a,
+                b,
+                0.75,
+                &mut route
+            ),
+            Err(NoRoute::Blocked)
+        );
+        let (w, at, pair) = widest_gap(&obs, world(), a, b, 0.25).unwrap();
+        assert!((w - 0.5).abs() < 0.2, "half-gap {w}");
+        assert!(
+            (at.x - 50.0).abs() < 1.5 && (at.y - 30.0).abs() < 1.0,
+            "{at:?}"
+        );
+        assert_eq!(pair, (0, 1));
+        assert!(pl.plan(&obs, world(), a, b, 0.3, &mut route).is_ok());
+    }
+}
