@@ -8,7 +8,8 @@
 //! The method: A* over a uniform grid of cell centres, 8-connected, with the octile distance as the
 //! heuristic. A cell is free when its centre's signed distance to every obstacle is at least
 //! `need + 0.71·h` (h the cell size): the signed distance changes by at most 1 m per metre, so the
-//! whole segment between two free neighbours keeps `need` clear. Cells are tested lazily, only when
+//! whole segment between two free neighbours keeps `need` clear. Within a few cells of the start and
+//! the goal half the need will do, so a mover pressed against an obstacle can leave it. Cells are tested lazily, only when
 //! the search reaches them, each obstacle culled by its bounding circle first, so a plan costs what
 //! the search explores, not the world's area. The cells' order, the heap's ties (by cell index) and
 //! every float are fixed: the same world gives the same route on every machine. The path is then
@@ -55,6 +56,8 @@ pub struct Planner {
     came: Vec<u32>,
     closed: Vec<bool>,
     heap: BinaryHeap<Reverse<(u64, u32)>>,
+    /// The start and the goal of the plan.
+    ends: [Vec2; 2],
 }
 
 fn clearance<O: AsRef<Prepared>>(obstacles: &[O], q: Vec2, at_least: f64) -> f64 {
@@ -129,8 +132,15 @@ impl Planner {
 
     fn free<O: AsRef<Prepared>>(&mut self, obstacles: &[O], k: usize, need: f64) -> bool {
         if self.state[k] == 0 {
-            let want = need + 0.71 * self.h;
-            let c = clearance(obstacles, self.centre(k), want);
+            let q = self.centre(k);
+            // Near the ends, half the need will do: a mover pressed against an obstacle (where it
+            // is stuck) must be able to leave it, and a goal beside one to be reached.
+            let near_end = self
+                .ends
+                .iter()
+                .any(|e| e.distance(q) <= 2.0 * need + 3.0 * self.h);
+            let want = if near_end { 0.5 * need } else { need } + 0.71 * self.h;
+            let c = clearance(obstacles, q, want);
             self.state[k] = if c >= want { 1 } else { 2 };
         }
         self.state[k] == 1
@@ -154,6 +164,7 @@ impl Planner {
             return Ok(());
         }
         self.setup(bounds, from, to, need);
+        self.ends = [from, to];
         let (s, t) = (self.cell_of(from), self.cell_of(to));
         self.state[s] = 1;
         self.state[t] = 1;
@@ -256,6 +267,20 @@ impl Planner {
     }
 }
 
+/// A key whose integer order is the numeric order of `x` (any finite float, negative too).
+fn order_key(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | (1 << 63)
+    }
+}
+
+fn from_key(k: u64) -> f64 {
+    f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k })
+}
+
 /// The widest way from `from` to `to`: the largest clearance a path can keep all along (so a mover
 /// of radius below it passes), the point where it is narrowest, and the two obstacles nearest that
 /// point. `None` when there is nothing in the way (or no obstacle). Explores at most the grid of
@@ -281,7 +306,7 @@ pub fn widest_gap<O: AsRef<Prepared>>(
     let mut narrow = vec![s; n];
     let mut heap: BinaryHeap<(u64, Reverse<u32>)> = BinaryHeap::new();
     best[s] = cap;
-    heap.push((cap.to_bits(), Reverse(s as u32)));
+    heap.push((order_key(cap), Reverse(s as u32)));
     let (cols, rows) = (pl.cols as isize, pl.rows as isize);
     let mut done = vec![false; n];
     while let Some((w, Reverse(k))) = heap.pop() {
@@ -299,7 +324,7 @@ pub fn widest_gap<O: AsRef<Prepared>>(
                 .collect();
             near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let pair = (near[0].1, near.get(1).map_or(near[0].1, |x| x.1));
-            return Some((f64::from_bits(w), at, pair));
+            return Some((from_key(w), at, pair));
         }
         let (c, r) = ((k % pl.cols) as isize, (k / pl.cols) as isize);
         for (dc, dr) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
@@ -312,13 +337,12 @@ pub fn widest_gap<O: AsRef<Prepared>>(
                 continue;
             }
             let cm = clear(m, &pl);
-            let wm = f64::from_bits(w).min(cm);
+            let wk = from_key(w);
+            let wm = wk.min(cm);
             if wm > best[m] {
                 best[m] = wm;
-                narrow[m] = if cm < f64::from_bits(w) { m } else { narrow[k] };
-                if wm >= 0.0 {
-                    heap.push((wm.to_bits(), Reverse(m as u32)));
-                }
+                narrow[m] = if cm < wk { m } else { narrow[k] };
+                heap.push((order_key(wm), Reverse(m as u32)));
             }
         }
     }
@@ -343,6 +367,17 @@ mod tests {
             size: Vec2::new(2.0, y1 - y0),
             angle: 0.0,
         })
+    }
+
+    #[test]
+    fn order_keys_sort_like_the_floats() {
+        let xs = [-1e9, -2.5, -0.0, 0.0, 1e-9, 0.5, 3.0, 1e9];
+        for w in xs.windows(2) {
+            assert!(order_key(w[0]) <= order_key(w[1]), "{w:?}");
+        }
+        for x in xs {
+            assert_eq!(from_key(order_key(x)), x);
+        }
     }
 
     #[test]

@@ -155,6 +155,8 @@ pub struct Stats {
     pub stalled: usize,
     /// Runs that timed out.
     pub timeout: usize,
+    /// Runs whose world has no route, even for the line.
+    pub unreachable: usize,
     /// `arrived / runs`.
     pub success_rate: f64,
     /// Median ticks to arrive (arrived runs).
@@ -230,6 +232,7 @@ impl Stats {
             arrived,
             stalled: count(Outcome::Stalled),
             timeout: count(Outcome::Timeout),
+            unreachable: count(Outcome::Unreachable),
             success_rate: arrived as f64 / trials.len().max(1) as f64,
             ticks_median: percentile_u(&mut ticks, 0.5),
             ticks_p95: percentile_u(&mut ticks, 0.95),
@@ -257,7 +260,7 @@ impl Stats {
     /// Readable text.
     pub fn to_text(&self) -> String {
         format!(
-            "runs {}: arrived {} ({:.1}%), stalled {}, timeout {}\n\
+            "runs {}: arrived {} ({:.1}%), stalled {}, timeout {}, unreachable {}\n\
              ticks to arrive: median {}, p95 {}; forming: median {} ticks\n\
              mean tracking error: {:.3} m\n\
              collisions: {} AUV-ticks in {} runs\n\
@@ -269,6 +272,7 @@ impl Stats {
             100.0 * self.success_rate,
             self.stalled,
             self.timeout,
+            self.unreachable,
             self.ticks_median,
             self.ticks_p95,
             self.form_ticks_median,

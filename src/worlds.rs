@@ -10,8 +10,9 @@
 //!   the straight line from start to goal, 1.2 to 15 m apart), a **field** (3 to 16 obstacles of
 //!   every kind, star-shaped polygons among them, concave ones too, anywhere between start and goal),
 //!   or a gap inside a field;
-//! - every obstacle kept clear of the start box and the goal (an obstacle that would cover them is
-//!   drawn again, at most 32 times, then left out).
+//! - every obstacle kept clear of the start box, and of the goal by the formation's extent plus `Q*`
+//!   (room to form the shape there; an obstacle that would cover either is drawn again, at most 32
+//!   times, then left out).
 //!
 //! The parameters are the engine's defaults: the worlds test the method as a user meets it.
 
@@ -195,6 +196,12 @@ fn place(
 ) {
     let r = s.params.auv_radius;
     let box_corner = s.start.area_half + Vec2::splat(2.0 * r + 1.0);
+    // Room for the formation at the goal: its whole shape, with Q* around it.
+    let mut offsets = Vec::new();
+    s.shape
+        .offsets_into(s.agents, s.params.spacing, &mut offsets);
+    let extent = offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
+    let room = extent + r + s.params.influence_distance;
     for _ in 0..32 {
         let new = make(rng, s);
         let clear = new.iter().all(|o| {
@@ -211,7 +218,7 @@ fn place(
             let box_hit = corners.iter().any(|q| p.distance(*q) < 0.0)
                 || inside_box(o.center())
                 || p.distance(c) < h.x.max(h.y);
-            !box_hit && p.distance(s.goal) > 2.0 * r + 1.0 && p.distance(s.start.leader) > 2.0 * r
+            !box_hit && p.distance(s.goal) > room && p.distance(s.start.leader) > 2.0 * r
         });
         if !clear {
             continue;

@@ -102,6 +102,10 @@ impl World {
     /// edit, so a paused run reacts at once. The trajectory does not depend on it: both are
     /// recomputed before use on the next tick, and the vortex senses are left as they were.
     fn refresh_view(&mut self) {
+        // A route planned for the old world is planned again on the next tick; an unreachable run
+        // goes on.
+        self.guidance.replan = !self.guidance.route.is_empty();
+        self.reopen();
         let p = &self.setup.params;
         let q = self.formation.leader_key;
         self.nearest = apf::nearest(&self.slots, q, p, nearest_limit(p));

@@ -8,8 +8,9 @@
 //! first. A reached sub-goal that still does not see the goal chains to the next, up to four hops.
 
 use super::obstacles::{clearance_at, sees};
+use super::step::Stepper;
 use super::world::World;
-use super::{Phase, Reason, Stall};
+use super::{Phase, Reason, Stall, Trigger};
 use crate::geometry::{wrap_angle, Planar, Vec2};
 use crate::params::Params;
 
@@ -29,44 +30,100 @@ pub(super) struct Guidance {
     pub sub_goal: Option<Vec2>,
     /// The tick the sub-goal was set.
     pub sub_goal_since: u64,
+    /// The leader's route (`guide.rs`): its corners, and the next one.
+    pub route: Vec<Vec2>,
+    pub route_next: usize,
+    /// An edit changed the world while a route was followed: plan again on the next tick.
+    pub replan: bool,
+    /// The leader key point's path length so far, m, and its value over the last window (a ring
+    /// beside `goal_hist`).
+    pub leader_path: f64,
+    pub path_hist: Vec<f64>,
+    /// Whether the virtual formation is waiting for an AUV left behind, and since (or since the
+    /// last wait ended).
+    pub waiting: bool,
+    pub wait_since: u64,
+    /// Each AUV's progress towards its key point, and its detour.
+    pub followers: Vec<Follower>,
+    /// The phase an unreachable run was in (an edit may reopen it).
+    pub resume: Option<Phase>,
+}
+
+/// One AUV as the guide watches it.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Follower {
+    /// The smallest distance to its key point since `since`, m.
+    pub best: f64,
+    /// The tick `best` was last improved (or the watch restarted).
+    pub since: u64,
+    /// Its detour's corners (empty: none), and the next one.
+    pub route: Vec<Vec2>,
+    pub next: usize,
 }
 
 impl Guidance {
-    pub fn new(p: &Params) -> Guidance {
+    pub fn new(p: &Params, agents: usize) -> Guidance {
         Guidance {
             goal_hist: Vec::with_capacity(p.stall_window as usize),
             escapes: 0,
             hops: 0,
             sub_goal: None,
             sub_goal_since: 0,
+            route: Vec::new(),
+            route_next: 0,
+            replan: false,
+            leader_path: 0.0,
+            path_hist: Vec::with_capacity(p.stall_window as usize),
+            waiting: false,
+            wait_since: 0,
+            resume: None,
+            followers: vec![
+                Follower {
+                    best: f64::INFINITY,
+                    ..Follower::default()
+                };
+                agents
+            ],
         }
     }
 
     /// Forgets the window (a new window length, or a sub-goal given up), keeping its memory.
     pub fn restart_window(&mut self, window: u32) {
-        self.goal_hist.clear();
+        self.clear_window();
         self.goal_hist.reserve(window as usize);
+        self.path_hist.reserve(window as usize);
     }
 
-    /// Records this tick's goal distance; once the window is full, returns the distance `window`
-    /// ticks ago.
-    fn push(&mut self, tick: u64, window: u32, rho: f64) -> Option<f64> {
+    /// Forgets the window's history.
+    pub fn clear_window(&mut self) {
+        self.goal_hist.clear();
+        self.path_hist.clear();
+    }
+
+    /// Records this tick's goal distance (and the leader's path so far); once the window is full,
+    /// returns both as they were `window` ticks ago.
+    fn push(&mut self, tick: u64, window: u32, rho: f64) -> Option<(f64, f64)> {
         let w = window as usize;
         if self.goal_hist.len() < w {
             self.goal_hist.push(rho);
+            self.path_hist.push(self.leader_path);
             return None;
         }
         let idx = (tick as usize) % w;
-        let old = self.goal_hist[idx];
+        let old = (self.goal_hist[idx], self.path_hist[idx]);
         self.goal_hist[idx] = rho;
+        self.path_hist[idx] = self.leader_path;
         Some(old)
     }
 }
 
 impl World {
     /// The stall monitor: runs every tick after the transitions, outside forming.
-    pub(super) fn stall_monitor(&mut self) {
+    pub(super) fn stall_monitor(&mut self, st: &mut Stepper) {
         if self.phase == Phase::Forming || self.phase.is_final() {
+            return;
+        }
+        if self.setup.params.route && self.follow_route(st) {
             return;
         }
         let p = &self.setup.params;
@@ -91,22 +148,27 @@ impl World {
             }
             if reached || late {
                 self.guidance.sub_goal = None;
-                self.guidance.goal_hist.clear();
+                self.guidance.clear_window();
                 let reason = Reason::SubGoalDone { reached, window };
                 self.record_event(self.phase, false, reason);
             }
             return;
         }
         let rho = q.distance(self.setup.goal);
-        if rho <= p.goal_tolerance {
-            self.guidance.goal_hist.clear();
+        if rho <= p.goal_tolerance || self.guidance.waiting {
+            // At the goal, or the formation waiting for an AUV: not a stall.
+            self.guidance.clear_window();
             return;
         }
-        let Some(before) = self.guidance.push(self.tick, window, rho) else {
+        let Some((before, path_then)) = self.guidance.push(self.tick, window, rho) else {
             return;
         };
         let stalled = rho > before - progress;
-        if !stalled {
+        // An oscillation: progress, but along a path more than three times as long (ours; only with
+        // the route on, so the paper's pure method is unchanged).
+        let path = self.guidance.leader_path - path_then;
+        let oscillating = p.route && path > 3.0 * (before - rho).max(progress);
+        if !stalled && !oscillating {
             return;
         }
         let stall = Stall {
@@ -117,6 +179,17 @@ impl World {
             at: q,
         };
         let (escape_on, max_escapes) = (p.escape, p.max_escapes);
+        if p.route && self.guidance.escapes < max_escapes {
+            let trigger = if stalled {
+                Trigger::Stall
+            } else {
+                Trigger::Oscillation
+            };
+            self.guidance.escapes += 1;
+            if self.plan_leader(st, trigger, path, before - rho) {
+                return;
+            }
+        }
         let pick = if escape_on && self.guidance.escapes < max_escapes {
             self.pick_sub_goal(q)
         } else {
@@ -128,7 +201,7 @@ impl World {
             g.hops = 0;
             g.sub_goal = Some(pick);
             g.sub_goal_since = self.tick;
-            g.goal_hist.clear();
+            g.clear_window();
             let reason = Reason::Escape {
                 stall,
                 escape: g.escapes,
@@ -136,7 +209,7 @@ impl World {
                 sub_goal: pick,
             };
             self.record_event(self.phase, false, reason);
-        } else {
+        } else if stalled {
             let reason = Reason::Stalled {
                 stall,
                 escape_on,
@@ -204,12 +277,12 @@ mod tests {
             stall_window: 10,
             ..Params::default()
         };
-        let mut g = Guidance::new(&p);
+        let mut g = Guidance::new(&p, 4);
         for t in 1..=10u64 {
             assert_eq!(g.push(t, 10, 100.0 - t as f64), None);
         }
         // Tick 11 overwrites the slot of tick 1 (index 11 % 10 = 1, which held tick 2's value).
-        assert_eq!(g.push(11, 10, 89.0), Some(98.0));
+        assert_eq!(g.push(11, 10, 89.0), Some((98.0, 0.0)));
         g.restart_window(10);
         assert_eq!(g.push(12, 10, 88.0), None);
     }

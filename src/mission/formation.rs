@@ -181,6 +181,9 @@ impl World {
         for (i, t) in f.targets.iter_mut().enumerate() {
             *t = f.key_points[f.slot_of[i]];
         }
+        if p.route {
+            self.apply_detours();
+        }
     }
 
     /// Changes the virtual formation to `shape`: assignment, offsets (at once or by morph), and a

@@ -30,12 +30,15 @@
 //!
 //! The files: `world` (the state and its accessors), `edit` (changes a user makes to a running
 //! world), `step` (one tick), `transitions` (the phase switches), `escape` (stall detection and the
-//! virtual sub-goal), `formation` (key points, shape switches, the trail), `obstacles` (the obstacle
-//! slots and the queries over them), `reason` (why each event happened).
+//! virtual sub-goal), `guide` (a route when the field fails, detours for AUVs left behind, the
+//! formation waiting for them, unreachable worlds), `formation` (key points, shape switches, the
+//! trail), `obstacles` (the obstacle slots and the queries over them), `reason` (why each event
+//! happened).
 
 mod edit;
 mod escape;
 mod formation;
+mod guide;
 mod obstacles;
 mod reason;
 mod step;
@@ -43,7 +46,7 @@ mod transitions;
 mod world;
 
 pub use obstacles::Slot;
-pub use reason::{Corridor, Progress, Reason, Stall};
+pub use reason::{Corridor, Progress, Reason, Stall, Trigger};
 pub use step::Stepper;
 pub use world::{Event, World, MAX_EVENTS};
 
@@ -64,11 +67,13 @@ pub enum Phase {
     Arrived,
     /// No progress and no escape left. Final.
     Stalled,
+    /// No route exists even for the line. Final.
+    Unreachable,
 }
 
 impl Phase {
     /// Every phase, in the order of [`Phase::code`].
-    pub const ALL: [Phase; 7] = [
+    pub const ALL: [Phase; 8] = [
         Phase::Forming,
         Phase::Tracking,
         Phase::Transforming,
@@ -76,6 +81,7 @@ impl Phase {
         Phase::Restoring,
         Phase::Arrived,
         Phase::Stalled,
+        Phase::Unreachable,
     ];
 
     /// The phase's name.
@@ -88,6 +94,7 @@ impl Phase {
             Phase::Restoring => "restoring",
             Phase::Arrived => "arrived",
             Phase::Stalled => "stalled",
+            Phase::Unreachable => "unreachable",
         }
     }
 
@@ -98,7 +105,7 @@ impl Phase {
 
     /// Whether the run has ended in this phase.
     pub fn is_final(self) -> bool {
-        matches!(self, Phase::Arrived | Phase::Stalled)
+        matches!(self, Phase::Arrived | Phase::Stalled | Phase::Unreachable)
     }
 
     /// The step of Algorithm 2 this phase carries out.
@@ -113,6 +120,7 @@ impl Phase {
             Phase::Restoring => "6. past the obstacle area: restore the initial shape",
             Phase::Arrived => "done: the formation has reached the goal",
             Phase::Stalled => "stopped: the leader cannot make progress",
+            Phase::Unreachable => "stopped: no route to the goal, even in line",
         }
     }
 }
@@ -128,15 +136,18 @@ pub enum Outcome {
     Stalled,
     /// `max_ticks` reached first.
     Timeout,
+    /// No route to the goal exists, even for the line.
+    Unreachable,
 }
 
 impl Outcome {
     /// Every outcome, in the order of [`Outcome::code`].
-    pub const ALL: [Outcome; 4] = [
+    pub const ALL: [Outcome; 5] = [
         Outcome::Running,
         Outcome::Arrived,
         Outcome::Stalled,
         Outcome::Timeout,
+        Outcome::Unreachable,
     ];
 
     /// The outcome's name (`"arrived"`, `"stalled"`, `"timeout"` or `"running"`).
@@ -146,6 +157,7 @@ impl Outcome {
             Outcome::Arrived => "arrived",
             Outcome::Stalled => "stalled",
             Outcome::Timeout => "timeout",
+            Outcome::Unreachable => "unreachable",
         }
     }
 
@@ -167,6 +179,6 @@ mod tests {
         for (k, o) in Outcome::ALL.iter().enumerate() {
             assert_eq!(o.code(), k);
         }
-        assert!(Phase::ALL.iter().filter(|p| p.is_final()).count() == 2);
+        assert!(Phase::ALL.iter().filter(|p| p.is_final()).count() == 3);
     }
 }

@@ -36,6 +36,20 @@ impl Corridor {
     }
 }
 
+/// What made the leader take a route.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Trigger {
+    /// No progress over the window (a stall).
+    Stall,
+    /// Progress, but a path over the window more than three times as long as it (an oscillation).
+    Oscillation,
+    /// The world changed while a route was being followed: planned again.
+    Edit,
+    /// The route's next corner was not reached in time: planned again.
+    Late,
+}
+
 /// A stall: the leader's goal distance did not fall by `progress` over `window` ticks.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Stall {
@@ -157,6 +171,63 @@ pub enum Reason {
         /// eps, m.
         eps: f64,
     },
+    /// The leader takes a route planned for the line (a note).
+    Route {
+        /// Why.
+        trigger: Trigger,
+        /// Its corners.
+        corners: usize,
+        /// Its length, m.
+        length: f64,
+        /// Where the leader key point is, m.
+        at: Vec2,
+        /// The leader's path over the last window, m (the oscillation's evidence).
+        path: f64,
+        /// Its net progress towards the goal over the window, m.
+        progress: f64,
+    },
+    /// The leader has followed its route to its end (a note).
+    RouteDone,
+    /// No route to the goal exists, even for the line: the run ends.
+    Unreachable {
+        /// The width the line needs, m (2·(r_auv + route_margin)).
+        need: f64,
+        /// The narrowest gap on the widest way to the goal, m.
+        gap: f64,
+        /// Where it is, m.
+        at: Vec2,
+        /// The two obstacles that make it.
+        obstacles: (usize, usize),
+    },
+    /// An edit changed a world that was unreachable: the run goes on.
+    Reopened,
+    /// An AUV made no progress towards its key point: it takes a route of its own (a note).
+    Detour {
+        /// The AUV.
+        auv: usize,
+        /// Its distance to its key point, m.
+        error: f64,
+        /// The route's corners.
+        corners: usize,
+    },
+    /// An AUV's detour is over (a note).
+    DetourDone {
+        /// The AUV.
+        auv: usize,
+        /// Its distance to its key point now, m.
+        error: f64,
+    },
+    /// The virtual formation waits for an AUV left behind (a note).
+    Wait {
+        /// The AUV farthest from its key point.
+        auv: usize,
+        /// Its distance, m.
+        error: f64,
+        /// The bound it exceeds, m (`wait_bound`).
+        bound: f64,
+    },
+    /// Everyone within the bound again: the formation goes on (a note).
+    WaitOver,
     /// A stall with no escape left: the run ends.
     Stalled {
         /// The stall.
@@ -303,6 +374,54 @@ impl fmt::Display for Reason {
                 "{max_ticks} ticks without arriving: leader key point {goal_distance:.1} m from the goal; {behind} AUVs farther than eps = {eps:.2} m from their key points (the farthest, AUV {}, {:.2} m)",
                 worst.0, worst.1
             ),
+            Reason::Route {
+                trigger,
+                corners,
+                length,
+                at,
+                path,
+                progress,
+            } => {
+                let why = match trigger {
+                    Trigger::Stall => "the field trapped the leader",
+                    Trigger::Oscillation => "the leader oscillated",
+                    Trigger::Edit => "the world changed",
+                    Trigger::Late => "a corner was not reached in time",
+                };
+                write!(
+                    f,
+                    "{why} at ({:.1}, {:.1}) (path {path:.1} m for {progress:.1} m of progress): a route for the line, {corners} corners, {length:.1} m",
+                    at.x, at.y
+                )
+            }
+            Reason::RouteDone => f.write_str("route followed; heading for the goal"),
+            Reason::Unreachable {
+                need,
+                gap,
+                at,
+                obstacles,
+            } => write!(
+                f,
+                "no route to the goal even in line: the widest way narrows to {gap:.2} m at ({:.1}, {:.1}) between obstacles {} and {}, and the line needs {need:.2} m",
+                at.x, at.y, obstacles.0, obstacles.1
+            ),
+            Reason::Reopened => f.write_str("the world changed: the run goes on"),
+            Reason::Detour {
+                auv,
+                error,
+                corners,
+            } => write!(
+                f,
+                "AUV {auv} made no progress, {error:.1} m from its key point: a route of its own, {corners} corners"
+            ),
+            Reason::DetourDone { auv, error } => {
+                write!(f, "AUV {auv} back with the formation ({error:.1} m from its key point)")
+            }
+            Reason::Wait { auv, error, bound } => write!(
+                f,
+                "the formation waits: AUV {auv} is {error:.1} m from its key point (> {bound} m)"
+            ),
+            Reason::WaitOver => f.write_str("every AUV within the bound again: the formation goes on"),
             Reason::Stalled {
                 stall,
                 escape_on,
@@ -332,6 +451,14 @@ impl Reason {
             Reason::NextSubGoal { .. } => "next_sub_goal",
             Reason::SubGoalDone { .. } => "sub_goal_done",
             Reason::Timeout { .. } => "timeout",
+            Reason::Route { .. } => "route",
+            Reason::RouteDone => "route_done",
+            Reason::Unreachable { .. } => "unreachable",
+            Reason::Reopened => "reopened",
+            Reason::Detour { .. } => "detour",
+            Reason::DetourDone { .. } => "detour_done",
+            Reason::Wait { .. } => "wait",
+            Reason::WaitOver => "wait_over",
             Reason::Stalled { .. } => "stalled",
         }
     }
@@ -427,6 +554,34 @@ mod tests {
                 escape_on: false,
                 tried: 0,
             },
+            Reason::Route {
+                trigger: Trigger::Oscillation,
+                corners: 3,
+                length: 40.0,
+                at: Vec2::ZERO,
+                path: 30.0,
+                progress: 2.0,
+            },
+            Reason::RouteDone,
+            Reason::Reopened,
+            Reason::Unreachable {
+                need: 1.5,
+                gap: 1.0,
+                at: Vec2::ZERO,
+                obstacles: (0, 1),
+            },
+            Reason::Detour {
+                auv: 3,
+                error: 20.0,
+                corners: 2,
+            },
+            Reason::DetourDone { auv: 3, error: 1.0 },
+            Reason::Wait {
+                auv: 3,
+                error: 20.0,
+                bound: 12.0,
+            },
+            Reason::WaitOver,
             Reason::Timeout {
                 max_ticks: 100,
                 goal_distance: 3.0,

@@ -10,6 +10,7 @@ use crate::geometry::{wrap_angle, Planar, Vec2};
 use crate::metrics::{formation_error, Sample, SeparationGrid};
 use crate::params::Params;
 use crate::pso;
+use crate::route::Planner;
 use crate::scenario::Tracker;
 use crate::separation::Separation;
 use crate::som::{self, SomScratch};
@@ -25,6 +26,7 @@ pub struct Stepper {
     som: SomScratch,
     grid: SeparationGrid,
     separation: Separation,
+    pub(super) planner: Planner,
 }
 
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
@@ -73,7 +75,7 @@ impl Stepper {
             return;
         }
         w.tick += 1;
-        if w.phase != super::Phase::Forming {
+        if w.phase != super::Phase::Forming && !w.formation_waits() {
             w.advance_leader();
         }
         w.update_key_points(self);
@@ -142,6 +144,10 @@ impl Stepper {
                 .map(|o| o.body().distance(x))
                 .fold(cap, f64::min);
         }
+        if p.route {
+            w.detour_errors();
+        }
+        let s = &mut w.swarm;
         for (l, (x, x0)) in s
             .path_lengths
             .iter_mut()
@@ -151,7 +157,8 @@ impl Stepper {
         }
         w.measure(self);
         w.transitions(self);
-        w.stall_monitor();
+        w.stall_monitor(self);
+        w.watch_followers(self);
     }
 
     /// Steps until the run ends (arrived, stalled or timed out).
@@ -187,11 +194,21 @@ impl World {
         let p = &self.setup.params;
         let f = &mut self.formation;
         let q = f.leader_key;
-        let (next, field) = leader_step(&mut self.slots, q, target, p, self.nearest);
+        let (mut next, field) = leader_step(&mut self.slots, q, target, p, self.nearest);
         self.field = field;
+        if !self.guidance.route.is_empty() {
+            // On a route: straight for the corner (its legs are clear by the line's need).
+            let to = target - q;
+            next = if to.length() <= p.step_len {
+                target
+            } else {
+                q + to.unit_or_zero() * p.step_len
+            };
+        }
         let moved = next - q;
         if moved.length_squared() > 0.0 && next.is_finite() {
             f.leader_key = next;
+            self.guidance.leader_path += moved.length();
             // A leader key point that steps backwards (oscillating in a trap) does not turn the
             // formation round: only headings within ±90° of the current one are followed (ours).
             let turn = wrap_angle(moved.heading() - f.heading);

@@ -108,7 +108,7 @@ impl World {
                     self.record_event(Phase::Line, true, reason);
                 }
             }
-            Phase::Arrived | Phase::Stalled => {}
+            Phase::Arrived | Phase::Stalled | Phase::Unreachable => {}
         }
     }
 

@@ -149,7 +149,7 @@ impl World {
         };
         let formation = Formation::new(&scenario);
         let p = &scenario.params;
-        let guidance = Guidance::new(p);
+        let guidance = Guidance::new(p, n);
         let mut w = World {
             slots,
             tick: 0,
@@ -440,6 +440,7 @@ impl World {
         match self.phase {
             Phase::Arrived => Outcome::Arrived,
             Phase::Stalled => Outcome::Stalled,
+            Phase::Unreachable => Outcome::Unreachable,
             _ if self.timed_out => Outcome::Timeout,
             _ => Outcome::Running,
         }
@@ -463,7 +464,13 @@ impl World {
         let r = &mut self.record;
         if r.events.len() >= MAX_EVENTS {
             r.events_dropped += 1;
-            return;
+            // The event that ends a run is always kept (over the last one): no outcome without its
+            // reason.
+            let ends = phase.is_final() || matches!(reason, Reason::Timeout { .. });
+            if !ends {
+                return;
+            }
+            r.events.pop();
         }
         let k = self.swarm.positions.len().min(TRACKED_AUVS);
         r.events.push(Event {

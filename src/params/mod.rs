@@ -157,7 +157,7 @@ impl Default for Params {
             heading_gain: 0.3,
             morph_ticks: 0,
             assignment: Assignment::Fixed,
-            trail: false,
+            trail: true,
             w: 0.5,
             w_final: None,
             w_decay_ticks: 100,
@@ -401,12 +401,14 @@ impl Params {
     }
 
     /// These parameters with the guidance beyond the paper switched off: no route, no formation
-    /// feedback (the separation between AUVs stays: hulls never overlap). The presets that tell the
+    /// feedback, line followers at fixed offsets (no trail); the separation between AUVs stays
+    /// (hulls never overlap). The presets that tell the
     /// paper's story or show the field's traps run this way; `sandbox` runs with everything on.
     pub fn pure(self) -> Params {
         Params {
             route: false,
             wait_bound: 0.0,
+            trail: false,
             ..self
         }
     }

@@ -1,0 +1,302 @@
+//! Guidance beyond the field (ours; the `route` and `wait_bound` parameters): what keeps a run sound
+//! in worlds nobody tuned, each step an event with its reason.
+//!
+//! - **The leader's route.** On a stall or an oscillation (`escape.rs` detects both) the leader key
+//!   point follows a route planned for the line (`route.rs`), corner by corner, each corner a
+//!   sub-goal of formula (2); an edit of the world while it does plans again on the next tick; a
+//!   corner not reached in time plans again too. This is the escape's first choice when the route is
+//!   on; the ring of virtual sub-goals (`escape`) is what remains of the paper-era escape.
+//! - **Unreachable worlds.** When no route exists even for the line, the run ends `unreachable`,
+//!   naming the narrowest gap on the widest way and the width the line needs.
+//! - **Nobody left behind.** Every AUV is watched: one that has come no closer to its key point over
+//!   a window while farther than half a spacing from it takes a route of its own (a detour), its
+//!   target the detour's next corner until it is back.
+//! - **On a route the leader goes straight**, corner to corner at `step_len` a tick: every leg was
+//!   checked clear of the obstacles by the line's need, and the field that trapped it would only
+//!   trap it again.
+//! - **Formation feedback.** While an AUV is farther than `wait_bound` from its key point, the leader
+//!   key point waits, so the group stays together (for at most three stall windows at a time: an
+//!   AUV that cannot catch up does not hold the others for ever; its detours go on).
+
+use super::step::Stepper;
+use super::world::World;
+use super::{Phase, Reason, Trigger};
+use crate::geometry::Vec2;
+use crate::route::{widest_gap, NoRoute};
+
+/// A detour corner counts as reached within this, m.
+const CORNER_REACH: f64 = 1.0;
+
+fn length(from: Vec2, corners: &[Vec2]) -> f64 {
+    let mut at = from;
+    let mut l = 0.0;
+    for c in corners {
+        l += at.distance(*c);
+        at = *c;
+    }
+    l
+}
+
+impl World {
+    /// What a route for the line keeps clear each side: the hull plus the margin.
+    fn line_need(&self) -> f64 {
+        let p = self.params();
+        p.auv_radius + p.route_margin
+    }
+
+    /// Plans the leader's route from where it is. Returns whether the leader now follows one (or
+    /// the run has ended `unreachable`); `false` when the plan was too large to finish.
+    pub(super) fn plan_leader(
+        &mut self,
+        st: &mut Stepper,
+        trigger: Trigger,
+        path: f64,
+        progress: f64,
+    ) -> bool {
+        let need = self.line_need();
+        let (from, to) = (self.formation.leader_key, self.setup.goal);
+        let mut corners = std::mem::take(&mut self.guidance.route);
+        let plan = st
+            .planner
+            .plan(&self.slots, self.setup.bounds, from, to, need, &mut corners);
+        let g = &mut self.guidance;
+        g.replan = false;
+        match plan {
+            Ok(()) => {
+                g.route_next = 0;
+                g.sub_goal = corners.first().copied();
+                g.sub_goal_since = self.tick;
+                g.clear_window();
+                let reason = Reason::Route {
+                    trigger,
+                    corners: corners.len(),
+                    length: length(from, &corners),
+                    at: from,
+                    path,
+                    progress,
+                };
+                g.route = corners;
+                self.record_event(self.phase, false, reason);
+                true
+            }
+            Err(NoRoute::Blocked) => {
+                g.route = corners;
+                g.route.clear();
+                g.sub_goal = None;
+                // The world is unreachable only if there is no route from the start either: the
+                // field may have pushed the leader into a pocket that a route from the start avoids.
+                let start = self.setup.start.leader;
+                let mut scratch = std::mem::take(&mut self.guidance.route);
+                let from_start = st.planner.plan(
+                    &self.slots,
+                    self.setup.bounds,
+                    start,
+                    to,
+                    need,
+                    &mut scratch,
+                );
+                scratch.clear();
+                self.guidance.route = scratch;
+                if from_start != Err(NoRoute::Blocked) {
+                    return false;
+                }
+                let h = (0.25 * need).max(0.1);
+                let (half, at, obstacles) = widest_gap(&self.slots, self.setup.bounds, from, to, h)
+                    .unwrap_or((0.0, from, (0, 0)));
+                let reason = Reason::Unreachable {
+                    need: 2.0 * need,
+                    gap: 2.0 * half.max(0.0),
+                    at,
+                    obstacles,
+                };
+                self.guidance.resume = Some(self.phase);
+                self.record_event(Phase::Unreachable, true, reason);
+                true
+            }
+            Err(NoRoute::TooLarge) => {
+                g.route = corners;
+                g.route.clear();
+                false
+            }
+        }
+    }
+
+    /// Follows the leader's route, when there is one. Returns whether it did (the stall monitor then
+    /// has nothing more to do this tick).
+    pub(super) fn follow_route(&mut self, st: &mut Stepper) -> bool {
+        if self.guidance.route.is_empty() {
+            return false;
+        }
+        if self.guidance.replan {
+            self.plan_leader(st, Trigger::Edit, 0.0, 0.0);
+            return true;
+        }
+        let p = &self.setup.params;
+        let q = self.formation.leader_key;
+        let g = &mut self.guidance;
+        let corner = g.route[g.route_next];
+        let reach = (0.5 * p.spacing)
+            .max(2.0 * p.step_len)
+            .max(p.goal_tolerance);
+        if q.distance(corner) <= reach || g.route_next + 1 == g.route.len() && corner == q {
+            g.route_next += 1;
+            g.sub_goal_since = self.tick;
+            if g.route_next == g.route.len() {
+                g.route.clear();
+                g.sub_goal = None;
+                g.clear_window();
+                self.record_event(self.phase, false, Reason::RouteDone);
+            } else {
+                g.sub_goal = Some(g.route[g.route_next]);
+            }
+            return true;
+        }
+        // A corner should be reached at the leader's speed, with room for the field's detours.
+        let due = (3.0 * q.distance(corner) / p.step_len) as u64 + p.stall_window as u64;
+        if self.tick - g.sub_goal_since > due && !g.waiting {
+            if g.escapes < p.max_escapes {
+                g.escapes += 1;
+                self.plan_leader(st, Trigger::Late, 0.0, 0.0);
+            } else {
+                g.route.clear();
+                g.sub_goal = None;
+            }
+        }
+        true
+    }
+
+    /// After an edit: a world that was unreachable goes on from the phase it was in (the edit may
+    /// have opened a way; if not, the next stall finds out).
+    pub(super) fn reopen(&mut self) {
+        if self.phase != Phase::Unreachable {
+            return;
+        }
+        if let Some(phase) = self.guidance.resume.take() {
+            self.guidance.escapes = 0;
+            self.guidance.clear_window();
+            self.record_event(phase, true, Reason::Reopened);
+        }
+    }
+
+    /// Formation feedback: whether the leader key point waits this tick (an AUV farther than
+    /// `wait_bound` from its key point), recording when waiting begins and ends.
+    pub(super) fn formation_waits(&mut self) -> bool {
+        let bound = self.params().wait_bound;
+        if bound <= 0.0 || self.phase == Phase::Forming {
+            return false;
+        }
+        let (auv, error) = self
+            .swarm
+            .errors
+            .iter()
+            .copied()
+            .enumerate()
+            .fold((0, 0.0), |a, (i, e)| if e > a.1 { (i, e) } else { a });
+        // Hysteresis: waiting begins beyond the bound and ends within three quarters of it. A wait
+        // lasts at most three windows, and the next may begin only three windows after it ended:
+        // an AUV that cannot catch up (its detours keep trying) does not hold the others for ever.
+        let span = 3 * self.params().stall_window as u64;
+        let since = self.tick - self.guidance.wait_since;
+        let wait = if self.guidance.waiting {
+            error > 0.75 * bound && since < span
+        } else {
+            error > bound && since >= span
+        };
+        if wait != self.guidance.waiting {
+            self.guidance.waiting = wait;
+            self.guidance.wait_since = self.tick;
+            let reason = if wait {
+                Reason::Wait { auv, error, bound }
+            } else {
+                Reason::WaitOver
+            };
+            self.record_event(self.phase, false, reason);
+        }
+        wait
+    }
+
+    /// Watches every AUV's progress towards its key point and gives a detour to one left behind.
+    pub(super) fn watch_followers(&mut self, st: &mut Stepper) {
+        let p = &self.setup.params;
+        if !p.route || self.phase == Phase::Forming || self.phase.is_final() {
+            return;
+        }
+        // Help comes to an AUV farther than half a spacing from its key point that has not come
+        // closer over a window.
+        let (window, progress, bound) = (p.stall_window as u64, p.stall_progress, 0.5 * p.spacing);
+        let need = p.auv_radius + p.route_margin;
+        for i in 0..self.swarm.positions.len() {
+            let x = self.swarm.positions[i];
+            let key = self.formation.key_points[self.formation.slot_of[i]];
+            let e = x.distance(key);
+            let f = &mut self.guidance.followers[i];
+            if !f.route.is_empty() {
+                if x.distance(f.route[f.next]) <= CORNER_REACH {
+                    f.next += 1;
+                }
+                let late = self.tick - f.since > 4 * window;
+                if f.next == f.route.len() || e < bound || late {
+                    f.route.clear();
+                    f.best = e;
+                    f.since = self.tick;
+                    self.record_event(self.phase, false, Reason::DetourDone { auv: i, error: e });
+                }
+                continue;
+            }
+            if e < f.best - progress || e <= bound {
+                f.best = e;
+                f.since = self.tick;
+                continue;
+            }
+            if self.tick - f.since < window {
+                continue;
+            }
+            f.since = self.tick;
+            let mut corners = std::mem::take(&mut f.route);
+            let plan = st
+                .planner
+                .plan(&self.slots, self.setup.bounds, x, key, need, &mut corners);
+            let f = &mut self.guidance.followers[i];
+            if plan.is_ok() && !corners.is_empty() {
+                f.next = 0;
+                f.best = e;
+                let reason = Reason::Detour {
+                    auv: i,
+                    error: e,
+                    corners: corners.len(),
+                };
+                f.route = corners;
+                self.swarm.pbest[i] = x;
+                self.record_event(self.phase, false, reason);
+            } else {
+                f.route = corners;
+                f.route.clear();
+            }
+        }
+    }
+
+    /// The targets of AUVs on a detour: their detour's next corner instead of their key point.
+    pub(super) fn apply_detours(&mut self) {
+        for (t, f) in self
+            .formation
+            .targets
+            .iter_mut()
+            .zip(&self.guidance.followers)
+        {
+            if let Some(c) = f.route.get(f.next) {
+                *t = *c;
+            }
+        }
+    }
+
+    /// The tracking errors of AUVs on a detour, measured to their key points (the tracker measured
+    /// them to the corner it steered for).
+    pub(super) fn detour_errors(&mut self) {
+        for (i, f) in self.guidance.followers.iter().enumerate() {
+            if !f.route.is_empty() {
+                let key = self.formation.key_points[self.formation.slot_of[i]];
+                self.swarm.errors[i] = self.swarm.positions[i].distance(key);
+            }
+        }
+    }
+}

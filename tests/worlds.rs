@@ -1,0 +1,117 @@
+//! Worlds nobody tuned (`shoal::worlds`): random gaps and fields of every obstacle kind, 2–32 AUVs in
+//! every shape, the engine's default guidance. Every run is safe (no obstacle collision, no two hulls
+//! overlapping) and ends with its reason; nearly all arrive. And a world made impossible by an edit
+//! ends `unreachable`, naming the gap, until an edit opens it again.
+
+use shoal::mission::{Outcome, Phase, Reason, Stepper, World};
+use shoal::trials::run_many;
+use shoal::{Obstacle, Vec2};
+
+#[test]
+fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
+    // Seeds apart from those the defaults were tuned on (1–500, README).
+    let (first, count) = (10_001, 120);
+    let trials = run_many(
+        first,
+        count,
+        2,
+        |_| {},
+        |seed| Ok(shoal::worlds::random_world(seed)),
+    )
+    .unwrap();
+    let mut arrived = 0;
+    for t in &trials {
+        let s = shoal::worlds::random_world(t.seed);
+        assert_eq!(t.collisions, 0, "world {}: obstacle collisions", t.seed);
+        assert_eq!(t.auv_contacts, 0, "world {}: hulls overlapped", t.seed);
+        assert!(
+            t.min_separation >= 2.0 * s.params.auv_radius,
+            "world {}",
+            t.seed
+        );
+        let want = match t.outcome {
+            Outcome::Arrived => "arrived",
+            Outcome::Stalled => "stalled",
+            Outcome::Unreachable => "unreachable",
+            Outcome::Timeout => "timeout",
+            Outcome::Running => panic!("world {} still running", t.seed),
+        };
+        assert_eq!(
+            t.reason, want,
+            "world {}: ended {:?} by {}",
+            t.seed, t.outcome, t.reason
+        );
+        arrived += usize::from(t.outcome == Outcome::Arrived);
+    }
+    // Measured: 116 of these 120 (and 476 of worlds 1–500).
+    assert!(
+        arrived * 100 >= 90 * trials.len(),
+        "{arrived} of {} arrived",
+        trials.len()
+    );
+}
+
+fn wall(x: f64) -> Obstacle {
+    Obstacle::Rectangle {
+        center: Vec2::new(x, 30.0),
+        size: Vec2::new(2.0, 120.0),
+        angle: 0.0,
+    }
+}
+
+#[test]
+fn a_wall_across_the_world_makes_it_unreachable_until_it_goes() {
+    let mut s = shoal::preset("paper").unwrap();
+    s.params = shoal::Params::default();
+    let mut w = World::new(s).unwrap();
+    let mut st = Stepper::new();
+    while w.tick() < 150 {
+        st.step(&mut w);
+    }
+    let j = w.add_obstacle(wall(70.0)).unwrap();
+    st.run_to_end(&mut w);
+    assert_eq!(w.outcome(), Outcome::Unreachable);
+    let end = w.events().last().unwrap();
+    let Reason::Unreachable {
+        need,
+        gap,
+        obstacles,
+        ..
+    } = end.reason
+    else {
+        panic!("{}", end.why());
+    };
+    assert!(gap < need, "{}", end.why());
+    assert!(
+        obstacles.0 == j || obstacles.1 == j,
+        "the wall is named: {}",
+        end.why()
+    );
+    assert_eq!(w.collisions() + w.auv_contacts(), 0);
+    // The wall goes: the run goes on and arrives.
+    w.remove_obstacle(j).unwrap();
+    assert_ne!(w.phase(), Phase::Unreachable);
+    st.run_to_end(&mut w);
+    assert_eq!(
+        w.outcome(),
+        Outcome::Arrived,
+        "{:?}",
+        w.events().last().map(|e| e.why())
+    );
+}
+
+#[test]
+fn a_trap_the_field_cannot_leave_is_left_by_a_route() {
+    // The local-minimum preset's cup, with the engine's default guidance instead of the pure APF.
+    let mut s = shoal::preset("local-minimum").unwrap();
+    s.params = shoal::Params::default();
+    let mut w = World::new(s).unwrap();
+    Stepper::new().run_to_end(&mut w);
+    assert_eq!(w.outcome(), Outcome::Arrived);
+    let route = w
+        .events()
+        .iter()
+        .find(|e| matches!(e.reason, Reason::Route { .. }));
+    assert!(route.is_some(), "no route taken");
+    assert_eq!(w.collisions() + w.auv_contacts(), 0);
+}
