@@ -240,6 +240,7 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("local-minimum", "An APF trap: a cup-shaped obstacle faces the formation and the field has a minimum inside it. The run stalls; turn on escape (a virtual sub-goal) to get out."),
     ("slalom", "Three gaps in a row, offset from one another: the formation collapses to the line and restores it at each, and the leader's APF path weaves."),
     ("gnron", "Goal nearly touching an obstacle (GNRON): the classic repulsion keeps the leader from the goal; turn on Ge–Cui repulsion to reach it."),
+    ("sandbox", "Open water to draw your own world in, with the engine's full guidance (a route when the field fails, detours for AUVs left behind, the formation waiting for them, unreachable worlds named). Switch the route off to see what the paper's pure APF does in the same world."),
 ];
 
 /// The preset of that name.
@@ -402,6 +403,14 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
                 center: Vec2::new(76.0, 30.0),
                 radius: 4.0,
             }];
+            s
+        }
+        "sandbox" => {
+            // Open water with the engine's full guidance: a route when the field fails, detours,
+            // the formation waiting (switch `route` off to see the paper's pure APF in the same
+            // world).
+            let mut s = base(name, 6, Vec2::new(14.0, 30.0), Vec2::new(86.0, 30.0), world);
+            s.params = Params::default();
             s
         }
         _ => {

@@ -82,6 +82,9 @@ export function wire() {
     if (attempt(() => pg.loadPreset($('preset').value))) syncControls();
     showAbout();
   });
+  $('new-world').addEventListener('click', () => {
+    if (attempt(() => pg.loadPreset('sandbox'))) { $('preset').value = 'sandbox'; showAbout(); syncControls(); }
+  });
   restartOn('shape', 'change', () => pg.setShape($('shape').value));
   restartOn('custom-apply', 'click', () => pg.setCustomShape($('custom').value));
   $('place').addEventListener('click', () => {

@@ -435,6 +435,22 @@ impl World {
         self.guidance.sub_goal
     }
 
+    /// The corners of the leader's route still ahead (empty: no route).
+    pub fn route(&self) -> &[Vec2] {
+        let g = &self.guidance;
+        g.route.get(g.route_next..).unwrap_or(&[])
+    }
+
+    /// The AUVs on a detour, each with the corners still ahead of it.
+    pub fn detours(&self) -> impl Iterator<Item = (usize, &[Vec2])> {
+        self.guidance
+            .followers
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| !f.route.is_empty())
+            .map(|(i, f)| (i, f.route.get(f.next..).unwrap_or(&[])))
+    }
+
     /// How the run stands.
     pub fn outcome(&self) -> Outcome {
         match self.phase {

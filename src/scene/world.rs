@@ -123,6 +123,28 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
         push_formation(scene, view, world.shape_now(), world.key_points());
     }
     push_goal(scene, view, world.goal());
+    // The leader's route and the detours of AUVs left behind, from where each is to its corners.
+    let routes = std::iter::once((world.leader_key(), world.route(), palette::FIELD)).chain(
+        world
+            .detours()
+            .map(|(i, corners)| (world.positions()[i], corners, palette::auv(i))),
+    );
+    for (from, corners, color) in routes {
+        if !corners.is_empty() {
+            let points = std::iter::once(from)
+                .chain(corners.iter().copied())
+                .map(|q| view.px(q))
+                .collect();
+            scene.push(
+                Layer::Formation,
+                Prim::Path {
+                    points,
+                    closed: false,
+                },
+                Style::stroke(color, 2.0).dashed(6.0, 3.0),
+            );
+        }
+    }
     if let Some(sg) = world.sub_goal() {
         scene.push(
             Layer::Formation,

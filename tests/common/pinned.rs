@@ -9,4 +9,5 @@ pub const PINNED: &[(&str, u64)] = &[
     ("local-minimum", 0xa834464351663393),
     ("slalom", 0xdadca959cd0b682b),
     ("gnron", 0xb3f140c5127df727),
+    ("sandbox", 0x5485727fe3d99968),
 ];

@@ -233,6 +233,28 @@ test('the controls come from the engine: its parameter table, its AUV limit, its
   assert.equal(await w.inputValue(), '0.5');
 });
 
+test('a wall across the world ends the run unreachable, and deleting it lets the run go on', async () => {
+  await page.getByRole('button', { name: 'New world' }).click();
+  const sandbox = await sharedScenario();
+  assert.equal(sandbox.name, 'sandbox');
+  assert.equal(sandbox.params.route, true);
+  const walled = { ...sandbox, obstacles: [{ kind: 'rectangle', center: [60, 30], size: [2, 120], angle: 0 }] };
+  await page.locator('#import-json').setInputFiles({ name: 'wall.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(walled)) });
+  await page.getByLabel('Speed', { exact: true }).selectOption('16');
+  await page.waitForFunction(() => document.getElementById('banner').dataset.phase === 'unreachable', null, { timeout: 30000 });
+  assert.match(await page.locator('#banner').textContent(), /no route to the goal even in line: .* between obstacles 0 and 0/);
+  await page.screenshot({ path: `${SHOTS}unreachable.png` });
+  await page.locator('#world').focus();
+  await page.keyboard.press('Tab');
+  assert.equal(await page.locator('#selection').textContent(), 'obstacle 0 (rectangle)');
+  await page.keyboard.press('Delete');
+  // The run had ended (the loop paused); with the wall gone it goes on from where it was.
+  await page.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'unreachable');
+  await page.getByRole('button', { name: 'Play' }).click();
+  await page.waitForFunction(() => document.getElementById('banner').dataset.phase === 'arrived', null, { timeout: 30000 });
+  assert.match(await page.locator('#log').textContent(), /the world changed: the run goes on/);
+});
+
 test('a broken shared link falls back with a message', async () => {
   const p = await open(`${URL}#s=not-base64-json`);
   assert.match(await p.locator('#message').textContent(), /refused/);
