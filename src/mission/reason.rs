@@ -400,11 +400,18 @@ impl fmt::Display for Reason {
                 gap,
                 at,
                 obstacles,
-            } => write!(
-                f,
-                "no route to the goal even in line: the widest way narrows to {gap:.2} m at ({:.1}, {:.1}) between obstacles {} and {}, and the line needs {need:.2} m",
-                at.x, at.y, obstacles.0, obstacles.1
-            ),
+            } => {
+                let by = if obstacles.0 == obstacles.1 {
+                    format!("at obstacle {}", obstacles.0)
+                } else {
+                    format!("between obstacles {} and {}", obstacles.0, obstacles.1)
+                };
+                write!(
+                    f,
+                    "no route to the goal even in line: the widest way narrows to {gap:.2} m at ({:.1}, {:.1}) {by}, and the line needs {need:.2} m",
+                    at.x, at.y
+                )
+            }
             Reason::Reopened => f.write_str("the world changed: the run goes on"),
             Reason::Detour {
                 auv,
