@@ -13,7 +13,8 @@
 //! the search reaches them, each obstacle culled by its bounding circle first, so a plan costs what
 //! the search explores, not the world's area. The cells' order, the heap's ties (by cell index) and
 //! every float are fixed: the same world gives the same route on every machine. The path is then
-//! pulled tight: from each corner, the farthest later cell still in straight, `need`-clear sight.
+//! pulled tight: from each corner, along the cells while they are still in straight, `need`-clear
+//! sight.
 //!
 //! Why a grid and not a visibility graph: the obstacles are ellipses and concave polygons as well as
 //! circles and boxes, and inflating an ellipse exactly is not an ellipse; the signed distances every
@@ -252,12 +253,10 @@ impl Planner {
         let mut at = from;
         let mut i = 0;
         while i < cells.len() {
-            // The farthest cell still in sight (at least the next one).
+            // The last cell of the run still in sight (at least the next one).
             let mut j = i;
-            for (k, c) in cells.iter().enumerate().skip(i + 1) {
-                if clear_line(obstacles, at, *c, need) {
-                    j = k;
-                }
+            while j + 1 < cells.len() && clear_line(obstacles, at, cells[j + 1], need) {
+                j += 1;
             }
             at = cells[j];
             out.push(at);
