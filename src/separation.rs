@@ -14,11 +14,13 @@
 //! Then the **pair guard**, after every AUV has moved, in two passes like the obstacle guard's:
 //!
 //! 1. to first order: for each pair close at the start of the tick, the part of their relative step
-//!    that would close the hull gap below `e_min` is removed, half from each AUV (the rest, sliding
-//!    past each other, is kept, so two AUVs meeting head-on go round each other instead of locking);
-//!    a corrected step goes through the obstacle guard again;
-//! 2. exactly: a pair whose hulls still end closer than `e_min`, and closer than they began, has both
-//!    steps halved (from where they began), up to eight times, then cancelled. A shorter step along
+//!    that would close the hull gap below `e_min` is removed, shared by how much each AUV's own step
+//!    closes it (one moving away, the front of a queue, keeps its step; the rest, sliding past each
+//!    other, is kept, so two AUVs meeting head-on go round each other instead of locking); a
+//!    corrected step goes through the obstacle guard again;
+//! 2. exactly: a pair whose hulls still end closer than `e_min`, and closer than they began, has the
+//!    steps that close it halved (from where they began), up to four times, then cancelled; in a crowd where pairs
+//!    still close after four more rounds, the whole tick's steps are cancelled. A shorter step along
 //!    the same direction stays clear of convex obstacles (the obstacle guard's bound holds along the
 //!    whole step), so this pass never pushes an AUV into one.
 //!
@@ -38,8 +40,12 @@ pub struct Separation {
     /// The separation velocity of each AUV this tick.
     pub push: Vec<Vec2>,
     scale: Vec<f64>,
+    /// The candidate pairs of the last guard (close at the start of the tick).
     pairs: Vec<(u32, u32)>,
+    closing: Vec<(u32, u32)>,
     fill: Vec<u32>,
+    /// Whether `pairs` holds the last guard's candidates (for [`Separation::contacts`]).
+    fresh: bool,
 }
 
 /// The grid over `positions` with cells at least `cut` wide: cell of each AUV, and the AUVs sorted by
@@ -170,6 +176,7 @@ impl Separation {
     ) {
         let n = positions.len();
         self.scale.clear();
+        self.fresh = false;
         if n < 2 || !p.separation_guard {
             return;
         }
@@ -193,17 +200,31 @@ impl Separation {
             };
             let v_i = positions[i] - before[i];
             let v_j = positions[j] - before[j];
-            let approach = -(v_i - v_j).dot(n_ij);
+            // Each AUV's own share of the closing: one moving away (the front of a queue) keeps
+            // its step, and the one catching up gives way.
+            let (a_i, a_j) = (-v_i.dot(n_ij), v_j.dot(n_ij));
+            let approach = a_i + a_j;
             let allowed = (d - limit).max(0.0);
             if approach > allowed {
-                let half = n_ij * (0.5 * (approach - allowed));
-                positions[i] = before[i] + v_i + half;
-                positions[j] = before[j] + v_j - half;
-                self.scale[i] = 0.5;
-                self.scale[j] = 0.5;
+                let excess = approach - allowed;
+                let (p_i, p_j) = (a_i.max(0.0), a_j.max(0.0));
+                let (s_i, s_j) = if p_i + p_j > 0.0 {
+                    (p_i / (p_i + p_j), p_j / (p_i + p_j))
+                } else {
+                    (0.5, 0.5)
+                };
+                positions[i] = before[i] + v_i + n_ij * (excess * s_i);
+                positions[j] = before[j] + v_j - n_ij * (excess * s_j);
+                if s_i > 0.0 {
+                    self.scale[i] = 0.5;
+                }
+                if s_j > 0.0 {
+                    self.scale[j] = 0.5;
+                }
             }
         }
         self.pairs = pairs;
+        self.fresh = true;
         // The corrected steps go through the obstacle guard again, and stay within v_max.
         for i in 0..n {
             if self.scale[i] < 1.0 {
@@ -214,32 +235,48 @@ impl Separation {
             }
         }
         // 2. Exactly: a pair that still ends closer than e_min, and closer than it began, has both
-        //    steps halved, up to eight times; then the steps of the pairs still closing are
-        //    cancelled, round by round, until none is (every round cancels at least one step, so it
-        //    ends; with both steps cancelled a pair is as far apart as it began).
-        for round in 0.. {
-            let mut pairs = std::mem::take(&mut self.pairs);
+        //    steps halved, up to four times; then the steps of the pairs still closing are
+        //    cancelled, for up to four rounds; if a pair is closing still (a dense crowd), every
+        //    step of the tick is cancelled: then each pair is exactly as far apart as it began. The
+        //    work is bounded: at most nine passes over the pairs.
+        //    Only pairs close at the start can end close (no AUV moves more than v_max): the
+        //    candidates found in pass 1 are all the exact pass looks at.
+        let limit2 = limit * limit;
+        for round in 0..9 {
+            let mut pairs = std::mem::take(&mut self.closing);
             pairs.clear();
-            for_pairs(self, positions, limit, |i, j, d2| {
-                if d2 < before[i].distance_squared(before[j]) {
-                    pairs.push((i as u32, j as u32));
-                }
-            });
+            pairs.extend(self.pairs.iter().copied().filter(|&(i, j)| {
+                let (i, j) = (i as usize, j as usize);
+                let d2 = positions[i].distance_squared(positions[j]);
+                d2 < limit2 && d2 < before[i].distance_squared(before[j])
+            }));
             let done = pairs.is_empty();
             for &(i, j) in &pairs {
-                for k in [i as usize, j as usize] {
+                let (i, j) = (i as usize, j as usize);
+                let n_ij = (before[i] - before[j]).unit_or_zero();
+                let closes =
+                    |k: usize, sign: f64| -((positions[k] - before[k]).dot(n_ij)) * sign > 0.0;
+                let (c_i, c_j) = (closes(i, 1.0), closes(j, -1.0));
+                for (k, c) in [(i, c_i), (j, c_j)] {
+                    // Only an AUV whose own step closes the pair gives way (both when neither does).
+                    if !(c || !c_i && !c_j) {
+                        continue;
+                    }
                     let step = positions[k] - before[k];
-                    let v = if round < 8 { step * 0.5 } else { Vec2::ZERO };
+                    let v = if round < 4 { step * 0.5 } else { Vec2::ZERO };
                     positions[k] = before[k] + v;
                     velocities[k] = v;
                     self.scale[k] = 0.0;
                 }
             }
-            self.pairs = pairs;
-            if done || round > n + 8 {
+            self.closing = pairs;
+            if done {
                 return;
             }
         }
+        positions.copy_from_slice(before);
+        velocities.iter_mut().for_each(|v| *v = Vec2::ZERO);
+        self.scale.iter_mut().for_each(|s| *s = 0.0);
     }
 }
 
@@ -258,10 +295,22 @@ impl Separation {
         let mut hit = std::mem::take(&mut self.scale);
         hit.clear();
         hit.resize(positions.len(), 0.0);
-        for_pairs(self, positions, 2.0 * p.auv_radius, |i, j, _| {
-            hit[i] = 1.0;
-            hit[j] = 1.0;
-        });
+        let two_r = 2.0 * p.auv_radius;
+        if self.fresh {
+            // Every pair that overlaps now was a candidate of this tick's guard.
+            for &(i, j) in &self.pairs {
+                let (i, j) = (i as usize, j as usize);
+                if positions[i].distance_squared(positions[j]) < two_r * two_r {
+                    hit[i] = 1.0;
+                    hit[j] = 1.0;
+                }
+            }
+        } else {
+            for_pairs(self, positions, two_r, |i, j, _| {
+                hit[i] = 1.0;
+                hit[j] = 1.0;
+            });
+        }
         let n = hit.iter().filter(|h| **h > 0.0).count() as u32;
         hit.clear();
         self.scale = hit;

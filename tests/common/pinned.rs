@@ -3,11 +3,11 @@
 
 /// `(preset, seed 1 trajectory hash)`. A change here is a change of behaviour: say why in the commit.
 pub const PINNED: &[(&str, u64)] = &[
-    ("paper", 0x39712eb736d76cf8),
-    ("triangle", 0x098116c56187b9d9),
+    ("paper", 0xf8747c219c873253),
+    ("triangle", 0x70a3fdac9ceeb318),
     ("som-failure", 0xfd345e4a6f320e0c),
-    ("local-minimum", 0xa834464351663393),
-    ("slalom", 0xdadca959cd0b682b),
-    ("gnron", 0xb3f140c5127df727),
-    ("sandbox", 0x5485727fe3d99968),
+    ("local-minimum", 0x3b6954eec72b8497),
+    ("slalom", 0x0fda9afca5007d13),
+    ("gnron", 0x054d986ae1365a26),
+    ("sandbox", 0xf134ce1939490951),
 ];
