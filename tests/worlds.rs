@@ -10,7 +10,7 @@ use shoal::{Obstacle, Vec2};
 #[test]
 fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
     // Seeds apart from those the defaults were tuned on (1–500, README).
-    let (first, count) = (10_001, 120);
+    let (first, count) = (10_001, 500);
     let trials = run_many(
         first,
         count,
