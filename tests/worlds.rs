@@ -115,3 +115,47 @@ fn a_trap_the_field_cannot_leave_is_left_by_a_route() {
     assert!(route.is_some(), "no route taken");
     assert_eq!(w.collisions() + w.auv_contacts(), 0);
 }
+
+#[test]
+fn any_world_walled_off_is_unreachable_at_once_and_names_the_wall() {
+    let mut checked = 0;
+    for seed in 20_001..20_021u64 {
+        let mut s = shoal::worlds::random_world(seed);
+        // A wall across the whole world, midway between start and goal.
+        let x = 0.5 * (s.start.leader.x + s.goal.x);
+        let h = s.bounds.max.y - s.bounds.min.y;
+        let wall = Obstacle::Rectangle {
+            center: Vec2::new(x, 0.5 * (s.bounds.min.y + s.bounds.max.y)),
+            size: Vec2::new(1.0, h + 60.0),
+            angle: 0.0,
+        };
+        s.obstacles
+            .retain(|o| shoal::obstacle::Prepared::new(o).distance(Vec2::new(x, s.goal.y)) > 0.0);
+        s.obstacles.push(wall);
+        let j = s.obstacles.len() - 1;
+        if s.validate().is_err() {
+            continue;
+        }
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        assert_eq!(w.outcome(), Outcome::Unreachable, "world {seed}");
+        assert!(
+            w.tick() <= 1,
+            "world {seed}: found out at tick {}",
+            w.tick()
+        );
+        let Reason::Unreachable {
+            obstacles,
+            gap,
+            need,
+            ..
+        } = w.events().last().unwrap().reason
+        else {
+            panic!("world {seed}");
+        };
+        assert!(
+            gap < need && (obstacles.0 == j || obstacles.1 == j),
+            "world {seed}: {obstacles:?}"
+        );
+    }
+}

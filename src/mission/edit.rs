@@ -105,6 +105,7 @@ impl World {
         // A route planned for the old world is planned again on the next tick; an unreachable run
         // goes on.
         self.guidance.replan = !self.guidance.route.is_empty();
+        self.guidance.check = self.setup.params.route;
         self.reopen();
         let p = &self.setup.params;
         let q = self.formation.leader_key;

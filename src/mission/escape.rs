@@ -35,6 +35,10 @@ pub(super) struct Guidance {
     pub route_next: usize,
     /// An edit changed the world while a route was followed: plan again on the next tick.
     pub replan: bool,
+    /// Check on the next tick whether the world still has a way for the line (at the start, and
+    /// after an edit), with a buffer of its own.
+    pub check: bool,
+    pub route_check: Vec<Vec2>,
     /// The leader key point's path length so far, m, and its value over the last window (a ring
     /// beside `goal_hist`).
     pub leader_path: f64,
@@ -72,6 +76,8 @@ impl Guidance {
             route: Vec::new(),
             route_next: 0,
             replan: false,
+            check: p.route,
+            route_check: Vec::new(),
             leader_path: 0.0,
             path_hist: Vec::with_capacity(p.stall_window as usize),
             waiting: false,

@@ -7,7 +7,8 @@
 //!   corner not reached in time plans again too. This is the escape's first choice when the route is
 //!   on; the ring of virtual sub-goals (`escape`) is what remains of the paper-era escape.
 //! - **Unreachable worlds.** When no route exists even for the line, the run ends `unreachable`,
-//!   naming the narrowest gap on the widest way and the width the line needs.
+//!   naming the narrowest gap on the widest way and the width the line needs — checked on the first
+//!   tick and after every edit of the world, and when the leader's own plan finds no way.
 //! - **Nobody left behind.** Every AUV is watched: one that has come no closer to its key point over
 //!   a window while farther than half a spacing from it takes a route of its own (a detour), its
 //!   target the detour's next corner until it is back.
@@ -83,41 +84,67 @@ impl World {
                 g.route = corners;
                 g.route.clear();
                 g.sub_goal = None;
-                // The world is unreachable only if there is no route from the start either: the
-                // field may have pushed the leader into a pocket that a route from the start avoids.
-                let start = self.setup.start.leader;
-                let mut scratch = std::mem::take(&mut self.guidance.route);
-                let from_start = st.planner.plan(
-                    &self.slots,
-                    self.setup.bounds,
-                    start,
-                    to,
-                    need,
-                    &mut scratch,
-                );
-                scratch.clear();
-                self.guidance.route = scratch;
-                if from_start != Err(NoRoute::Blocked) {
-                    return false;
-                }
-                let h = (0.25 * need).max(0.1);
-                let (half, at, obstacles) = widest_gap(&self.slots, self.setup.bounds, from, to, h)
-                    .unwrap_or((0.0, from, (0, 0)));
-                let reason = Reason::Unreachable {
-                    need: 2.0 * need,
-                    gap: 2.0 * half.max(0.0),
-                    at,
-                    obstacles,
-                };
-                self.guidance.resume = Some(self.phase);
-                self.record_event(Phase::Unreachable, true, reason);
-                true
+                self.end_if_unreachable(st)
             }
             Err(NoRoute::TooLarge) => {
                 g.route = corners;
                 g.route.clear();
                 false
             }
+        }
+    }
+
+    /// Ends the run `unreachable` when there is no route for the line from the start either (the
+    /// field may have pushed the leader into a pocket that a route from the start avoids), naming the
+    /// widest way's narrowest gap. Returns whether it did.
+    fn end_if_unreachable(&mut self, st: &mut Stepper) -> bool {
+        let need = self.line_need();
+        let (start, to) = (self.setup.start.leader, self.setup.goal);
+        let mut scratch = std::mem::take(&mut self.guidance.route);
+        let from_start = st.planner.plan(
+            &self.slots,
+            self.setup.bounds,
+            start,
+            to,
+            need,
+            &mut scratch,
+        );
+        scratch.clear();
+        self.guidance.route = scratch;
+        if from_start != Err(NoRoute::Blocked) {
+            return false;
+        }
+        let from = self.formation.leader_key;
+        let h = (0.25 * need).max(0.1);
+        let (half, at, obstacles) =
+            widest_gap(&self.slots, self.setup.bounds, from, to, h).unwrap_or((0.0, from, (0, 0)));
+        let reason = Reason::Unreachable {
+            need: 2.0 * need,
+            gap: 2.0 * half.max(0.0),
+            at,
+            obstacles,
+        };
+        self.guidance.resume = Some(self.phase);
+        self.record_event(Phase::Unreachable, true, reason);
+        true
+    }
+
+    /// At the start of a run and after every edit of the world (with the route on): a world with no
+    /// way for the line ends `unreachable` at once, before the leader has to find out.
+    pub(super) fn check_reachable(&mut self, st: &mut Stepper) {
+        if !std::mem::take(&mut self.guidance.check) || self.phase.is_final() {
+            return;
+        }
+        let need = self.line_need();
+        let (from, to) = (self.formation.leader_key, self.setup.goal);
+        let mut scratch = std::mem::take(&mut self.guidance.route_check);
+        let plan = st
+            .planner
+            .plan(&self.slots, self.setup.bounds, from, to, need, &mut scratch);
+        scratch.clear();
+        self.guidance.route_check = scratch;
+        if plan == Err(NoRoute::Blocked) {
+            self.end_if_unreachable(st);
         }
     }
 

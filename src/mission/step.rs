@@ -157,6 +157,7 @@ impl Stepper {
         }
         w.measure(self);
         w.transitions(self);
+        w.check_reachable(self);
         w.stall_monitor(self);
         w.watch_followers(self);
     }
