@@ -157,5 +157,7 @@ fn any_world_walled_off_is_unreachable_at_once_and_names_the_wall() {
             gap < need && (obstacles.0 == j || obstacles.1 == j),
             "world {seed}: {obstacles:?}"
         );
+        checked += 1;
     }
+    assert!(checked >= 15, "only {checked} worlds could be walled");
 }
