@@ -98,23 +98,11 @@ impl World {
     /// field may have pushed the leader into a pocket that a route from the start avoids), naming the
     /// widest way's narrowest gap. Returns whether it did.
     fn end_if_unreachable(&mut self, st: &mut Stepper) -> bool {
-        let need = self.line_need();
-        let (start, to) = (self.setup.start.leader, self.setup.goal);
-        let mut scratch = std::mem::take(&mut self.guidance.route);
-        let from_start = st.planner.plan(
-            &self.slots,
-            self.setup.bounds,
-            start,
-            to,
-            need,
-            &mut scratch,
-        );
-        scratch.clear();
-        self.guidance.route = scratch;
-        if from_start != Err(NoRoute::Blocked) {
+        if self.probe(st, self.setup.start.leader) != Err(NoRoute::Blocked) {
             return false;
         }
-        let from = self.formation.leader_key;
+        let need = self.line_need();
+        let (from, to) = (self.formation.leader_key, self.setup.goal);
         let h = (0.25 * need).max(0.1);
         let (half, at, obstacles) =
             widest_gap(&self.slots, self.setup.bounds, from, to, h).unwrap_or((0.0, from, (0, 0)));
@@ -135,17 +123,26 @@ impl World {
         if !std::mem::take(&mut self.guidance.check) || self.phase.is_final() {
             return;
         }
-        let need = self.line_need();
-        let (from, to) = (self.formation.leader_key, self.setup.goal);
-        let mut scratch = std::mem::take(&mut self.guidance.route_check);
-        let plan = st
-            .planner
-            .plan(&self.slots, self.setup.bounds, from, to, need, &mut scratch);
-        scratch.clear();
-        self.guidance.route_check = scratch;
-        if plan == Err(NoRoute::Blocked) {
+        if self.probe(st, self.formation.leader_key) == Err(NoRoute::Blocked) {
             self.end_if_unreachable(st);
         }
+    }
+
+    /// Whether a route for the line exists from `from` to the goal (planned, not followed).
+    fn probe(&mut self, st: &mut Stepper, from: Vec2) -> Result<(), NoRoute> {
+        let need = self.line_need();
+        let mut scratch = std::mem::take(&mut self.guidance.route_check);
+        let plan = st.planner.plan(
+            &self.slots,
+            self.setup.bounds,
+            from,
+            self.setup.goal,
+            need,
+            &mut scratch,
+        );
+        scratch.clear();
+        self.guidance.route_check = scratch;
+        plan
     }
 
     /// Follows the leader's route, when there is one. Returns whether it did (the stall monitor then

@@ -109,24 +109,9 @@ pub(super) fn ray(slots: &[Slot], from: Vec2, dir: Vec2, max: f64) -> f64 {
 }
 
 /// Whether a disc of radius `margin` can go straight from `a` to `b` without touching an obstacle
-/// (sphere-traced, at most 512 probes; unknown counts as blocked).
+/// (the route planner's sight test).
 pub(super) fn sees(slots: &[Slot], a: Vec2, b: Vec2, margin: f64) -> bool {
-    use crate::geometry::Planar;
-    let d = b - a;
-    let len = d.length();
-    let dir = d.unit_or_zero();
-    let mut t: f64 = 0.0;
-    for _ in 0..512 {
-        let c = clearance_at(slots, a + dir * t.min(len)) - margin;
-        if c < 0.0 {
-            return false;
-        }
-        if t >= len {
-            return true;
-        }
-        t += c.max(0.05);
-    }
-    false
+    crate::route::clear_line(slots, a, b, margin)
 }
 
 #[cfg(test)]
