@@ -42,9 +42,21 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn steady_state_steps_allocate_nothing() {
-    for (name, trail) in [("paper", false), ("paper", true), ("som-failure", false)] {
+    for (name, trail, guide) in [
+        ("paper", false, false),
+        ("paper", true, false),
+        ("paper", true, true),
+        ("som-failure", false, false),
+    ] {
         let mut s = preset(name).unwrap();
         s.params.trail = trail;
+        if guide {
+            // The engine's full guidance (routes watched for, followers watched, waiting).
+            s.params = shoal::Params {
+                trail,
+                ..shoal::Params::default()
+            };
+        }
         let mut w = World::new(s).unwrap();
         let mut st = Stepper::new();
         // Into the line phase (paper) or the endless SOM forming, then count over 200 ticks
