@@ -124,14 +124,23 @@ fn check_point(field: &str, p: Vec2) -> Result<(), Error> {
 impl Scenario {
     /// Parses and validates a scenario file. The message says where the JSON is wrong, or which field
     /// is out of range.
+    ///
+    /// A file written before a parameter existed runs as it ran then: the guidance added since
+    /// (separation, route, formation feedback) is off when its switch is absent from the file
+    /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        let s: Scenario = serde_json::from_str(text).map_err(|e| {
+        let mut s: Scenario = serde_json::from_str(text).map_err(|e| {
             Error::input(format!(
                 "scenario JSON: {e} (line {}, column {})",
                 e.line(),
                 e.column()
             ))
         })?;
+        if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
+            let given = v.get("params").and_then(|p| p.as_object());
+            s.params
+                .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
+        }
         s.validate()?;
         Ok(s)
     }

@@ -70,3 +70,22 @@ fn stepping_in_pieces_equals_stepping_through() {
     st.run_to_end(&mut c);
     assert_eq!(a.hash(), c.hash());
 }
+
+#[test]
+fn a_scenario_file_from_before_the_separation_runs_as_it_ran_then() {
+    // The paper preset as files were written before the separation and the route existed: without
+    // their keys. It must give the trajectory pinned then (0xb1ebbf4d4d1b29fd), bit for bit.
+    let mut v = serde_json::to_value(preset("paper").unwrap()).unwrap();
+    let params = v["params"].as_object_mut().unwrap();
+    for key in shoal::Params::ADDED {
+        params.remove(*key);
+    }
+    let old = Scenario::from_json(&v.to_string()).unwrap();
+    assert_eq!(hash(old).0, 0xb1eb_bf4d_4d1b_29fd);
+    // Files written now keep every switch, and their run.
+    let now = preset("paper").unwrap();
+    assert_eq!(
+        hash(Scenario::from_json(&now.to_json()).unwrap()),
+        hash(now)
+    );
+}

@@ -400,6 +400,26 @@ impl Params {
         Ok(p)
     }
 
+    /// The switches of guidance added after the scenario format's first files: a file without one
+    /// means the behaviour of its day, the guidance off.
+    pub const ADDED: &'static [&'static str] =
+        &["k_sep", "separation_guard", "route", "wait_bound"];
+
+    /// Switches off every guidance of [`Params::ADDED`] that `given` says the file did not set.
+    pub fn as_before(&mut self, given: impl Fn(&str) -> bool) {
+        for &name in Self::ADDED {
+            if given(name) {
+                continue;
+            }
+            match name {
+                "k_sep" => self.k_sep = 0.0,
+                "separation_guard" => self.separation_guard = false,
+                "route" => self.route = false,
+                _ => self.wait_bound = 0.0,
+            }
+        }
+    }
+
     /// These parameters with the guidance beyond the paper switched off: no route, no formation
     /// feedback, line followers at fixed offsets (no trail); the separation between AUVs stays
     /// (hulls never overlap). The presets that tell the
