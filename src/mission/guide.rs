@@ -248,7 +248,8 @@ impl World {
         // Help comes to an AUV farther than half a spacing from its key point that has not come
         // closer over a window.
         let (window, progress, bound) = (p.stall_window as u64, p.stall_progress, 0.5 * p.spacing);
-        let need = p.auv_radius + p.route_margin;
+        // One AUV needs room for its hull only (and half the margin), not the line's.
+        let need = p.auv_radius + 0.5 * p.route_margin;
         for i in 0..self.swarm.positions.len() {
             let x = self.swarm.positions[i];
             let key = self.formation.key_points[self.formation.slot_of[i]];

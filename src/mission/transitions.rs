@@ -78,10 +78,12 @@ impl World {
                     self.clear_run = 0;
                 }
                 // Past the obstacles with the leader clear of them (the paper's step 6); or at the
-                // goal, once everyone is past them or the line has formed there (nothing left to
-                // wait for: the shape then forms at the goal).
+                // goal, once everyone is past them or the line has formed there, or has been
+                // forming for a stall window since the switch (nothing left to wait for: the shape
+                // then forms at the goal).
                 let clear = self.clear_run >= k;
-                let parked = at_goal && (self.phase == Phase::Line || self.converged());
+                let long = self.tick - self.phase_start >= p.stall_window as u64;
+                let parked = at_goal && (self.phase == Phase::Line || self.converged() || long);
                 if (clear || at_goal) && (self.all_past() || parked) && !in_own_shape {
                     let shape = self.setup.shape.clone();
                     let reason = if clear {
