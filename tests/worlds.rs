@@ -43,9 +43,9 @@ fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
         );
         arrived += usize::from(t.outcome == Outcome::Arrived);
     }
-    // Measured: 116 of these 120 (and 476 of worlds 1–500).
+    // Measured: 498 of these 500 (and 497 of worlds 1–500); the rest time out, saying who is behind.
     assert!(
-        arrived * 100 >= 90 * trials.len(),
+        arrived * 100 >= 99 * trials.len(),
         "{arrived} of {} arrived",
         trials.len()
     );
