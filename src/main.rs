@@ -246,6 +246,11 @@ mod cli {
                 worlds,
                 count,
             } => {
+                if worlds.is_some() {
+                    shoal::trials::check_batch(pick.seed.unwrap_or(1), count, "--seed", "--count")?;
+                } else {
+                    shoal::trials::check_batch(first, seeds, "--first", "--seeds")?;
+                }
                 let tty = std::io::stderr().is_terminal();
                 let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
                 let t0 = Instant::now();
@@ -316,6 +321,12 @@ mod cli {
                 steps,
                 preset: name,
             } => {
+                if !(1..=100_000_000).contains(&steps) {
+                    return Err(Error::field(
+                        "--steps",
+                        format!("must be a whole number from 1 to 100000000, got {steps}"),
+                    ));
+                }
                 let s = match name {
                     Some(name) => {
                         let mut s = preset(&name)?;

@@ -69,6 +69,35 @@ pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> 
     })
 }
 
+/// Most runs in one batch (a batch keeps one small record per run).
+pub const MAX_RUNS: u64 = 1_000_000;
+
+/// `Ok` when `count` runs from seed `first` are a batch this build takes: 1 to [`MAX_RUNS`] runs, and
+/// seeds that do not pass `u64::MAX`. The messages name the flags given (`count_flag`, `first_flag`).
+pub fn check_batch(
+    first: u64,
+    count: u64,
+    first_flag: &str,
+    count_flag: &str,
+) -> Result<(), Error> {
+    if !(1..=MAX_RUNS).contains(&count) {
+        return Err(Error::field(
+            count_flag,
+            format!("must be a whole number from 1 to {MAX_RUNS}, got {count}"),
+        ));
+    }
+    if first.checked_add(count - 1).is_none() {
+        return Err(Error::field(
+            first_flag,
+            format!(
+                "{count} runs from seed {first} would pass the last seed, {}",
+                u64::MAX
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Runs seeds `first..first + count` of `scenario` on up to `threads` threads; see [`run_many`].
 pub fn run_batch(
     scenario: &Scenario,
@@ -95,6 +124,7 @@ pub fn run_many(
     make: impl Fn(u64) -> Result<Scenario, Error> + Sync,
 ) -> Result<Vec<Trial>, Error> {
     use std::sync::atomic::{AtomicU64, Ordering};
+    check_batch(first, count, "first", "count")?;
     let threads = threads.clamp(1, 64).min(count.max(1) as usize);
     let done = AtomicU64::new(0);
     let chunk = count.div_ceil(threads as u64);
@@ -105,11 +135,12 @@ pub fn run_many(
                 let done = &done;
                 scope.spawn(move || {
                     let mut stepper = Stepper::new();
-                    let lo = first + t * chunk;
-                    let hi = (lo + chunk).min(first + count);
-                    let mut out = Vec::with_capacity((hi - lo) as usize);
-                    for seed in lo..hi {
-                        out.push(run_scenario(make(seed)?, &mut stepper)?);
+                    // This thread's runs, by offset from `first` (no seed arithmetic can overflow:
+                    // `check_batch` keeps `first + count − 1` within u64).
+                    let (from, to) = (t * chunk, ((t + 1) * chunk).min(count));
+                    let mut out = Vec::with_capacity(to.saturating_sub(from) as usize);
+                    for k in from..to {
+                        out.push(run_scenario(make(first + k)?, &mut stepper)?);
                         done.fetch_add(1, Ordering::Relaxed);
                     }
                     Ok(out)

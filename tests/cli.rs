@@ -277,3 +277,31 @@ fn params_lists_every_parameter_of_the_table() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("params.w:"));
 }
+
+#[test]
+fn batch_and_bench_flags_are_bounded_and_named() {
+    for (args, flag) in [
+        (vec!["trials", "--seeds", "18446744073709551615"], "--seeds"),
+        (vec!["trials", "--seeds", "4000000000"], "--seeds"),
+        (vec!["trials", "--seeds", "0"], "--seeds"),
+        (
+            vec!["trials", "--first", "18446744073709551615", "--seeds", "2"],
+            "--first",
+        ),
+        (
+            vec!["trials", "--worlds", "random", "--count", "0"],
+            "--count",
+        ),
+        (vec!["bench", "--steps", "0"], "--steps"),
+    ] {
+        let o = shoal(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(&format!("{flag}:")), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    // The last seed itself is a valid batch of one.
+    let o = shoal(&["trials", "--first", "18446744073709551615", "--seeds", "1"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout(&o).contains("runs 1:"), "{}", stdout(&o));
+}
