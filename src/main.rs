@@ -43,11 +43,14 @@ mod cli {
             #[arg(long)]
             json: bool,
         },
-        /// Print a preset as a scenario file to start from.
+        /// Print a preset, or a random world, as a scenario file to start from.
         Scenario {
             /// The preset's name (see `shoal presets`).
             #[arg(long, default_value = "paper")]
             preset: String,
+            /// Print the random world of this seed instead (the worlds of `trials --worlds random`).
+            #[arg(long, value_name = "SEED", conflicts_with = "preset")]
+            random_world: Option<u64>,
         },
         /// List the presets.
         Presets,
@@ -194,8 +197,15 @@ mod cli {
                     },
                 );
             }
-            Command::Scenario { preset: name } => {
-                w(&mut out, &(preset(&name)?.to_json() + "\n"));
+            Command::Scenario {
+                preset: name,
+                random_world,
+            } => {
+                let s = match random_world {
+                    Some(seed) => shoal::worlds::random_world(seed),
+                    None => preset(&name)?,
+                };
+                w(&mut out, &(s.to_json() + "\n"));
             }
             Command::Presets => {
                 for (name, what) in PRESETS {

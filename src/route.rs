@@ -59,6 +59,8 @@ pub struct Planner {
     heap: BinaryHeap<Reverse<(u64, u32)>>,
     /// The start and the goal of the plan.
     ends: [Vec2; 2],
+    /// Whether cells need only `need` at their centres (see [`Planner::plan_tight`]).
+    tight: bool,
 }
 
 fn clearance<O: AsRef<Prepared>>(obstacles: &[O], q: Vec2, at_least: f64) -> f64 {
@@ -140,7 +142,8 @@ impl Planner {
                 .ends
                 .iter()
                 .any(|e| e.distance(q) <= 2.0 * need + 3.0 * self.h);
-            let want = if near_end { 0.5 * need } else { need } + 0.71 * self.h;
+            let slack = if self.tight { 0.0 } else { 0.71 * self.h };
+            let want = if near_end { 0.5 * need } else { need } + slack;
             let c = clearance(obstacles, q, want);
             self.state[k] = if c >= want { 1 } else { 2 };
         }
@@ -229,6 +232,25 @@ impl Planner {
             }
         }
         Err(NoRoute::Blocked)
+    }
+
+    /// As [`Planner::plan`], but a cell is free when `need` fits at its centre: the route may
+    /// pinch below `need` between cells by up to 0.71·h. For a mover that is in a place it
+    /// came into (an AUV squeezed into a pocket of a concave obstacle as tight as its hull), when
+    /// [`Planner::plan`] finds no way out; the no-penetration guard keeps the hull clear on the way.
+    pub fn plan_tight<O: AsRef<Prepared>>(
+        &mut self,
+        obstacles: &[O],
+        bounds: Bounds,
+        from: Vec2,
+        to: Vec2,
+        need: f64,
+        out: &mut Vec<Vec2>,
+    ) -> Result<(), NoRoute> {
+        self.tight = true;
+        let r = self.plan(obstacles, bounds, from, to, need, out);
+        self.tight = false;
+        r
     }
 
     /// The cells from the start to `t`, pulled tight into corners.

@@ -222,7 +222,13 @@ pub struct Stats {
     pub separation_median: f64,
     /// How many runs ended with each reason kind, by kind.
     pub reasons: std::collections::BTreeMap<&'static str, usize>,
+    /// The first [`LISTED`] runs that did not arrive: seed and outcome (`shoal scenario
+    /// --random-world SEED` or `--seed SEED` replays one).
+    pub not_arrived: Vec<(u64, &'static str)>,
 }
+
+/// Most runs `Stats::not_arrived` lists.
+pub const LISTED: usize = 20;
 
 fn percentile_u(v: &mut [u64], q: f64) -> u64 {
     if v.is_empty() {
@@ -285,6 +291,12 @@ impl Stats {
             separation_p5: percentile_f(&mut sep, 0.05),
             separation_median: percentile_f(&mut sep, 0.5),
             reasons,
+            not_arrived: trials
+                .iter()
+                .filter(|t| t.outcome != Outcome::Arrived)
+                .take(LISTED)
+                .map(|t| (t.seed, t.outcome.name()))
+                .collect(),
         }
     }
 
@@ -297,7 +309,7 @@ impl Stats {
              collisions: {} AUV-ticks in {} runs\n\
              min clearance (m): min {:.3}, p5 {:.3}, median {:.3}, max {:.3}\n\
              AUV contacts: {} AUV-ticks in {} runs; min separation (m): min {:.3}, p5 {:.3}, median {:.3}\n\
-             ended by: {}\n",
+             ended by: {}\n{}",
             self.runs,
             self.arrived,
             100.0 * self.success_rate,
@@ -323,7 +335,21 @@ impl Stats {
                 .iter()
                 .map(|(k, n)| format!("{k} {n}"))
                 .collect::<Vec<_>>()
-                .join(", ")
+                .join(", "),
+            if self.not_arrived.is_empty() {
+                String::new()
+            } else {
+                let more = self.runs - self.arrived - self.not_arrived.len();
+                format!(
+                    "not arrived (seed outcome): {}{}\n",
+                    self.not_arrived
+                        .iter()
+                        .map(|(s, o)| format!("{s} {o}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    if more > 0 { format!(" and {more} more") } else { String::new() }
+                )
+            }
         )
     }
 }

@@ -31,6 +31,7 @@ fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
         );
         let want = match t.outcome {
             Outcome::Arrived => "arrived",
+            Outcome::Stalled if t.reason == "left_behind" => "left_behind",
             Outcome::Stalled => "stalled",
             Outcome::Unreachable => "unreachable",
             Outcome::Timeout => "timeout",
@@ -43,7 +44,17 @@ fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
         );
         arrived += usize::from(t.outcome == Outcome::Arrived);
     }
-    // Measured: 498 of these 500 (and 497 of worlds 1–500); the rest time out, saying who is behind.
+    // Measured: all 500 of these (and of worlds 1–500); of worlds 20,001–22,000 and 30,001–32,000,
+    // 3,991 arrive and 9 end `stalled` with an AUV left behind at the goal, named. None times out.
+    assert!(
+        trials.iter().all(|t| t.outcome != Outcome::Timeout),
+        "timeouts: {:?}",
+        trials
+            .iter()
+            .filter(|t| t.outcome == Outcome::Timeout)
+            .map(|t| t.seed)
+            .collect::<Vec<_>>()
+    );
     assert!(
         arrived * 100 >= 99 * trials.len(),
         "{arrived} of {} arrived",
@@ -160,4 +171,30 @@ fn any_world_walled_off_is_unreachable_at_once_and_names_the_wall() {
         checked += 1;
     }
     assert!(checked >= 15, "only {checked} worlds could be walled");
+}
+
+#[test]
+fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
+    // Worlds 133 and 386: an AUV pressed into a pocket of a concave polygon as tight as its hull
+    // (they timed out before the tight plan and the corner-sight rule).
+    for seed in [133, 386] {
+        let t = shoal::trials::run_scenario(shoal::worlds::random_world(seed), &mut Stepper::new())
+            .unwrap();
+        assert_eq!(t.outcome, Outcome::Arrived, "world {seed}");
+    }
+    // World 21314: AUV 19 has no way to its key point at the goal; the run stops, naming it.
+    let mut w = World::new(shoal::worlds::random_world(21_314)).unwrap();
+    Stepper::new().run_to_end(&mut w);
+    assert_eq!(w.outcome(), Outcome::Stalled);
+    let Reason::LeftBehind { auv, error, tries } = w.events().last().unwrap().reason else {
+        panic!("ended by {}", w.events().last().unwrap().reason);
+    };
+    assert!(tries >= 3);
+    assert!(
+        w.tick() < u64::from(w.params().max_ticks),
+        "stopped before the timeout"
+    );
+    let key = w.key_points()[w.slot_of()[auv]];
+    assert!((key.distance(w.positions()[auv]) - error).abs() < 1e-9);
+    assert!(error > 0.5 * w.params().spacing);
 }

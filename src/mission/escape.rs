@@ -63,6 +63,10 @@ pub(super) struct Follower {
     /// Its detour's corners (empty: none), and the next one.
     pub route: Vec<Vec2>,
     pub next: usize,
+    /// Whether its last plan found no way (said once, until it comes closer).
+    pub stuck: bool,
+    /// Failed tries in a row: detours that brought it no closer, plans that found no way.
+    pub tries: u32,
 }
 
 impl Guidance {

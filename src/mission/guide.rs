@@ -11,7 +11,8 @@
 //!   tick and after every edit of the world, and when the leader's own plan finds no way.
 //! - **Nobody left behind.** Every AUV is watched: one that has come no closer to its key point over
 //!   a window while farther than half a spacing from it takes a route of its own (a detour), its
-//!   target the detour's next corner until it is back.
+//!   target the detour's next corner until it is back; a tight plan (`Planner::plan_tight`) when
+//!   no way keeps the margin, and a `no_detour` note when none fits at all.
 //! - **On a route the leader goes straight**, corner to corner at `step_len` a tick: every leg was
 //!   checked clear of the obstacles by the line's need, and the field that trapped it would only
 //!   trap it again.
@@ -23,10 +24,15 @@ use super::step::Stepper;
 use super::world::World;
 use super::{Phase, Reason, Trigger};
 use crate::geometry::Vec2;
-use crate::route::{widest_gap, NoRoute};
+use crate::route::{self, widest_gap, NoRoute};
 
-/// A detour corner counts as reached within this, m.
+/// A detour corner counts as reached within this, m, once the next one is in sight.
 const CORNER_REACH: f64 = 1.0;
+/// Failed tries in a row (detours that brought an AUV no closer, plans that found no way) after
+/// which an AUV left behind at the goal ends the run.
+const GIVE_UP: u32 = 3;
+/// A detour corner counts as reached within this, m, in any case.
+const CORNER_CLOSE: f64 = 0.3;
 
 fn length(from: Vec2, corners: &[Vec2]) -> f64 {
     let mut at = from;
@@ -250,27 +256,49 @@ impl World {
         let (window, progress, bound) = (p.stall_window as u64, p.stall_progress, 0.5 * p.spacing);
         // One AUV needs room for its hull only (and half the margin), not the line's.
         let need = p.auv_radius + 0.5 * p.route_margin;
+        let (radius, hull) = (p.auv_radius, p.auv_radius + p.d_min);
+        // Tries count only while the formation holds at the goal: before, a key point that moved
+        // on during a detour is no failure of it.
+        let at_goal = self.formation.leader_key.distance(self.setup.goal) <= p.goal_tolerance
+            && self.guidance.sub_goal.is_none();
         for i in 0..self.swarm.positions.len() {
             let x = self.swarm.positions[i];
             let key = self.formation.key_points[self.formation.slot_of[i]];
             let e = x.distance(key);
             let f = &mut self.guidance.followers[i];
             if !f.route.is_empty() {
-                if x.distance(f.route[f.next]) <= CORNER_REACH {
+                // A corner near enough is passed once the next one is in the hull's sight, or when
+                // close (tight routes out of a pocket have corners closer together than the reach).
+                let d = x.distance(f.route[f.next]);
+                if d <= CORNER_CLOSE
+                    || d <= CORNER_REACH
+                        && f.route
+                            .get(f.next + 1)
+                            .is_none_or(|c| route::clear_line(&self.slots, x, *c, hull))
+                {
                     f.next += 1;
                 }
                 let late = self.tick - f.since > 4 * window;
                 if f.next == f.route.len() || e < bound || late {
+                    // A detour that brought it no closer is a failed try.
+                    let failed = at_goal && e >= f.best - progress;
+                    f.tries = if failed { f.tries + 1 } else { 0 };
                     f.route.clear();
                     f.best = e;
                     f.since = self.tick;
                     self.record_event(self.phase, false, Reason::DetourDone { auv: i, error: e });
+                    if self.guidance.followers[i].tries >= GIVE_UP {
+                        self.left_behind(i, e);
+                        return;
+                    }
                 }
                 continue;
             }
             if e < f.best - progress || e <= bound {
                 f.best = e;
                 f.since = self.tick;
+                f.stuck = false;
+                f.tries = 0;
                 continue;
             }
             if self.tick - f.since < window {
@@ -278,13 +306,26 @@ impl World {
             }
             f.since = self.tick;
             let mut corners = std::mem::take(&mut f.route);
+            let (slots, bounds) = (&self.slots, self.setup.bounds);
+            // A way with room for the hull and half the margin; else one that squeezes out of
+            // where it is (it got in, so its hull and the guard's d_min fit, at least at cell
+            // centres); else one for the bare hull.
             let plan = st
                 .planner
-                .plan(&self.slots, self.setup.bounds, x, key, need, &mut corners);
+                .plan(slots, bounds, x, key, need, &mut corners)
+                .or_else(|_| {
+                    st.planner
+                        .plan_tight(slots, bounds, x, key, hull, &mut corners)
+                })
+                .or_else(|_| {
+                    st.planner
+                        .plan_tight(slots, bounds, x, key, radius, &mut corners)
+                });
             let f = &mut self.guidance.followers[i];
             if plan.is_ok() && !corners.is_empty() {
                 f.next = 0;
                 f.best = e;
+                f.stuck = false;
                 let reason = Reason::Detour {
                     auv: i,
                     error: e,
@@ -296,8 +337,35 @@ impl World {
             } else {
                 f.route = corners;
                 f.route.clear();
+                f.tries = if at_goal { f.tries + 1 } else { 0 };
+                if !f.stuck {
+                    f.stuck = true;
+                    let reason = Reason::NoDetour {
+                        auv: i,
+                        error: e,
+                        hull,
+                    };
+                    self.record_event(self.phase, false, reason);
+                }
+                if self.guidance.followers[i].tries >= GIVE_UP {
+                    self.left_behind(i, e);
+                    return;
+                }
             }
         }
+    }
+
+    /// Ends the run `stalled`: AUV `i`, `e` from its key point, has failed [`GIVE_UP`] tries in a
+    /// row while the formation held at the goal (its key point stayed where it was: more tries
+    /// would find what these found).
+    fn left_behind(&mut self, i: usize, e: f64) {
+        let tries = self.guidance.followers[i].tries;
+        let reason = Reason::LeftBehind {
+            auv: i,
+            error: e,
+            tries,
+        };
+        self.record_event(Phase::Stalled, true, reason);
     }
 
     /// The targets of AUVs on a detour: their detour's next corner instead of their key point.

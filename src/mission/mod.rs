@@ -119,7 +119,7 @@ impl Phase {
             Phase::Line => "5. track the line with PSO through the obstacle area",
             Phase::Restoring => "6. past the obstacle area: restore the initial shape",
             Phase::Arrived => "done: the formation has reached the goal",
-            Phase::Stalled => "stopped: the leader cannot make progress",
+            Phase::Stalled => "stopped: the leader, or an AUV at the goal, cannot make progress",
             Phase::Unreachable => "stopped: no route to the goal, even in line",
         }
     }

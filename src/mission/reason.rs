@@ -210,6 +210,26 @@ pub enum Reason {
         /// The route's corners.
         corners: usize,
     },
+    /// An AUV made no progress, and no way to its key point fits its hull (a note, once until it
+    /// moves on).
+    NoDetour {
+        /// The AUV.
+        auv: usize,
+        /// Its distance to its key point, m.
+        error: f64,
+        /// The hull radius no route kept clear, m.
+        hull: f64,
+    },
+    /// An AUV cannot reach its key point at the goal: tries in a row brought it no closer (the run
+    /// ends `stalled`).
+    LeftBehind {
+        /// The AUV.
+        auv: usize,
+        /// Its distance to its key point, m.
+        error: f64,
+        /// The failed tries.
+        tries: u32,
+    },
     /// An AUV's detour is over (a note).
     DetourDone {
         /// The AUV.
@@ -421,6 +441,14 @@ impl fmt::Display for Reason {
                 f,
                 "AUV {auv} made no progress, {error:.1} m from its key point: a route of its own, {corners} corners"
             ),
+            Reason::NoDetour { auv, error, hull } => write!(
+                f,
+                "AUV {auv} made no progress, {error:.1} m from its key point, and no way there keeps its hull ({hull:.2} m) clear"
+            ),
+            Reason::LeftBehind { auv, error, tries } => write!(
+                f,
+                "AUV {auv} cannot reach its key point at the goal: {tries} tries in a row brought it no closer ({error:.1} m away)"
+            ),
             Reason::DetourDone { auv, error } => {
                 write!(f, "AUV {auv} back with the formation ({error:.1} m from its key point)")
             }
@@ -463,6 +491,8 @@ impl Reason {
             Reason::Unreachable { .. } => "unreachable",
             Reason::Reopened => "reopened",
             Reason::Detour { .. } => "detour",
+            Reason::NoDetour { .. } => "no_detour",
+            Reason::LeftBehind { .. } => "left_behind",
             Reason::DetourDone { .. } => "detour_done",
             Reason::Wait { .. } => "wait",
             Reason::WaitOver => "wait_over",
@@ -581,6 +611,16 @@ mod tests {
                 auv: 3,
                 error: 20.0,
                 corners: 2,
+            },
+            Reason::NoDetour {
+                auv: 3,
+                error: 20.0,
+                hull: 0.5,
+            },
+            Reason::LeftBehind {
+                auv: 3,
+                error: 20.0,
+                tries: 3,
             },
             Reason::DetourDone { auv: 3, error: 1.0 },
             Reason::Wait {
