@@ -138,10 +138,8 @@ mod cli {
                     let text = std::fs::read_to_string(path).map_err(|e| {
                         Error::input(format!("cannot read scenario file {}: {e}", path.display()))
                     })?;
-                    Scenario::from_json(&text).map_err(|e| Error {
-                        field: e.field,
-                        message: format!("{}: {}", path.display(), e.message),
-                    })?
+                    Scenario::from_json(&text)
+                        .map_err(|e| Error::input(format!("{}: {e}", path.display())))?
                 }
                 (Some(name), None) => preset(name)?,
                 (None, None) => preset("paper")?,

@@ -6,7 +6,7 @@
 //! defaults. Floats are parsed with `float_roundtrip`, so a scenario written and read back is the
 //! same bits and gives the same run.
 
-use crate::error::{check_count, check_range, Error};
+use crate::error::{check_count, check_range, num, Error};
 use crate::formation::Shape;
 use crate::geometry::Planar;
 use crate::geometry::{Bounds, Vec2};
@@ -129,12 +129,14 @@ impl Scenario {
     /// (separation, route, formation feedback) is off when its switch is absent from the file
     /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        let mut s: Scenario = serde_json::from_str(text).map_err(|e| {
-            Error::input(format!(
-                "scenario JSON: {e} (line {}, column {})",
-                e.line(),
-                e.column()
-            ))
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let mut s: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let allowed = path
+                .strip_prefix("params.")
+                .and_then(crate::params::info)
+                .map(|i| i.kind.allowed());
+            crate::error::json(&path, e.inner(), allowed)
         })?;
         if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
             let given = v.get("params").and_then(|p| p.as_object());
@@ -214,6 +216,17 @@ impl Scenario {
                 ),
             ));
         }
+        for (field, p) in [
+            ("goal", self.goal),
+            ("start.leader", self.start.leader),
+            ("start.area_center", self.start.area_center),
+        ] {
+            inside(field, p, b)?;
+        }
+        for (i, p) in self.start.positions.iter().flatten().enumerate() {
+            inside(&format!("start.positions[{i}]"), *p, b)?;
+        }
+        let mut prepared = Vec::with_capacity(self.obstacles.len());
         for (j, o) in self.obstacles.iter().enumerate() {
             let path = format!("obstacles[{j}]");
             o.validate(&path)?;
@@ -236,9 +249,75 @@ impl Scenario {
                     ),
                 ));
             }
+            prepared.push(prep);
         }
-        Ok(())
+        self.check_starts(&prepared)
     }
+
+    /// The AUVs' starts: explicit ones outside every obstacle (by `r_auv`), or a start box with
+    /// room. The box is sampled on a 17 × 17 grid: when no sample is `2·r_auv` clear of every
+    /// obstacle (the random starts' own test) the box is refused, naming the obstacle over its
+    /// centre, instead of 64 vain tries per AUV.
+    fn check_starts(&self, prepared: &[Prepared]) -> Result<(), Error> {
+        let r = self.params.auv_radius;
+        let clear = |q: Vec2, by: f64| {
+            prepared
+                .iter()
+                .position(|o| o.distance_lower_bound(q) < by && o.distance(q) < by)
+        };
+        if let Some(ps) = &self.start.positions {
+            for (i, p) in ps.iter().enumerate() {
+                if let Some(j) = clear(*p, r) {
+                    return Err(Error::field(
+                        format!("obstacles[{j}]"),
+                        format!(
+                            "covers start.positions[{i}] ({}, {}): every start must be at least r_auv = {} m outside every obstacle",
+                            num(p.x), num(p.y), num(r)
+                        ),
+                    ));
+                }
+            }
+            return Ok(());
+        }
+        let (c, h) = (self.start.area_center, self.start.area_half);
+        const K: usize = 17;
+        let room = (0..K * K).any(|k| {
+            let f = |i: usize| 2.0 * i as f64 / (K - 1) as f64 - 1.0;
+            clear(c + Vec2::new(f(k % K) * h.x, f(k / K) * h.y), 2.0 * r).is_none()
+        });
+        if room {
+            return Ok(());
+        }
+        let over = clear(c, 2.0 * r).map_or(String::new(), |j| {
+            format!(" (obstacles[{j}] covers its centre)")
+        });
+        Err(Error::field(
+            "start.area_center",
+            format!(
+                "the start box around ({}, {}), half size {} × {} m, has no room: no point of it is 2·r_auv = {} m clear of the obstacles{over}",
+                num(c.x), num(c.y), num(h.x), num(h.y), num(2.0 * r)
+            ),
+        ))
+    }
+}
+
+/// `Ok` when `p` lies inside the world's rectangle.
+fn inside(field: &str, p: Vec2, b: &Bounds) -> Result<(), Error> {
+    if b.contains(p) {
+        return Ok(());
+    }
+    Err(Error::field(
+        field,
+        format!(
+            "({}, {}) lies outside the world, [{}, {}] × [{}, {}] m (bounds): it must lie inside",
+            num(p.x),
+            num(p.y),
+            num(b.min.x),
+            num(b.max.x),
+            num(b.min.y),
+            num(b.max.y)
+        ),
+    ))
 }
 
 /// The built-in presets: `(name, what it shows)`.
@@ -455,6 +534,7 @@ pub fn bench_scenario(agents: usize, obstacles: usize) -> Result<Scenario, Error
     }
     // A goal far beyond the obstacles: the run tracks for a million ticks instead of arriving.
     s.goal = Vec2::new(1.0e5, 30.0);
+    s.bounds.max.x = s.goal.x + 10.0;
     s.params.max_ticks = 100_000_000;
     s.validate()?;
     Ok(s)

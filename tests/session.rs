@@ -344,7 +344,12 @@ fn apply(s: &mut Session, op: &Op) -> Result<(), shoal::Error> {
             r
         }
         Op::Key(j, k, big) => {
-            while s.selected() != Some(Pick::Obstacle(*j)) && s.world().obstacles().len() > *j {
+            // Keys on obstacle j only (a refused drag leaves its obstacle selected in `s` and not
+            // in the twin, which skipped it: keys on "whatever is selected" would differ).
+            if s.world().obstacles().len() <= *j {
+                return Ok(());
+            }
+            while s.selected() != Some(Pick::Obstacle(*j)) {
                 s.select_next();
             }
             s.key(k, *big)

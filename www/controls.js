@@ -10,16 +10,22 @@ import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
 
-/** The controls show the running scenario (after a restart of any kind). */
-export function syncControls() {
+/** The scenario's fields show the running values (after a restart, or a refusal). */
+function showRunning() {
   const { pg } = app;
   $('seed').value = pg.seed();
   $('shape').value = pg.shapeName();
   $('tracker').value = pg.trackerName();
   $('agents').value = String(JSON.parse(pg.scenarioCompact()).agents);
+  for (const f of ['seed', 'agents', 'custom']) $(`${f}-error`).textContent = '';
+}
+
+/** The controls show the running scenario (after a restart of any kind). */
+export function syncControls() {
+  showRunning();
   refreshParams();
   resetPanels();
-  writeShared(pg);
+  writeShared(app.pg);
 }
 
 export function showAbout() {
@@ -64,9 +70,21 @@ function wireCanvas() {
   });
 }
 
-/** A control whose change restarts the run: on success the controls follow the new scenario. */
-function restartOn(id, event, fn) {
-  $(id).addEventListener(event, () => { if (attempt(fn)) syncControls(); });
+/**
+ * A control whose change restarts the run: on success the controls follow the new scenario; a
+ * refusal of a typed field (`field`: seed, agents, custom) is shown beside it, and the field shows
+ * the running value again (the custom points stay, to be mended).
+ */
+function restartOn(id, event, fn, field) {
+  $(id).addEventListener(event, () => {
+    if (attempt(fn)) { syncControls(); return; }
+    if (!field) return;
+    const why = $('message').textContent;
+    const keep = field === 'custom' ? $('custom').value : null;
+    showRunning();
+    if (keep !== null) $('custom').value = keep;
+    $(`${field}-error`).textContent = why;
+  });
 }
 
 export function wire() {
@@ -75,7 +93,7 @@ export function wire() {
   $('play').addEventListener('click', () => setPlaying(!clock.playing));
   $('step').addEventListener('click', () => { setPlaying(false); pg.step(1); });
   restartOn('reset', 'click', () => pg.reset());
-  restartOn('seed', 'change', () => pg.setSeed($('seed').value));
+  restartOn('seed', 'change', () => pg.setSeed($('seed').value), 'seed');
   restartOn('newseed', 'click', () => pg.setSeed(randomSeed()));
   $('speed').addEventListener('change', () => { clock.speed = Number($('speed').value); });
   $('preset').addEventListener('change', () => {
@@ -86,7 +104,7 @@ export function wire() {
     if (attempt(() => pg.loadPreset('sandbox'))) { $('preset').value = 'sandbox'; showAbout(); syncControls(); }
   });
   restartOn('shape', 'change', () => pg.setShape($('shape').value));
-  restartOn('custom-apply', 'click', () => pg.setCustomShape($('custom').value));
+  restartOn('custom-apply', 'click', () => pg.setCustomShape($('custom').value), 'custom');
   $('place').addEventListener('click', () => {
     const placing = pg.placedCount() < 0;
     $('place').textContent = placing ? 'Done placing' : 'Place key points';
@@ -95,9 +113,8 @@ export function wire() {
     else if (attempt(() => pg.finishPlacing())) syncControls();
   });
   const agents = $('agents');
-  agents.max = String(app.LIMITS.agents);
   $('agents-limit').textContent = `1–${app.LIMITS.agents}`;
-  restartOn('agents', 'change', () => pg.setAgents(agents.value));
+  restartOn('agents', 'change', () => pg.setAgents(agents.value), 'agents');
   restartOn('tracker', 'change', () => pg.setTracker($('tracker').value));
   document.querySelectorAll('[data-add]').forEach((b) => b.addEventListener('click', () => {
     attempt(() => { $('selection').textContent = pg.addObstacle(b.dataset.add); });

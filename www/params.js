@@ -49,10 +49,13 @@ export function buildParams(box, changed) {
       Object.assign(range, { min: lo, max: hi, step });
       range.setAttribute('aria-label', `${p.symbol} slider`);
       const num = document.createElement('input');
-      num.type = 'number';
+      // A text field: the engine reads exactly what was typed (a number field turns `abc` into
+      // nothing) and names the allowed range when it refuses.
+      num.type = 'text';
+      num.inputMode = t === 'count' ? 'numeric' : 'decimal';
+      num.autocomplete = 'off';
       num.id = id(p.name);
-      num.step = String(step);
-      Object.assign(num, { min: p.kind.lo, max: p.kind.hi });
+      num.title = p.allowed;
       range.addEventListener('input', () => set(p.name, range.value, err));
       num.addEventListener('change', () => set(p.name, num.value, err));
       row.append(l, range, num, err);

@@ -526,7 +526,10 @@ fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> Vec<Vec2> {
             );
             pick = cand;
             let apart = out.len() > 256 || out.iter().all(|o| o.distance(cand) >= 2.5 * r);
-            let clear = slots.iter().all(|o| o.body().distance(cand) >= 2.0 * r);
+            let clear = slots.iter().all(|o| {
+                let b = o.body();
+                b.distance_lower_bound(cand) >= 2.0 * r || b.distance(cand) >= 2.0 * r
+            });
             if apart && clear {
                 break;
             }

@@ -10,7 +10,7 @@ mod table;
 
 pub use table::{info, Info, Kind, TABLE};
 
-use crate::error::{check_count, check_range, Error};
+use crate::error::{check_count, check_range, num, Error};
 use serde::{Deserialize, Serialize};
 
 /// How AUVs are matched to key points when the virtual formation changes.
@@ -296,14 +296,17 @@ impl Params {
                 Kind::Switch | Kind::Choice { .. } => {}
             }
         }
-        if self.v_max < MIN_VMAX_OVER_STEP * self.step_len {
+        // The bound itself is accepted: 1.5 × 0.1 rounds to 0.15000000000000002, and `v_max = 0.15`
+        // must pass (a relative tolerance far below any physical meaning).
+        let bound = MIN_VMAX_OVER_STEP * self.step_len;
+        if self.v_max < bound * (1.0 - 1e-12) {
             return Err(Error::field(
                 "params.v_max",
                 format!(
                     "must be at least {MIN_VMAX_OVER_STEP} × step_len = {} m/tick so the AUVs can keep up \
                      with the key points, got {}",
-                    MIN_VMAX_OVER_STEP * self.step_len,
-                    self.v_max
+                    num(bound),
+                    num(self.v_max)
                 ),
             ));
         }
@@ -364,30 +367,17 @@ impl Params {
             },
             Kind::Count { lo, hi } => match t.parse::<u64>() {
                 Ok(v) if (lo..=hi).contains(&v) => serde_json::Value::from(v),
-                _ => {
-                    return Err(Error::field(
-                        field,
-                        format!("must be a whole number in [{lo}, {hi}], got {t:?}"),
-                    ))
-                }
+                _ => return Err(refuse(&field, i.kind, t)),
             },
             Kind::Switch => match t {
                 "true" | "on" | "1" => serde_json::Value::Bool(true),
                 "false" | "off" | "0" => serde_json::Value::Bool(false),
-                _ => {
-                    return Err(Error::field(
-                        field,
-                        format!("must be true or false, got {t:?}"),
-                    ))
-                }
+                _ => return Err(refuse(&field, i.kind, t)),
             },
             Kind::Choice { of } => {
                 let t = t.trim_matches('"');
                 if !of.contains(&t) {
-                    return Err(Error::field(
-                        field,
-                        format!("must be one of {}, got {t:?}", of.join(", ")),
-                    ));
+                    return Err(refuse(&field, i.kind, t));
                 }
                 serde_json::Value::from(t)
             }
@@ -463,11 +453,31 @@ fn parse_real(field: &str, t: &str) -> Result<f64, Error> {
     let json = format!("{sign}{lead}{digits}{tail}");
     match serde_json::from_str::<f64>(&json) {
         Ok(v) if v.is_finite() && !digits.starts_with(['-', '+']) => Ok(v),
-        _ => Err(Error::field(
-            field,
-            format!("must be a finite number, got {t:?}"),
-        )),
+        _ => {
+            let kind = info(field.trim_start_matches("params.")).map(|i| i.kind);
+            Err(refuse(
+                field,
+                kind.unwrap_or(Kind::Real {
+                    lo: f64::MIN,
+                    hi: f64::MAX,
+                }),
+                t,
+            ))
+        }
     }
+}
+
+/// The refusal of text `t` for a field of kind `kind`: what it must be, what it got (quoted, and cut
+/// short when long).
+fn refuse(field: &str, kind: Kind, t: &str) -> Error {
+    let got = if t.is_empty() {
+        "nothing".to_string()
+    } else if t.chars().count() > 40 {
+        format!("{:?}…", t.chars().take(40).collect::<String>())
+    } else {
+        format!("{t:?}")
+    };
+    Error::field(field, format!("must be {}, got {got}", kind.allowed()))
 }
 
 #[cfg(test)]

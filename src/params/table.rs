@@ -39,6 +39,22 @@ pub enum Kind {
     },
 }
 
+impl Kind {
+    /// What a value must be, in words (`a number in [0, 1.2]`), for refusals.
+    pub fn allowed(&self) -> String {
+        use crate::error::num;
+        match *self {
+            Kind::Real { lo, hi } => format!("a number in [{}, {}]", num(lo), num(hi)),
+            Kind::MaybeReal { lo, hi } => {
+                format!("a number in [{}, {}] or none", num(lo), num(hi))
+            }
+            Kind::Count { lo, hi } => format!("a whole number in [{lo}, {hi}]"),
+            Kind::Switch => "true or false".to_string(),
+            Kind::Choice { of } => format!("one of {}", of.join(", ")),
+        }
+    }
+}
+
 /// One parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Info {

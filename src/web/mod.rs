@@ -75,11 +75,24 @@ pub fn shape_list() -> Result<JsValue, JsError> {
     to_js(crate::formation::SHAPE_NAMES)
 }
 
-/// Every parameter with its symbol, words, formula, unit, allowed values and slider (the page
-/// builds its controls from it).
+/// Every parameter with its symbol, words, formula, unit, allowed values (also in words, as the
+/// refusals say them) and slider (the page builds its controls from it).
 #[wasm_bindgen(js_name = paramTable)]
 pub fn param_table() -> Result<JsValue, JsError> {
-    to_js(crate::params::TABLE)
+    #[derive(serde::Serialize)]
+    struct Row {
+        #[serde(flatten)]
+        info: &'static crate::params::Info,
+        allowed: String,
+    }
+    let rows: Vec<Row> = crate::params::TABLE
+        .iter()
+        .map(|info| Row {
+            info,
+            allowed: info.kind.allowed(),
+        })
+        .collect();
+    to_js(&rows)
 }
 
 /// The packed state's layout, and the phase and outcome names (read once at start).

@@ -214,17 +214,33 @@ test('the controls come from the engine: its parameter table, its AUV limit, its
   assert.ok(sliders.length >= 10);
   assert.equal(await page.locator('#params input[type=range]').count(), sliders.length);
   for (const p of sliders) {
-    assert.equal(await page.locator(`#param-${p.name}`).getAttribute('max'), String(p.kind.hi), p.name);
+    assert.equal(await page.locator(`#param-${p.name}`).getAttribute('title'), p.allowed, p.name);
   }
   const limit = await page.evaluate(async () => (await import('./pkg/shoal.js')).limits().agents);
-  assert.equal(await page.getByLabel('AUVs', { exact: true }).getAttribute('max'), String(limit));
   assert.match(await page.locator('#agents-limit').textContent(), new RegExp(`1–${limit}`));
-  // A seed that is not a whole number is refused by name and the run keeps its seed.
-  const before = await sharedScenario();
-  await page.getByLabel('Seed', { exact: true }).fill('1.5');
-  await page.getByLabel('Seed', { exact: true }).press('Enter');
-  assert.match(await page.locator('#message').textContent(), /^seed: /);
-  assert.equal((await sharedScenario()).seed, before.seed);
+  // A seed that is not a whole number is refused by name beside its field, which shows the running
+  // seed again; the run keeps its seed. Every u64 is exact (text, never a JS number).
+  const seed = page.getByLabel('Seed', { exact: true });
+  for (const bad of ['1.5', 'abc', '', '18446744073709551616']) {
+    const before = await seed.inputValue();
+    await seed.fill(bad);
+    await seed.press('Enter');
+    await seed.blur();
+    assert.match(await page.locator('#seed-error').textContent(), /^seed: must be a whole number/, bad);
+    assert.equal(await seed.inputValue(), before, bad);
+  }
+  await seed.fill('18446744073709551615');
+  await seed.press('Enter');
+  assert.equal(await page.locator('#seed-error').textContent(), '');
+  assert.equal(await seed.inputValue(), '18446744073709551615');
+  await seed.fill('1');
+  await seed.press('Enter');
+  // The AUV field, likewise.
+  const agents = page.getByLabel('AUVs', { exact: true });
+  await agents.fill(String(limit + 1));
+  await agents.press('Enter');
+  assert.match(await page.locator('#agents-error').textContent(), /agents/);
+  assert.notEqual(await agents.inputValue(), String(limit + 1));
   // A refused parameter names itself beside its field (the engine's parser, as for --param).
   const w = page.locator('#param-w');
   await w.fill('7');
