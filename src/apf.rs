@@ -206,8 +206,10 @@ impl Near {
 ///    `d_min` to an obstacle, to first order. Outside a convex obstacle the signed distance is convex,
 ///    so `D(x + v) ≥ D(x) + n·v ≥ d_min` holds exactly for circles, ellipses and rectangles; only the
 ///    inward normal part goes, so an AUV still slides along a wall;
-/// 3. check the end of the step (concave corners, several walls) and halve it until no hull ends
-///    closer than `min(d_min, its distance now)` to any obstacle.
+/// 3. check the end of the step (concave corners, several walls) and the path to it (a step long
+///    enough to pass through a thin obstacle, `Prepared::path_touches`), and halve it until no hull
+///    ends closer than `min(d_min, its distance now)` to any obstacle nor touches one on the way,
+///    for any accepted `v_max` and `r_auv`.
 ///
 /// Returns `(step, repulsion term, clearance after the step)`, the clearance (centre to surface) capped
 /// at `Q* + r_auv`.
@@ -299,10 +301,14 @@ fn guard_near<O: AsRef<Prepared>>(
         let mut clearance = cap;
         let mut enters = false;
         let mut check = |o: &Prepared, now: f64| {
+            let r = p.auv_radius;
             let after = o.distance(x + v);
             clearance = clearance.min(after);
-            let after = after - p.auv_radius;
-            if after < now && after < p.d_min {
+            // Entering: ending closer than d_min and closer than now, or (from clear water)
+            // touching the obstacle anywhere on the way, a step through a thin one included.
+            if after - r < now && after - r < p.d_min
+                || now >= 0.0 && o.path_touches(x, x + v, now + r, after, r)
+            {
                 enters = true;
             }
         };

@@ -136,7 +136,11 @@ impl Scenario {
                 .strip_prefix("params.")
                 .and_then(crate::params::info)
                 .map(|i| i.kind.allowed());
-            crate::error::json(&path, e.inner(), allowed)
+            let e = crate::error::json(&path, e.inner(), allowed);
+            match e.field {
+                Some(_) => e,
+                None => Error::input(format!("scenario JSON: {}", e.message)),
+            }
         })?;
         if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
             let given = v.get("params").and_then(|p| p.as_object());

@@ -248,7 +248,9 @@ impl Separation {
             pairs.extend(self.pairs.iter().copied().filter(|&(i, j)| {
                 let (i, j) = (i as usize, j as usize);
                 let d2 = positions[i].distance_squared(positions[j]);
-                d2 < limit2 && d2 < before[i].distance_squared(before[j])
+                let b2 = before[i].distance_squared(before[j]);
+                d2 < limit2 && d2 < b2
+                    || b2 >= two_r * two_r && crossed(before, positions, i, j, two_r)
             }));
             let done = pairs.is_empty();
             for &(i, j) in &pairs {
@@ -278,6 +280,20 @@ impl Separation {
         velocities.iter_mut().for_each(|v| *v = Vec2::ZERO);
         self.scale.iter_mut().for_each(|s| *s = 0.0);
     }
+}
+
+/// Whether AUVs `i` and `j`, both moving straight over the tick from `before` to `after`, came
+/// closer than `two_r` on the way (hulls touching between ticks, both ends apart: two long steps
+/// that cross). The gap `d(t) = d0 + t·(v_i − v_j)` is smallest at `t* = −d0·Δv / |Δv|²` in [0, 1].
+fn crossed(before: &[Vec2], after: &[Vec2], i: usize, j: usize, two_r: f64) -> bool {
+    let d0 = before[i] - before[j];
+    let dv = (after[i] - before[i]) - (after[j] - before[j]);
+    let vv = dv.dot(dv);
+    if vv == 0.0 {
+        return false;
+    }
+    let t = (-d0.dot(dv) / vv).clamp(0.0, 1.0);
+    (d0 + dv * t).length_squared() < two_r * two_r
 }
 
 impl Separation {

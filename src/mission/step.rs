@@ -2,7 +2,7 @@
 //! tracker (the improved PSO, or SOM), the measurements, the phase switches, the stall monitor.
 //! [`Stepper`] owns only scratch buffers: a fresh one mid-run changes nothing.
 
-use super::obstacles::dry_run;
+use super::obstacles::{dry_run, Slot};
 use super::world::{nearest_limit, World, FNV_OFFSET};
 use crate::apf::{self, FieldObstacle, LeaderField};
 use crate::assignment::Hungarian;
@@ -274,7 +274,8 @@ impl World {
             max_e = max_e.max(e);
             sum_e += e;
             let c = s.clearance[i];
-            if c < p.auv_radius {
+            if c < p.auv_radius || swept_contact(&self.slots, s.positions[i], s.velocities[i], c, p)
+            {
                 hits += 1;
             }
             min_c = min_c.min(c);
@@ -319,4 +320,23 @@ impl World {
         }
         r.hash = fnv(hx, hy);
     }
+}
+
+/// Whether the hull touched an obstacle on its way this tick, from `x − v` to `x`, with both ends
+/// clear (`c` the clearance at `x`, a lower bound): a collision a test of tick ends would miss. It
+/// is measured apart from the guard that prevents it, so `collisions` is a check, not a promise.
+fn swept_contact(slots: &[Slot], x: Vec2, v: Vec2, c: f64, p: &Params) -> bool {
+    let r = p.auv_radius;
+    let len = v.length();
+    if c - len >= r {
+        return false;
+    }
+    let a = x - v;
+    slots.iter().any(|o| {
+        let o = o.body();
+        o.distance_lower_bound(x) - len < r && {
+            let (da, db) = (o.distance(a), o.distance(x));
+            da >= r && db >= r && o.path_touches(a, x, da, db, r)
+        }
+    })
 }

@@ -179,6 +179,40 @@ impl Prepared {
         self.probe(q).distance
     }
 
+    /// Whether a point moving straight from `a` to `b` comes closer than `reach` to the obstacle
+    /// anywhere on the way (a hull of radius `reach` touches it), with `da` and `db` its signed
+    /// distances at the ends (or lower bounds of them). What a test of the ends alone misses: a
+    /// step long enough to pass through a thin ellipse with both ends clear.
+    ///
+    /// The signed distance changes by at most 1 m per metre, so no point of the segment is closer
+    /// than `(da + db − |ab|) / 2`: most steps are settled by that alone. Otherwise conservative
+    /// advancement: from a point at distance `c` the next `c − reach` metres are clear, so the march
+    /// steps by that, at most 64 times (a path that grazes `reach` so closely that 64 steps do not
+    /// pass counts as touching: the answer errs only towards caution).
+    pub fn path_touches(&self, a: Vec2, b: Vec2, da: f64, db: f64, reach: f64) -> bool {
+        let len = a.distance(b);
+        if da < reach || db < reach {
+            return true;
+        }
+        if 0.5 * (da + db - len) >= reach || self.distance_lower_bound(a) - len >= reach {
+            return false;
+        }
+        let dir = (b - a).unit_or_zero();
+        let mut t = 0.0;
+        let mut c = da;
+        for _ in 0..64 {
+            t += c - reach;
+            if t >= len {
+                return false;
+            }
+            c = self.distance(a + dir * t);
+            if c < reach {
+                return true;
+            }
+        }
+        true
+    }
+
     /// The support function: the largest projection of any point of the obstacle onto the unit
     /// vector `dir`. "Past the obstacle along the goal direction" compares against this.
     pub fn support(&self, dir: Vec2) -> f64 {
