@@ -42,6 +42,12 @@ mod cli {
             /// Print one JSON object instead of text.
             #[arg(long)]
             json: bool,
+            /// Write every AUV's trajectory to this CSV file: tick, auv, x, y, phase, error.
+            #[arg(long, value_name = "FILE.csv")]
+            trace: Option<std::path::PathBuf>,
+            /// With `--trace`: every k-th tick (the first and the last always).
+            #[arg(long, value_name = "K", default_value_t = 1, requires = "trace")]
+            every: u64,
         },
         /// Print a preset, or a random world, as a scenario file to start from.
         Scenario {
@@ -173,6 +179,41 @@ mod cli {
         }
     }
 
+    /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
+    /// flat however long the run).
+    fn run_traced(world: &mut World, path: &std::path::Path, every: u64) -> Result<(), Error> {
+        use shoal::report::{trace_rows, TRACE_HEADER};
+        if !(1..=100_000_000).contains(&every) {
+            return Err(Error::field(
+                "--every",
+                format!("must be a whole number from 1 to 100000000, got {every}"),
+            ));
+        }
+        let fail =
+            |e: std::io::Error| Error::input(format!("cannot write {}: {e}", path.display()));
+        let file = std::fs::File::create(path).map_err(fail)?;
+        let mut file = std::io::BufWriter::new(file);
+        let mut rows = String::from(TRACE_HEADER);
+        trace_rows(world, &mut rows);
+        let mut st = Stepper::new();
+        let mut traced = world.tick();
+        while !world.is_done() {
+            st.step(world);
+            // (The step that ends a run by timeout does not advance the tick.)
+            let due = world.tick() % every == 0 || world.is_done();
+            if due && world.tick() != traced {
+                trace_rows(world, &mut rows);
+                traced = world.tick();
+            }
+            if rows.len() > 1 << 16 || world.is_done() {
+                file.write_all(rows.as_bytes()).map_err(fail)?;
+                rows.clear();
+            }
+        }
+        file.write_all(rows.as_bytes()).map_err(fail)?;
+        file.flush().map_err(fail)
+    }
+
     fn run() -> Result<(), Error> {
         let cli = Cli::parse();
         let out = std::io::stdout();
@@ -181,10 +222,18 @@ mod cli {
             let _ = out.write_all(s.as_bytes());
         };
         match cli.command {
-            Command::Run { pick, json } => {
+            Command::Run {
+                pick,
+                json,
+                trace,
+                every,
+            } => {
                 let s = pick.load()?;
                 let mut world = World::new(s)?;
-                Stepper::new().run_to_end(&mut world);
+                match trace {
+                    Some(path) => run_traced(&mut world, &path, every)?,
+                    None => Stepper::new().run_to_end(&mut world),
+                }
                 let sum = Summary::of(&world);
                 w(
                     &mut out,

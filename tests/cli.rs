@@ -305,3 +305,75 @@ fn batch_and_bench_flags_are_bounded_and_named() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(stdout(&o).contains("runs 1:"), "{}", stdout(&o));
 }
+
+#[test]
+fn trace_writes_every_auv_at_every_tick_and_shows_no_step_through_a_thin_obstacle() {
+    // Long steps (1.2 m/tick) against a thin ellipse across the way: the tunnelling case.
+    let mut s = shoal::preset("sandbox").unwrap();
+    s.agents = 3;
+    s.params.auv_radius = 0.05;
+    s.params.step_len = 0.8;
+    s.params.v_max = 1.2;
+    s.params.max_ticks = 400;
+    let thin = shoal::Obstacle::Ellipse {
+        center: shoal::Vec2::new(50.0, 30.0),
+        semi_axes: shoal::Vec2::new(6.0, 0.07),
+        angle: 1.5,
+    };
+    s.obstacles = vec![thin.clone()];
+    let file = tmp("thin.json");
+    std::fs::write(&file, s.to_json()).unwrap();
+    let trace = tmp("thin-trace.csv");
+    let o = shoal(&[
+        "run",
+        "--scenario",
+        file.to_str().unwrap(),
+        "--json",
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let ticks = report["steps"].as_u64().unwrap();
+    let text = std::fs::read_to_string(&trace).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("tick,auv,x_m,y_m,phase,error_m"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len() as u64, (ticks + 1) * 3, "a row per AUV per tick");
+    // The reader's own check: every step, sampled every 2 mm, keeps the hull off the ellipse.
+    let body = shoal::obstacle::Prepared::new(&thin);
+    let at = |r: &[&str]| shoal::Vec2::new(r[2].parse().unwrap(), r[3].parse().unwrap());
+    for k in 3..rows.len() {
+        let (a, b) = (at(&rows[k - 3]), at(&rows[k]));
+        assert_eq!(rows[k - 3][1], rows[k][1]);
+        let n = ((a.distance(b) / 0.002).ceil() as usize).max(1);
+        for j in 0..=n {
+            let q = a + (b - a) * (j as f64 / n as f64);
+            assert!(
+                body.distance(q) >= 0.05 - 1e-3,
+                "row {k}: through the ellipse"
+            );
+        }
+    }
+    assert_eq!(report["collisions"], 0);
+    // Every 50th tick, and the last.
+    let o = shoal(&[
+        "run",
+        "--scenario",
+        file.to_str().unwrap(),
+        "--trace",
+        trace.to_str().unwrap(),
+        "--every",
+        "50",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&trace).unwrap();
+    let last = text.lines().last().unwrap();
+    assert!(last.starts_with(&format!("{ticks},2,")), "{last}");
+    assert_eq!(
+        text.lines().count() as u64,
+        1 + 3 * (1 + ticks / 50 + u64::from(ticks % 50 != 0))
+    );
+    let o = shoal(&["run", "--trace", trace.to_str().unwrap(), "--every", "0"]);
+    assert!(stderr(&o).contains("--every"), "{}", stderr(&o));
+}
