@@ -118,6 +118,8 @@ pub fn json(path: &str, e: &serde_json::Error, allowed: Option<String>) -> Error
         .find_map(|p| text.strip_prefix(p))
         .and_then(|rest| rest.split_once('`'))
         .map(|(key, _)| key);
+    // serde_path_to_error says `?` where no member was read yet (a file cut short).
+    let path = if path == "?" { "" } else { path };
     let path = match (member, path) {
         (Some(key), "" | ".") => key.to_string(),
         (Some(key), parent) => format!("{parent}.{key}"),

@@ -19,7 +19,8 @@
 //! Modules, in the order the method builds up:
 //! [`geometry`] → [`obstacle`] → [`apf`] (formulas 1–3) → [`formation`] (formula 4's key points) →
 //! [`pso`] and [`som`] (the trackers) → [`mission`] (Algorithm 2) → [`metrics`]; [`scenario`] and
-//! [`params`] are the data; [`scene`], [`svg`] and [`figures`] draw; [`report`] and [`trials`] summarise.
+//! [`params`] are the data; [`scene`], [`svg`] and [`figures`] draw; [`report`] and [`trials`] summarise;
+//! [`trace`] writes the trajectories out.
 
 pub mod apf;
 pub mod assignment;
@@ -51,6 +52,7 @@ pub mod plot;
 pub mod report;
 pub mod scene;
 pub mod svg;
+pub mod trace;
 pub mod trials;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

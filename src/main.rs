@@ -182,7 +182,7 @@ mod cli {
     /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
     /// flat however long the run).
     fn run_traced(world: &mut World, path: &std::path::Path, every: u64) -> Result<(), Error> {
-        use shoal::report::{trace_rows, TRACE_HEADER};
+        use shoal::trace::{rows as trace_rows, HEADER as TRACE_HEADER};
         if !(1..=100_000_000).contains(&every) {
             return Err(Error::field(
                 "--every",

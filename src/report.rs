@@ -202,20 +202,6 @@ pub fn history_csv(w: &World) -> String {
     s
 }
 
-/// The header of a trajectory trace (`shoal run --trace FILE.csv`): one row per AUV per traced
-/// tick; `auv` counts from 0 as the reasons and the JSON arrays do; positions in full precision
-/// (the shortest text that reads back to the same bits).
-pub const TRACE_HEADER: &str = "tick,auv,x_m,y_m,phase,error_m\n";
-
-/// The rows of one tick of a trajectory trace, appended to `out`.
-pub fn trace_rows(w: &World, out: &mut String) {
-    use std::fmt::Write;
-    let phase = w.phase().name();
-    for (i, (x, e)) in w.positions().iter().zip(w.errors()).enumerate() {
-        let _ = writeln!(out, "{},{i},{},{},{phase},{e}", w.tick(), x.x, x.y);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -91,6 +91,17 @@ fn a_wrong_type_names_the_field_its_range_and_what_it_got() {
 }
 
 #[test]
+fn a_file_cut_short_says_it_is_not_json_where() {
+    let e = Scenario::from_json("{\"version\": 1,").unwrap_err();
+    assert_eq!(e.field, None);
+    assert!(
+        e.message.starts_with("scenario JSON: EOF while parsing"),
+        "{e}"
+    );
+    assert!(e.message.contains("(line 1, column 14)"), "{e}");
+}
+
+#[test]
 fn out_of_range_numbers_print_short_and_a_documented_bound_is_accepted() {
     let text = paper().to_string().replace("\"w\":0.5", "\"w\":1e309");
     let e = Scenario::from_json(&text).unwrap_err();

@@ -5,7 +5,7 @@ import { $, app, attempt, say } from './engine.js';
 import { clock, draw, layout, setPlaying } from './loop.js';
 import { refreshParams } from './params.js';
 import { resetPanels } from './panels.js';
-import { download, writeShared } from './share.js';
+import { LINK_CAP, download, link, writeShared } from './share.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -142,12 +142,17 @@ export function wire() {
 function wireSharing() {
   const { pg } = app;
   $('copy-link').addEventListener('click', async () => {
-    writeShared(pg);
+    await writeShared(pg);
+    if (!link.fits) {
+      say(`This scenario is too large for a link (${Math.ceil(link.length / 1024)} KB compressed, at most ${LINK_CAP / 1024} KB): use Export JSON and share the file instead.`);
+      return;
+    }
     try { await navigator.clipboard.writeText(location.href); say('Link copied.'); } catch { say(`Link: ${location.href}`); }
   });
   $('export-json').addEventListener('click', () => download('shoal-scenario.json', pg.scenarioJson(), 'application/json'));
   $('export-svg').addEventListener('click', () => download('shoal-view.svg', pg.exportSvg(), 'image/svg+xml'));
   $('export-csv').addEventListener('click', () => download('shoal-metrics.csv', pg.metricsCsv(), 'text/csv'));
+  $('export-trace').addEventListener('click', () => download('shoal-trajectories.csv', pg.trajectoryCsv(), 'text/csv'));
   $('export-png').addEventListener('click', () => $('world').toBlob((b) => download('shoal-view.png', b, 'image/png')));
   $('import-json').addEventListener('change', async (ev) => {
     const f = ev.target.files[0];

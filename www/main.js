@@ -23,7 +23,7 @@ async function main() {
     const presets = presetList();
     $('preset').replaceChildren(...presets.map(([n]) => new Option(n, n)));
     $('shape').replaceChildren(...shapeList().map((n) => new Option(n, n)), new Option('custom', 'custom'));
-    const shared = readShared();
+    const shared = await readShared();
     if (shared) {
       try { pg.loadJson(shared); } catch (e) { say(`The link's scenario was refused (${e.message || e}); showing the paper's.`); }
     }

@@ -24,6 +24,7 @@ use crate::mission::{Stepper, World};
 use crate::obstacle::MAX_POLYGON_VERTICES;
 use crate::scenario::{preset, Scenario, Tracker, MAX_AGENTS, MAX_OBSTACLES, MAX_OPTIMAL_AGENTS};
 use crate::scene::{self, Overlays, Scene, View};
+use crate::trace::TraceLog;
 
 /// Margin around the world in the view, CSS pixels.
 const VIEW_MARGIN: f64 = 12.0;
@@ -57,13 +58,18 @@ pub struct Session {
     /// Bumped by every change to what the potential field depends on (a cache key).
     field_version: u64,
     state: Vec<f64>,
+    /// The run's trajectory so far, for the trajectory export (bounded memory).
+    trace: TraceLog,
 }
 
 impl Session {
     /// A session on a scenario (validated), in an 800 × 480 px view.
     pub fn new(s: Scenario) -> Result<Session, Error> {
         let world = World::new(s.clone())?;
+        let mut trace = TraceLog::new(world.positions().len());
+        trace.record(&world);
         let mut session = Session {
+            trace,
             world,
             stepper: Stepper::new(),
             initial: s,
@@ -110,6 +116,8 @@ impl Session {
     /// any placing end.
     pub(super) fn restart(&mut self, s: Scenario) -> Result<(), Error> {
         self.world = World::new(s.clone())?;
+        self.trace = TraceLog::new(self.world.positions().len());
+        self.trace.record(&self.world);
         self.initial = s;
         self.field_version += 1;
         self.selected = None;
@@ -251,10 +259,17 @@ impl Session {
                 break;
             }
             self.stepper.step(&mut self.world);
+            self.trace.record(&self.world);
             ran += 1;
         }
         self.pack();
         ran
+    }
+
+    /// Every AUV's trajectory so far as CSV (`tick,auv,x_m,y_m,phase,error_m`, the format of
+    /// `shoal run --trace`): every tick of a short run, evenly thinned in a long one.
+    pub fn trajectory_csv(&self) -> String {
+        self.trace.csv()
     }
 
     /// The trajectory hash so far, as 16 hex digits.

@@ -441,6 +441,12 @@ impl Playground {
         self.s.export_svg()
     }
 
+    /// Every AUV's trajectory so far as CSV (the format of `shoal run --trace`).
+    #[wasm_bindgen(js_name = trajectoryCsv)]
+    pub fn trajectory_csv(&self) -> String {
+        self.s.trajectory_csv()
+    }
+
     /// The run's metrics history as CSV.
     #[wasm_bindgen(js_name = metricsCsv)]
     pub fn metrics_csv(&self) -> String {

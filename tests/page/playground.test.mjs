@@ -39,11 +39,12 @@ afterEach(async () => {
 });
 
 /** The running scenario, as the URL carries it. */
+/** The scenario the page's URL carries, once the page's last write has landed. */
 async function sharedScenario(p = page) {
-  return p.evaluate(() => {
-    const s = location.hash.slice(3).replaceAll('-', '+').replaceAll('_', '/');
-    const bin = atob(s + '='.repeat((4 - (s.length % 4)) % 4));
-    return JSON.parse(new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0))));
+  return p.evaluate(async () => {
+    const share = await import('./share.js');
+    await share.written();
+    return JSON.parse(await share.readShared());
   });
 }
 
@@ -176,8 +177,9 @@ test('a shared URL reopens the same scenario', async () => {
   await page.getByLabel('Formation', { exact: true }).selectOption('ring');
   await page.getByLabel(/Q\*/).first().fill('9.5');
   await page.getByLabel(/Q\*/).first().press('Enter');
-  const url = page.url();
   const s = await sharedScenario();
+  const url = page.url();
+  assert.match(url, /#v2=/);
   assert.equal(s.seed, 7);
   assert.equal(s.params.influence_distance, 9.5);
   const again = await open(url);
@@ -276,6 +278,48 @@ test('a broken shared link falls back with a message', async () => {
   assert.match(await p.locator('#message').textContent(), /refused/);
   assert.equal((await sharedScenario(p)).name, 'paper');
   await p.close();
+});
+
+test('links saved on 2026-12-15 open: both versions, the same scenario', async () => {
+  // tests/page/links.json: a version-1 link (plain base64url, the format until this day) and a
+  // version-2 link (compressed), saved by the page of that day, and what they carry.
+  const saved = JSON.parse(readFileSync(new globalThis.URL('./links.json', import.meta.url), 'utf8'));
+  for (const fragment of [saved.v1, saved.v2]) {
+    const p = await open(`${URL}#${fragment}`);
+    assert.equal(await p.locator('#message').textContent(), '', fragment.slice(0, 3));
+    const s = await sharedScenario(p);
+    for (const [k, v] of Object.entries(saved.carries)) assert.deepEqual(s[k], v, k);
+    await p.close();
+  }
+  assert.ok(saved.v2.length < 0.6 * saved.v1.length, 'version 2 is compressed');
+});
+
+test('a scenario too large for a link says so and writes no stale link', async () => {
+  const s = await sharedScenario();
+  // 200,000 characters that do not compress below the cap.
+  let x = 12345;
+  const noise = Array.from({ length: 200000 }, () => { x = (x * 1103515245 + 12345) % 2147483648; return String.fromCharCode(33 + (x % 90)); }).join('');
+  const big = { ...s, description: noise };
+  await page.locator('#import-json').setInputFiles({ name: 'big.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(big)) });
+  await page.evaluate(async () => (await import('./share.js')).written());
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await page.waitForFunction(() => /too large for a link/.test(document.getElementById('message').textContent));
+  assert.match(await page.locator('#message').textContent(), /Export JSON/);
+  assert.equal(new globalThis.URL(page.url()).hash, '');
+});
+
+test('the trajectories export holds every AUV at every tick so far, as the CLI writes it', async () => {
+  await page.getByLabel('Speed', { exact: true }).selectOption('8');
+  await page.waitForFunction(() => Number((/tick\s*(\d+) \(/.exec(document.getElementById('metrics').textContent) || [0, 0])[1]) > 100, null, { timeout: 20000 });
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export trajectories CSV' }).click()]);
+  const lines = readFileSync(await dl.path(), 'utf8').trim().split('\n');
+  assert.equal(lines[0], 'tick,auv,x_m,y_m,phase,error_m');
+  const rows = lines.slice(1).map((l) => l.split(','));
+  const ticks = [...new Set(rows.map((r) => Number(r[0])))];
+  assert.ok(ticks.length > 50, `${ticks.length} ticks`);
+  assert.deepEqual(ticks, ticks.map((_, k) => k), 'every tick from 0');
+  assert.equal(rows.length, 4 * ticks.length, 'a row per AUV per tick');
+  assert.ok(rows.every((r) => Number.isFinite(Number(r[2])) && Number.isFinite(Number(r[3]))));
 });
 
 test('a phone-sized screen gets a usable layout', async () => {
