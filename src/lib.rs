@@ -24,6 +24,7 @@
 
 pub mod apf;
 pub mod assignment;
+pub mod budget;
 pub mod error;
 pub mod formation;
 pub mod geometry;

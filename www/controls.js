@@ -6,6 +6,7 @@ import { clock, draw, layout, setPlaying } from './loop.js';
 import { refreshParams } from './params.js';
 import { resetPanels } from './panels.js';
 import { LINK_CAP, download, link, writeShared } from './share.js';
+import { vetted } from './budget.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -158,8 +159,11 @@ function wireSharing() {
     const f = ev.target.files[0];
     if (!f) return;
     const text = await f.text();
-    if (attempt(() => pg.loadJson(text))) syncControls();
-    else say(`Import refused, the running scenario stays: ${$('message').textContent}`);
     ev.target.value = '';
+    let open = null;
+    try { open = await vetted(text, 'This file'); } catch (e) { say(`Import refused, the running scenario stays: ${e.message || e}`); return; }
+    if (open === null) { say('Import not opened: the running scenario stays.'); return; }
+    if (attempt(() => pg.loadJson(open))) syncControls();
+    else say(`Import refused, the running scenario stays: ${$('message').textContent}`);
   });
 }

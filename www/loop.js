@@ -7,7 +7,14 @@ const TICKS_PER_SECOND = 60;
 /** Most ticks one frame runs, so a long pause or a top speed never freezes the page. */
 const MAX_TICKS_PER_FRAME = 2000;
 
-export const clock = { playing: false, speed: 1, acc: 0, last: 0, frame: 0 };
+/**
+ * The engine's share of a frame, ms: ticks beyond it wait for the next frame, so input, buttons and
+ * the banner keep answering at any size of world. When the chosen speed needs more, the run goes
+ * slower than real time and the page says so beside the speed control.
+ */
+const STEP_BUDGET_MS = 25;
+
+export const clock = { playing: false, speed: 1, acc: 0, last: 0, frame: 0, msPerTick: 0, rate: 0, behind: false };
 
 export function setPlaying(on) {
   clock.playing = on;
@@ -53,16 +60,35 @@ function tick(now) {
     clock.last = now;
     if (clock.playing) {
       clock.acc += dt * TICKS_PER_SECOND * clock.speed;
-      const n = Math.min(MAX_TICKS_PER_FRAME, Math.floor(clock.acc));
-      clock.acc -= n;
-      if (n > 0 && app.pg.step(n) < n) setPlaying(false);
+      const want = Math.min(MAX_TICKS_PER_FRAME, Math.floor(clock.acc));
+      // As many ticks as the budget affords at the measured cost (one, to measure, at first).
+      const afford = clock.msPerTick > 0 ? Math.max(1, Math.floor(STEP_BUDGET_MS / clock.msPerTick)) : 1;
+      const n = Math.min(want, afford);
+      // Behind: the debt is dropped, not caught up in a burst later.
+      clock.acc = want > n ? 0 : clock.acc - n;
+      clock.behind = want > n;
+      if (n > 0) {
+        const t0 = performance.now();
+        const ran = app.pg.step(n);
+        const ms = (performance.now() - t0) / Math.max(1, ran);
+        clock.msPerTick = clock.msPerTick > 0 ? 0.8 * clock.msPerTick + 0.2 * ms : ms;
+        if (ran < n) setPlaying(false);
+      }
+      if (dt > 0) clock.rate = 0.9 * clock.rate + 0.1 * (n / dt);
+    } else {
+      clock.behind = false;
     }
     clock.frame++;
     const slow = clock.frame % 6 === 0 || !clock.playing;
     draw(slow);
     updateEvents();
     // Text panels at 10 Hz: enough to read, and no layout work in most frames.
-    if (slow) updatePanels();
+    if (slow) {
+      updatePanels();
+      $('speed-note').textContent = clock.behind
+        ? `slower than real time: ${(clock.rate / TICKS_PER_SECOND).toFixed(2)}× (the engine needs ${clock.msPerTick.toFixed(1)} ms a tick)`
+        : '';
+    }
   } catch (e) {
     setPlaying(false);
     fatal(e);

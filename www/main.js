@@ -7,12 +7,14 @@
 //   panels.js   banner, phase log, metrics, Learn
 //   params.js   the parameter controls, from the engine's table
 //   share.js    the scenario in the URL; downloads
+//   budget.js   what a link or file costs before it opens
 //   bench.js    timing hooks for benches/page.mjs (with ?bench)
 import { $, app, fatal, say, startEngine } from './engine.js';
 import { layout, setPlaying, startLoop } from './loop.js';
 import { showAbout, syncControls, wire } from './controls.js';
 import { buildParams } from './params.js';
 import { readShared, writeShared } from './share.js';
+import { vetted } from './budget.js';
 import { installBench } from './bench.js';
 import { presetList, shapeList } from './pkg/shoal.js';
 
@@ -25,7 +27,10 @@ async function main() {
     $('shape').replaceChildren(...shapeList().map((n) => new Option(n, n)), new Option('custom', 'custom'));
     const shared = await readShared();
     if (shared) {
-      try { pg.loadJson(shared); } catch (e) { say(`The link's scenario was refused (${e.message || e}); showing the paper's.`); }
+      try {
+        const open = await vetted(shared, 'This link');
+        if (open) pg.loadJson(open);
+      } catch (e) { say(`The link's scenario was refused (${e.message || e}); showing the paper's.`); }
     }
     const name = JSON.parse(pg.scenarioCompact()).name;
     $('preset').value = presets.some(([n]) => n === name) ? name : 'paper';

@@ -95,6 +95,37 @@ pub fn param_table() -> Result<JsValue, JsError> {
     to_js(&rows)
 }
 
+/// What a scenario file or link would cost the page before it opens (`budget.rs`): `{cost: {tick_ms,
+/// setup_ms, agents, obstacles, vertices}, fits, bearable, reduced, budget_ms, block_ms}`, `reduced`
+/// the most AUVs that fit. Throws the scenario's refusal when it is not one.
+#[wasm_bindgen(js_name = scenarioCost)]
+pub fn scenario_cost(json: &str) -> Result<JsValue, JsError> {
+    use crate::budget::Cost;
+    let s = crate::scenario::Scenario::from_json(json).map_err(js)?;
+    let cost = Cost::of(&s);
+    to_js(&serde_json::json!({
+        "cost": cost,
+        "fits": cost.fits(),
+        "bearable": cost.bearable(),
+        "reduced": Cost::agents_that_fit(&s),
+        "budget_ms": crate::budget::TICK_BUDGET_MS,
+        "block_ms": crate::budget::BLOCK_MS,
+    }))
+}
+
+/// The scenario JSON with `agents` AUVs instead (explicit starts cut to as many): the reduced form a
+/// budget prompt offers. Throws the scenario's refusal when it is not one.
+#[wasm_bindgen(js_name = withAgents)]
+pub fn with_agents(json: &str, agents: usize) -> Result<String, JsError> {
+    let mut s = crate::scenario::Scenario::from_json(json).map_err(js)?;
+    s.agents = agents;
+    if let Some(ps) = &mut s.start.positions {
+        ps.truncate(agents);
+    }
+    s.validate().map_err(js)?;
+    Ok(s.to_json())
+}
+
 /// The packed state's layout, and the phase and outcome names (read once at start).
 #[wasm_bindgen(js_name = stateLayout)]
 pub fn state_layout() -> Result<JsValue, JsError> {

@@ -4,6 +4,7 @@
 import { test, before, after, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync } from 'node:fs';
+import { randomBytes } from 'node:crypto';
 import { chromium } from 'playwright-core';
 
 const URL = process.env.SHOAL_URL || 'http://127.0.0.1:8000/';
@@ -296,9 +297,8 @@ test('links saved on 2026-12-15 open: both versions, the same scenario', async (
 
 test('a scenario too large for a link says so and writes no stale link', async () => {
   const s = await sharedScenario();
-  // 200,000 characters that do not compress below the cap.
-  let x = 12345;
-  const noise = Array.from({ length: 200000 }, () => { x = (x * 1103515245 + 12345) % 2147483648; return String.fromCharCode(33 + (x % 90)); }).join('');
+  // 200,000 characters that do not compress below the cap (random bytes in base64).
+  const noise = randomBytes(150000).toString('base64');
   const big = { ...s, description: noise };
   await page.locator('#import-json').setInputFiles({ name: 'big.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(big)) });
   await page.evaluate(async () => (await import('./share.js')).written());
@@ -320,6 +320,46 @@ test('the trajectories export holds every AUV at every tick so far, as the CLI w
   assert.deepEqual(ticks, ticks.map((_, k) => k), 'every tick from 0');
   assert.equal(rows.length, 4 * ticks.length, 'a row per AUV per tick');
   assert.ok(rows.every((r) => Number.isFinite(Number(r[2])) && Number.isFinite(Number(r[3]))));
+});
+
+test('a link beyond the work budget asks first, and the page answers clicks all along', async () => {
+  const s = await sharedScenario();
+  const heavy = { ...s, agents: 16384 };
+  const link = `s=${Buffer.from(JSON.stringify(heavy)).toString('base64url')}`;
+  // (Not `open`: the page asks before it starts, so its banner still says loading.)
+  const p = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  p.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  await p.goto(`${URL}#${link}`);
+  await p.locator('#budget').waitFor({ state: 'visible' });
+  assert.match(await p.locator('#budget-text').textContent(), /16,384 AUVs/);
+  // Too heavy even to open anyway (a tick over 50 ms): only the reduced form is offered.
+  assert.equal(await p.locator('#budget-anyway').isVisible(), false);
+  // How long input waits: the longest a task queued at 40 moments over about 2 s waited for the
+  // main thread (what a click waits before its handler runs; playwright's own click adds its
+  // round trips, several frames).
+  const answered = () => p.evaluate(() => new Promise((done) => {
+    const waits = [];
+    const probe = () => {
+      const t0 = performance.now();
+      const ch = new MessageChannel();
+      ch.port1.onmessage = () => {
+        waits.push(performance.now() - t0);
+        if (waits.length < 40) setTimeout(probe, 37 + (waits.length * 13) % 29); else done(Math.max(...waits));
+      };
+      ch.port2.postMessage(0);
+    };
+    probe();
+  }));
+  assert.ok(await answered() < 200, 'input answered within 200 ms while asking');
+  const offered = Number((await p.locator('#budget-reduced').textContent()).replace(/[^0-9]/g, ''));
+  assert.ok(offered > 4 && offered < 16384, `${offered}`);
+  await p.locator('#budget-reduced').click();
+  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
+  assert.equal((await sharedScenario(p)).agents, offered);
+  const wait = await answered();
+  assert.ok(wait < 200, `input answered within 200 ms while running (${wait} ms)`);
+  await p.locator('#play').click();
+  await p.close();
 });
 
 test('a phone-sized screen gets a usable layout', async () => {
