@@ -149,7 +149,11 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
     let view = map_view(s);
     scene::push_axes(&mut sc, &view);
     for o in &s.obstacles {
-        scene::push_ring(&mut sc, &view, o, p.influence_distance + p.auv_radius);
+        scene::push_ring(
+            &mut sc,
+            &view,
+            &scene::ring(o, p.influence_distance + p.auv_radius),
+        );
         scene::push_obstacle(&mut sc, &view, o, false);
     }
     scene::push_paths(&mut sc, &view, w.history(), usize::MAX);

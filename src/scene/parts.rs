@@ -121,12 +121,42 @@ pub fn push_obstacle(scene: &mut Scene, view: &View, o: &Obstacle, highlight: bo
     );
 }
 
-/// Adds the Q* ring of an obstacle: the level set at hull distance Q* (centre distance Q* + r_auv).
-pub fn push_ring(scene: &mut Scene, view: &View, o: &Obstacle, distance: f64) {
-    let pts: Vec<Vec2> = outline(o, distance, 160)
-        .into_iter()
-        .map(|p| view.px(p))
-        .collect();
+/// The Q* ring of an obstacle in world coordinates: the level set at hull distance Q* (centre
+/// distance Q* + r_auv). It depends on the obstacle and the parameters only: the page computes it
+/// once per edit ([`RingCache`]), not every frame (256 polygons of 256 vertices took 1.07 s a frame
+/// before).
+pub fn ring(o: &Obstacle, distance: f64) -> Vec<Vec2> {
+    outline(o, distance, 160)
+}
+
+/// The rings of a world's obstacles, kept until the key given changes (the session's field
+/// version, bumped by every edit of the obstacles or the parameters).
+#[derive(Clone, Debug, Default)]
+pub struct RingCache {
+    key: Option<u64>,
+    rings: Vec<Vec<Vec2>>,
+}
+
+impl RingCache {
+    /// The rings of `world`'s obstacles, computed again only when `key` differs from the last.
+    pub fn get(&mut self, world: &crate::mission::World, key: u64) -> &[Vec<Vec2>] {
+        if self.key != Some(key) {
+            let p = world.params();
+            let d = p.influence_distance + p.auv_radius;
+            self.rings = world
+                .obstacles()
+                .iter()
+                .map(|s| ring(s.obstacle(), d))
+                .collect();
+            self.key = Some(key);
+        }
+        &self.rings
+    }
+}
+
+/// Adds an obstacle's Q* ring (world coordinates, from [`ring`]).
+pub fn push_ring(scene: &mut Scene, view: &View, ring: &[Vec2]) {
+    let pts: Vec<Vec2> = ring.iter().map(|p| view.px(*p)).collect();
     if pts.len() > 2 {
         scene.push(
             Layer::Rings,
@@ -321,6 +351,20 @@ pub fn push_goal(scene: &mut Scene, view: &View, goal: Vec2) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_ring_cache_computes_again_only_for_a_new_key() {
+        let mut w = crate::mission::World::new(crate::preset("paper").unwrap()).unwrap();
+        let mut cache = RingCache::default();
+        let first = cache.get(&w, 1).to_vec();
+        assert_eq!(first.len(), 2);
+        // The same key: the same rings, even after the world changed (the key says when).
+        let o = w.obstacles()[0].obstacle().translated(Vec2::new(5.0, 0.0));
+        w.set_obstacle(0, o).unwrap();
+        assert_eq!(cache.get(&w, 1), &first[..]);
+        let moved = cache.get(&w, 2);
+        assert!((moved[0][0].x - first[0][0].x - 5.0).abs() < 1e-9);
+    }
 
     #[test]
     fn rings_lie_on_the_level_set() {

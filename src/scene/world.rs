@@ -86,12 +86,19 @@ impl Overlays {
 pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scene {
     let mut scene = Scene::new(width, height);
     let view = View::fit(world.bounds(), width, height, 12.0);
-    draw_world(&mut scene, &view, world, ov);
+    let rings = RingCache::default().get(world, 0).to_vec();
+    draw_world(&mut scene, &view, world, ov, &rings);
     scene
 }
 
-/// Draws a world into `scene` with `view`.
-pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
+/// Draws a world into `scene` with `view`; `rings` are its obstacles' Q* rings ([`RingCache`]).
+pub fn draw_world(
+    scene: &mut Scene,
+    view: &View,
+    world: &World,
+    ov: Overlays,
+    rings: &[Vec<Vec2>],
+) {
     let p = world.params();
     let b = world.bounds();
     scene.push(
@@ -110,9 +117,9 @@ pub fn draw_world(scene: &mut Scene, view: &View, world: &World, ov: Overlays) {
     if ov.heat_map {
         push_heat_map(scene, view, world);
     }
-    for o in world.obstacles().iter().map(|s| s.obstacle()) {
-        if ov.rings {
-            push_ring(scene, view, o, p.influence_distance + p.auv_radius);
+    for (k, o) in world.obstacles().iter().map(|s| s.obstacle()).enumerate() {
+        if let Some(r) = rings.get(k).filter(|_| ov.rings) {
+            push_ring(scene, view, r);
         }
         push_obstacle(scene, view, o, false);
     }

@@ -60,6 +60,8 @@ pub struct Session {
     state: Vec<f64>,
     /// The run's trajectory so far, for the trajectory export (bounded memory).
     trace: TraceLog,
+    /// The obstacles' Q* rings, computed once per field version (drawing is `&self`).
+    rings: std::cell::RefCell<scene::RingCache>,
 }
 
 impl Session {
@@ -70,6 +72,7 @@ impl Session {
         trace.record(&world);
         let mut session = Session {
             trace,
+            rings: Default::default(),
             world,
             stepper: Stepper::new(),
             initial: s,
@@ -329,7 +332,9 @@ impl Session {
             heat_map: false,
             ..self.overlays
         };
-        scene::draw_world(scene, &view, &self.world, ov);
+        let mut rings = self.rings.borrow_mut();
+        let rings = rings.get(&self.world, self.field_version);
+        scene::draw_world(scene, &view, &self.world, ov, rings);
         if let Some(pick) = self.selected {
             scene.push(
                 Layer::Labels,
