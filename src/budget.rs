@@ -9,8 +9,9 @@
 //!   256 / 1,024 / 4,096 AUVs in its 12 × 12 m start box measured 1.26 / 3.54 / 13.4 µs per
 //!   AUV-step, the benchmark world's spread swarm of 4,096 0.31 µs);
 //! - plus 5 ns per obstacle (1,024 AUVs among 200 obstacles: 0.77 µs);
-//! - plus, under SOM, 1.4 ns per AUV for each key point (its sweep and its error are O(N²): 1,024
-//!   AUVs measured 4.9 µs per AUV-step against PSO's 3.5);
+//! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`: the paper preset with 1,024 and
+//!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
+//!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
 //! - the page's wasm step measured 1.6 times the native one;
 //! - drawing a frame in headless Chromium: about 8.5 µs per AUV with its trail (1,774 AUVs: 15 ms).
 //!
@@ -137,14 +138,14 @@ mod tests {
         assert!(Cost::of(&s).fits());
         s.agents = k + 1;
         assert!(!Cost::of(&s).fits());
-        // The benchmark world's spread swarm: 1,024 fit; 16,384 step within a frame but their
-        // drawing does not (today's canvas drawing); under SOM, not even bearable.
-        let b = crate::scenario::bench_scenario(1024, 2).unwrap();
+        // The benchmark world's spread swarm: 1,024 fit, under either tracker; 16,384 step within
+        // a frame but their drawing does not (today's canvas drawing), nor is it bearable.
+        let mut b = crate::scenario::bench_scenario(1024, 2).unwrap();
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
-        let mut b = crate::scenario::bench_scenario(16_384, 2).unwrap();
-        let c = Cost::of(&b);
-        assert!(c.tick_ms < TICK_BUDGET_MS && !c.fits(), "{c:?}");
         b.tracker = Tracker::Som;
-        assert!(!Cost::of(&b).bearable());
+        assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
+        let b = crate::scenario::bench_scenario(16_384, 2).unwrap();
+        let c = Cost::of(&b);
+        assert!(c.tick_ms < TICK_BUDGET_MS && !c.fits() && !c.bearable(), "{c:?}");
     }
 }

@@ -30,6 +30,7 @@ pub mod formation;
 pub mod geometry;
 pub mod metrics;
 pub mod mission;
+pub mod nearest;
 pub mod obstacle;
 pub mod params;
 pub mod pso;

@@ -263,14 +263,11 @@ impl World {
         let cap = p.influence_distance + p.auv_radius;
         let mut min_c = cap;
         let mut hits = 0u32;
+        if som {
+            som::nearest_errors(&s.positions, key_points, &mut s.errors, &mut st.som);
+        }
         for i in 0..s.positions.len() {
-            let e = if som {
-                let e = som::nearest_error(s.positions[i], key_points);
-                s.errors[i] = e;
-                e
-            } else {
-                s.errors[i]
-            };
+            let e = s.errors[i];
             max_e = max_e.max(e);
             sum_e += e;
             let c = s.clearance[i];
@@ -285,7 +282,7 @@ impl World {
         let hint = r.sample.min_separation + 2.0 * p.v_max;
         let sep = st.grid.min_separation(&s.positions, p.spacing, hint);
         let unmatched = if som {
-            som::unmatched(&s.positions, key_points, p.eps()) as u32
+            som::unmatched(&s.positions, key_points, p.eps(), &mut st.som) as u32
         } else {
             0
         };
