@@ -146,6 +146,9 @@ mod tests {
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         let b = crate::scenario::bench_scenario(16_384, 2).unwrap();
         let c = Cost::of(&b);
-        assert!(c.tick_ms < TICK_BUDGET_MS && !c.fits() && !c.bearable(), "{c:?}");
+        assert!(
+            c.tick_ms < TICK_BUDGET_MS && !c.fits() && !c.bearable(),
+            "{c:?}"
+        );
     }
 }
