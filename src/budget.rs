@@ -13,7 +13,9 @@
 //!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
 //! - the page's wasm step measured 1.6 times the native one;
-//! - drawing a frame in headless Chromium: about 8.5 µs per AUV with its trail (1,774 AUVs: 15 ms).
+//! - drawing and rasterising a frame in headless Chromium (no GPU): about 25 µs per AUV with its
+//!   trail. The draw calls alone took 15 ms at 1,774 AUVs, but input waited up to 62 ms at 1,115
+//!   AUVs (frame gaps of 50 ms) and at most 36 ms at 512 (`tests/page`'s probe of queued tasks).
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
 //! set-up: the random starts (each tested against at most 256 placed ones and every obstacle) and
@@ -84,7 +86,7 @@ impl Cost {
         let setup_ns = starts_ns + 30.0 * v as f64;
         Cost {
             tick_ms: WASM_FACTOR * nf * per_auv_ns * 1e-6,
-            draw_ms: nf * 8.5e-3,
+            draw_ms: nf * 25e-3,
             setup_ms: WASM_FACTOR * setup_ns * 1e-6,
             agents: n,
             obstacles: s.obstacles.len(),
@@ -138,9 +140,9 @@ mod tests {
         assert!(Cost::of(&s).fits());
         s.agents = k + 1;
         assert!(!Cost::of(&s).fits());
-        // The benchmark world's spread swarm: 1,024 fit, under either tracker; 16,384 step within
-        // a frame but their drawing does not (today's canvas drawing), nor is it bearable.
-        let mut b = crate::scenario::bench_scenario(1024, 2).unwrap();
+        // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 step within a
+        // frame but their drawing does not (today's canvas drawing), nor is it bearable.
+        let mut b = crate::scenario::bench_scenario(512, 2).unwrap();
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         b.tracker = Tracker::Som;
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
