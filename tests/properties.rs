@@ -1,6 +1,8 @@
 //! Property tests over random scenarios: valid ones never panic, never produce NaN or Inf, and never
-//! bring an AUV closer than `r_auv` to an obstacle, within `params::SAFE_ENVELOPE`; invalid ones are
-//! refused with a message that names the field.
+//! bring an AUV closer than `r_auv` to an obstacle, within `params::SAFE_ENVELOPE` (every option)
+//! and across every accepted value of the safety parameters (`the_whole_accepted_range_is_safe`;
+//! `tests/tunnelling.rs` aims long steps at thin obstacles); invalid ones are refused with a message
+//! that names the field.
 
 use proptest::prelude::*;
 use shoal::mission::{Stepper, World};
@@ -182,4 +184,92 @@ proptest! {
         let e = Scenario::from_json(&text[..cut]).unwrap_err().to_string();
         prop_assert!(e.contains("line") && e.contains("column"), "{}", e);
     }
+}
+
+/// Every accepted value, not only the envelope: the safety parameters drawn across their whole
+/// accepted ranges (`params::TABLE`; log-uniform where a range spans decades), random obstacles and
+/// options. What validation refuses is skipped; whatever runs never touches an obstacle (counted on
+/// the swept steps) and stays finite.
+#[test]
+fn the_whole_accepted_range_is_safe() {
+    use shoal::rng::SimRng;
+    let range = |name: &str| match shoal::params::info(name).unwrap().kind {
+        Kind::Real { lo, hi } | Kind::MaybeReal { lo, hi } => (lo, hi),
+        _ => unreachable!(),
+    };
+    let draw = |rng: &mut SimRng, name: &str| {
+        let (lo, hi) = range(name);
+        if lo > 0.0 && hi / lo > 100.0 {
+            libm::exp(rng.range(libm::log(lo), libm::log(hi)))
+        } else {
+            rng.range(lo, hi)
+        }
+    };
+    let mut ran = 0;
+    let mut st = Stepper::new();
+    for case in 0..400u64 {
+        let mut rng = SimRng::new(case);
+        let mut s = preset("sandbox").unwrap();
+        s.seed = case;
+        s.agents = 1 + (rng.uniform() * 10.0) as usize;
+        s.tracker = [Tracker::Pso, Tracker::Som, Tracker::SomExclusive][case as usize % 3];
+        let p = &mut s.params;
+        for name in [
+            "auv_radius",
+            "spacing",
+            "step_len",
+            "influence_distance",
+            "k_rep",
+            "d_min",
+            "eta",
+            "w",
+        ] {
+            let v = draw(&mut rng, name);
+            *p = p.set(name, &v.to_string()).unwrap_or(p.clone());
+        }
+        let ratio = rng.range(1.5, 40.0);
+        *p = p
+            .set("v_max", &(ratio * p.step_len).to_string())
+            .unwrap_or(p.clone());
+        p.route = rng.uniform() < 0.5;
+        p.max_ticks = 300;
+        let k = (rng.uniform() * 8.0) as usize;
+        s.obstacles = (0..k)
+            .map(|_| {
+                let center = Vec2::new(rng.range(20.0, 90.0), rng.range(5.0, 55.0));
+                match (rng.uniform() * 3.0) as u32 {
+                    0 => Obstacle::Circle {
+                        center,
+                        radius: rng.range(0.05, 6.0),
+                    },
+                    1 => {
+                        let a = rng.range(0.5, 8.0);
+                        Obstacle::Ellipse {
+                            center,
+                            semi_axes: Vec2::new(a, a * rng.range(0.011, 1.0)),
+                            angle: rng.range(-3.0, 3.0),
+                        }
+                    }
+                    _ => Obstacle::Rectangle {
+                        center,
+                        size: Vec2::new(rng.range(0.05, 10.0), rng.range(0.05, 10.0)),
+                        angle: rng.range(-3.0, 3.0),
+                    },
+                }
+            })
+            .collect();
+        let Ok(mut w) = World::new(s) else { continue };
+        ran += 1;
+        while !w.is_done() {
+            st.step(&mut w);
+            assert!(
+                all_finite(&w),
+                "case {case}: non-finite at tick {}",
+                w.tick()
+            );
+        }
+        assert_eq!(w.collisions(), 0, "case {case}: {:?}", w.params());
+        assert!(w.min_clearance() >= w.params().auv_radius, "case {case}");
+    }
+    assert!(ran >= 150, "{ran} of 400 ran");
 }
