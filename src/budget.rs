@@ -18,8 +18,10 @@
 //!   AUVs (frame gaps of 50 ms) and at most 36 ms at 512 (`tests/page`'s probe of queued tasks).
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
-//! set-up: the random starts (each tested against at most 256 placed ones and every obstacle) and
-//! the obstacles' prepared geometry.
+//! set-up: the random starts (each tested against at most 256 placed ones and every obstacle), the
+//! obstacles' prepared geometry, and with the route on the first tick's check for a way (about 9 µs
+//! per obstacle vertex, a circle counting 4: 256 circles plan in 9.8 ms natively, 256 polygons of 256
+//! vertices took 583 ms to open in Chromium).
 
 use crate::obstacle::Obstacle;
 use crate::scenario::{Scenario, Tracker};
@@ -83,7 +85,8 @@ impl Cost {
         } else {
             nf * (3.0 * nf.min(256.0) + 10.0 * m)
         };
-        let setup_ns = starts_ns + 30.0 * v as f64;
+        let route_ns = if p.route { 9000.0 * v as f64 } else { 0.0 };
+        let setup_ns = starts_ns + 30.0 * v as f64 + route_ns;
         Cost {
             tick_ms: WASM_FACTOR * nf * per_auv_ns * 1e-6,
             draw_ms: nf * 25e-3,
@@ -105,8 +108,9 @@ impl Cost {
         self.tick_ms + self.draw_ms <= BLOCK_MS && self.setup_ms <= BLOCK_MS
     }
 
-    /// The most AUVs (at least 1) with which `s` fits the budget: the reduced scenario to offer.
-    pub fn agents_that_fit(s: &Scenario) -> usize {
+    /// The most AUVs with which `s` fits the budget (the reduced scenario to offer), or `None` when
+    /// even one AUV does not (the obstacles alone cost too much).
+    pub fn agents_that_fit(s: &Scenario) -> Option<usize> {
         let (mut lo, mut hi) = (1, s.agents.max(1));
         while lo < hi {
             let mid = lo + (hi - lo).div_ceil(2);
@@ -116,7 +120,7 @@ impl Cost {
                 hi = mid - 1;
             }
         }
-        lo
+        Cost::with_agents(s, lo).fits().then_some(lo)
     }
 }
 
@@ -134,7 +138,7 @@ mod tests {
         s.agents = 16_384;
         let c = Cost::of(&s);
         assert!(!c.fits() && !c.bearable(), "{c:?}");
-        let k = Cost::agents_that_fit(&s);
+        let k = Cost::agents_that_fit(&s).unwrap();
         assert!(k > 4 && k < 16_384, "{k}");
         s.agents = k;
         assert!(Cost::of(&s).fits());

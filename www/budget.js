@@ -20,10 +20,13 @@ export async function vetted(json, from) {
     + `(${cost.agents.toLocaleString('en')} AUVs, ${cost.obstacles} obstacles, ${cost.vertices.toLocaleString('en')} vertices): `
     + `more than the ${c.budget_ms} ms a frame the page allows.`
     + (c.bearable ? '' : ` Opened as it is, it would hold the page for longer than ${c.block_ms} ms at a time, so only the reduced form is offered.`);
-  $('budget-reduced').textContent = `Open with ${c.reduced.toLocaleString('en')} AUVs`;
+  const reduced = c.reduced !== null && c.reduced !== undefined;
+  if (reduced) $('budget-reduced').textContent = `Open with ${c.reduced.toLocaleString('en')} AUVs`;
+  $('budget-reduced').hidden = !reduced;
   $('budget-anyway').hidden = !c.bearable;
+  if (!reduced && !c.bearable) $('budget-text').textContent += ' Its obstacles alone cost that much: the CLI (`shoal run`) runs it.';
   box.hidden = false;
-  $('budget-reduced').focus();
+  (reduced ? $('budget-reduced') : $('budget-keep')).focus();
   const choice = await new Promise((resolve) => {
     const pick = (v) => () => resolve(v);
     $('budget-reduced').onclick = pick('reduced');

@@ -130,25 +130,47 @@ pub fn ring(o: &Obstacle, distance: f64) -> Vec<Vec2> {
 }
 
 /// The rings of a world's obstacles, kept until the key given changes (the session's field
-/// version, bumped by every edit of the obstacles or the parameters).
+/// version, bumped by every edit of the obstacles or the parameters), and computed a few at a time
+/// when a work bound is given: 256 polygons of 256 vertices take about a second to outline, so the
+/// page spreads them over frames (rings appear in turn) instead of blocking one.
 #[derive(Clone, Debug, Default)]
 pub struct RingCache {
     key: Option<u64>,
     rings: Vec<Vec<Vec2>>,
 }
 
+/// The work of outlining an obstacle's ring: distance evaluations times the edges each looks at.
+fn ring_work(o: &Obstacle) -> usize {
+    match o {
+        Obstacle::Polygon { vertices } => 12 * vertices.len() * vertices.len(),
+        _ => 200,
+    }
+}
+
 impl RingCache {
-    /// The rings of `world`'s obstacles, computed again only when `key` differs from the last.
-    pub fn get(&mut self, world: &crate::mission::World, key: u64) -> &[Vec<Vec2>] {
+    /// The rings of `world`'s obstacles (the first ones only, while some are still to come):
+    /// computed again when `key` differs from the last, at most about `work` edge tests a call
+    /// (`None`: all at once; at least one ring a call).
+    pub fn get(
+        &mut self,
+        world: &crate::mission::World,
+        key: u64,
+        work: Option<usize>,
+    ) -> &[Vec<Vec2>] {
         if self.key != Some(key) {
-            let p = world.params();
-            let d = p.influence_distance + p.auv_radius;
-            self.rings = world
-                .obstacles()
-                .iter()
-                .map(|s| ring(s.obstacle(), d))
-                .collect();
+            self.rings.clear();
             self.key = Some(key);
+        }
+        let p = world.params();
+        let d = p.influence_distance + p.auv_radius;
+        let mut spent = 0;
+        for s in &world.obstacles()[self.rings.len()..] {
+            let cost = ring_work(s.obstacle());
+            if work.is_some_and(|w| spent > 0 && spent + cost > w) {
+                break;
+            }
+            spent += cost;
+            self.rings.push(ring(s.obstacle(), d));
         }
         &self.rings
     }
@@ -356,14 +378,18 @@ mod tests {
     fn the_ring_cache_computes_again_only_for_a_new_key() {
         let mut w = crate::mission::World::new(crate::preset("paper").unwrap()).unwrap();
         let mut cache = RingCache::default();
-        let first = cache.get(&w, 1).to_vec();
+        let first = cache.get(&w, 1, None).to_vec();
         assert_eq!(first.len(), 2);
         // The same key: the same rings, even after the world changed (the key says when).
         let o = w.obstacles()[0].obstacle().translated(Vec2::new(5.0, 0.0));
         w.set_obstacle(0, o).unwrap();
-        assert_eq!(cache.get(&w, 1), &first[..]);
-        let moved = cache.get(&w, 2);
+        assert_eq!(cache.get(&w, 1, None), &first[..]);
+        // A new key and a small bound: one ring a call, the same rings in the end.
+        assert_eq!(cache.get(&w, 2, Some(1)).len(), 1);
+        let moved = cache.get(&w, 2, Some(1));
+        assert_eq!(moved.len(), 2);
         assert!((moved[0][0].x - first[0][0].x - 5.0).abs() < 1e-9);
+        assert_eq!(moved[1], first[1]);
     }
 
     #[test]

@@ -86,7 +86,7 @@ impl Overlays {
 pub fn world_scene(world: &World, width: f64, height: f64, ov: Overlays) -> Scene {
     let mut scene = Scene::new(width, height);
     let view = View::fit(world.bounds(), width, height, 12.0);
-    let rings = RingCache::default().get(world, 0).to_vec();
+    let rings = RingCache::default().get(world, 0, None).to_vec();
     draw_world(&mut scene, &view, world, ov, &rings);
     scene
 }

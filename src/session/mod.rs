@@ -333,7 +333,8 @@ impl Session {
             ..self.overlays
         };
         let mut rings = self.rings.borrow_mut();
-        let rings = rings.get(&self.world, self.field_version);
+        // About 10 ms of outlines a frame (5 ns an edge test, measured in Chromium).
+        let rings = rings.get(&self.world, self.field_version, Some(2_000_000));
         scene::draw_world(scene, &view, &self.world, ov, rings);
         if let Some(pick) = self.selected {
             scene.push(
