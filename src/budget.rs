@@ -14,7 +14,8 @@
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
 //! - the page's wasm step measured 1.6 times the native one;
 //! - drawing and rasterising a frame in headless Chromium (no GPU): about 25 µs per AUV with its
-//!   trail. The draw calls alone took 15 ms at 1,774 AUVs, but input waited up to 62 ms at 1,115
+//!   trail, 0.15 ms per obstacle with its Q* ring and 1.4 µs more per polygon vertex (frames of
+//!   about 50 ms with 256 circles, 133 ms with 256 polygons of 256 vertices, a few AUVs). The draw calls alone took 15 ms at 1,774 AUVs, but input waited up to 62 ms at 1,115
 //!   AUVs (frame gaps of 50 ms) and at most 36 ms at 512 (`tests/page`'s probe of queued tasks).
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
@@ -80,6 +81,12 @@ impl Cost {
         };
         let per_auv_ns = 300.0 + 22.0 * neighbours + 5.0 * m + som;
         let v: usize = s.obstacles.iter().map(vertices).sum();
+        let polygon_vertices: usize = s
+            .obstacles
+            .iter()
+            .filter(|o| matches!(o, Obstacle::Polygon { .. }))
+            .map(vertices)
+            .sum();
         let starts_ns = if s.start.positions.is_some() {
             0.0
         } else {
@@ -89,7 +96,7 @@ impl Cost {
         let setup_ns = starts_ns + 30.0 * v as f64 + route_ns;
         Cost {
             tick_ms: WASM_FACTOR * nf * per_auv_ns * 1e-6,
-            draw_ms: nf * 25e-3,
+            draw_ms: nf * 25e-3 + 0.15 * m + 1.4e-3 * polygon_vertices as f64,
             setup_ms: WASM_FACTOR * setup_ns * 1e-6,
             agents: n,
             obstacles: s.obstacles.len(),

@@ -333,8 +333,9 @@ impl Session {
             ..self.overlays
         };
         let mut rings = self.rings.borrow_mut();
-        // About 10 ms of outlines a frame (5 ns an edge test, measured in Chromium).
-        let rings = rings.get(&self.world, self.field_version, Some(2_000_000));
+        // A bounded share of outlining a frame: one ring of a 256-vertex polygon (2.9 ms natively,
+        // up to about 19 ms in Chromium), or hundreds of simple ones.
+        let rings = rings.get(&self.world, self.field_version, Some(500_000));
         scene::draw_world(scene, &view, &self.world, ov, rings);
         if let Some(pick) = self.selected {
             scene.push(
