@@ -44,13 +44,102 @@ impl std::error::Error for Error {}
 /// A number as messages print it: to 12 significant digits (`0.15`, not `0.15000000000000002`), and
 /// short when very large or small (`1e308`, not 309 digits; `1e-9`).
 pub fn num(v: f64) -> String {
-    let v = format!("{v:.11e}").parse::<f64>().unwrap_or(v);
+    // (serde_json's float reader, not core's `parse`: the browser build carries one reader only.)
+    let v = serde_json::from_str::<f64>(&format!("{v:.11e}")).unwrap_or(v);
     let a = v.abs();
     if v.is_finite() && a != 0.0 && !(1e-4..1e9).contains(&a) {
         format!("{v:e}")
     } else {
         format!("{v}")
     }
+}
+
+/// The path of the member a JSON reader stopped at (`params.w`, `obstacles[2].center[1]`; empty at
+/// the top), from the line and column it gives (serde_json's: 1-based lines, columns in bytes).
+/// A small scan of the text up to there, keeping the stack of objects (with the member being
+/// read) and arrays (with the index): serde_json gives a position but no path, and a crate that
+/// tracks paths while deserializing costs the browser build 6 KB.
+pub fn json_path_at(text: &str, line: usize, column: usize) -> String {
+    enum Frame {
+        Object {
+            key: Option<String>,
+            expect_key: bool,
+        },
+        Array {
+            index: usize,
+        },
+    }
+    let bytes = text.as_bytes();
+    let mut end = 0;
+    let mut l = 1;
+    while l < line && end < bytes.len() {
+        if bytes[end] == b'\n' {
+            l += 1;
+        }
+        end += 1;
+    }
+    let mut end = (end + column).min(bytes.len());
+    // A reader that had read past the member's end (to its comma) still means that member.
+    while end > 0 && matches!(bytes[end - 1], b',' | b' ' | b'\n' | b'\r' | b'\t') {
+        end -= 1;
+    }
+    let mut stack: Vec<Frame> = Vec::new();
+    let mut i = 0;
+    while i < end {
+        match bytes[i] {
+            b'{' => stack.push(Frame::Object {
+                key: None,
+                expect_key: true,
+            }),
+            b'[' => stack.push(Frame::Array { index: 0 }),
+            b'}' | b']' => {
+                stack.pop();
+            }
+            b',' => match stack.last_mut() {
+                Some(Frame::Object { key, expect_key }) => {
+                    *key = None;
+                    *expect_key = true;
+                }
+                Some(Frame::Array { index }) => *index += 1,
+                None => {}
+            },
+            b':' => {
+                if let Some(Frame::Object { expect_key, .. }) = stack.last_mut() {
+                    *expect_key = false;
+                }
+            }
+            b'"' => {
+                let start = i + 1;
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' {
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+                if let Some(Frame::Object {
+                    key,
+                    expect_key: true,
+                }) = stack.last_mut()
+                {
+                    *key = Some(text.get(start..i.min(text.len())).unwrap_or("").to_string());
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    let mut path = String::new();
+    for f in &stack {
+        match f {
+            Frame::Object { key: Some(k), .. } => {
+                if !path.is_empty() {
+                    path.push('.');
+                }
+                path.push_str(k);
+            }
+            Frame::Object { key: None, .. } => break,
+            Frame::Array { index } => path.push_str(&format!("[{index}]")),
+        }
+    }
+    path
 }
 
 /// The error of a scenario file (or any JSON input) that serde refused at `path` (`params.w`,
@@ -118,10 +207,9 @@ pub fn json(path: &str, e: &serde_json::Error, allowed: Option<String>) -> Error
         .find_map(|p| text.strip_prefix(p))
         .and_then(|rest| rest.split_once('`'))
         .map(|(key, _)| key);
-    // serde_path_to_error says `?` where no member was read yet (a file cut short).
-    let path = if path == "?" { "" } else { path };
     let path = match (member, path) {
         (Some(key), "" | ".") => key.to_string(),
+        (Some(key), p) if p == key || p.ends_with(&format!(".{key}")) => p.to_string(),
         (Some(key), parent) => format!("{parent}.{key}"),
         (None, path) => path.to_string(),
     };
@@ -165,5 +253,31 @@ pub fn check_count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), Error> {
             field,
             format!("must be a whole number in [{lo}, {hi}], got {v}"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The path at the end of the first line that ends with `<`.
+    fn at(text: &str) -> String {
+        let (line, col) = text
+            .lines()
+            .enumerate()
+            .find_map(|(k, l)| l.find('<').map(|c| (k + 1, c)))
+            .unwrap();
+        json_path_at(&text.replace('<', " "), line, col)
+    }
+
+    #[test]
+    fn the_path_follows_objects_arrays_and_strings_with_escapes() {
+        assert_eq!(at(r#"{"a": {"b": 1<}}"#), "a.b");
+        assert_eq!(at(r#"{"a": [1, 2, [3, 4<]]}"#), "a[2][1]");
+        assert_eq!(at(r#"{"s": "x,\"y\":[", "t": 2<}"#), "t");
+        assert_eq!(at("{\"a\": 1,\n \"b\": {\"c\": [0,\n 1<]}}"), "b.c[1]");
+        assert_eq!(at(r#"{"a": {"b": 1}<}"#), "a");
+        assert_eq!(at(r#"{"a": {"b": 1},<"#), "a");
+        assert_eq!(at(r#"<{"a": 1}"#), "");
     }
 }

@@ -129,14 +129,18 @@ impl Scenario {
     /// (separation, route, formation feedback) is off when its switch is absent from the file
     /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let mut s: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
+        let mut s: Scenario = serde_json::from_str(text).map_err(|e: serde_json::Error| {
+            // A file cut short is nobody's member.
+            let path = if e.is_eof() {
+                String::new()
+            } else {
+                crate::error::json_path_at(text, e.line(), e.column())
+            };
             let allowed = path
                 .strip_prefix("params.")
                 .and_then(crate::params::info)
                 .map(|i| i.kind.allowed());
-            let e = crate::error::json(&path, e.inner(), allowed);
+            let e = crate::error::json(&path, &e, allowed);
             match e.field {
                 Some(_) => e,
                 None => Error::input(format!("scenario JSON: {}", e.message)),
