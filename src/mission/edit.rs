@@ -78,7 +78,10 @@ impl World {
     pub fn set_goal(&mut self, goal: Vec2) -> Result<(), Error> {
         let mut s = self.scenario();
         s.goal = goal;
-        s.start.leader = self.formation.leader_key;
+        // (A route may take the leader past the world's edge, where a start may not lie.)
+        if s.bounds.contains(self.formation.leader_key) {
+            s.start.leader = self.formation.leader_key;
+        }
         s.validate()?;
         self.setup.goal = goal;
         self.refresh_view();
