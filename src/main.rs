@@ -181,14 +181,17 @@ mod cli {
 
     /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
     /// flat however long the run).
+    /// Most ticks `--steps` and `--every` take: the largest `max_ticks` (the parameter table's).
+    fn max_ticks() -> u64 {
+        match shoal::params::info("max_ticks").map(|i| i.kind) {
+            Some(shoal::params::Kind::Count { hi, .. }) => hi,
+            _ => u64::from(u32::MAX),
+        }
+    }
+
     fn run_traced(world: &mut World, path: &std::path::Path, every: u64) -> Result<(), Error> {
         use shoal::trace::{rows as trace_rows, HEADER as TRACE_HEADER};
-        if !(1..=100_000_000).contains(&every) {
-            return Err(Error::field(
-                "--every",
-                format!("must be a whole number from 1 to 100000000, got {every}"),
-            ));
-        }
+        shoal::error::check_count("--every", every, 1, max_ticks())?;
         let fail =
             |e: std::io::Error| Error::input(format!("cannot write {}: {e}", path.display()));
         let file = std::fs::File::create(path).map_err(fail)?;
@@ -378,12 +381,7 @@ mod cli {
                 steps,
                 preset: name,
             } => {
-                if !(1..=100_000_000).contains(&steps) {
-                    return Err(Error::field(
-                        "--steps",
-                        format!("must be a whole number from 1 to 100000000, got {steps}"),
-                    ));
-                }
+                shoal::error::check_count("--steps", steps, 1, max_ticks())?;
                 let s = match name {
                     Some(name) => {
                         let mut s = preset(&name)?;

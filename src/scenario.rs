@@ -268,14 +268,14 @@ impl Scenario {
     /// centre, instead of 64 vain tries per AUV.
     fn check_starts(&self, prepared: &[Prepared]) -> Result<(), Error> {
         let r = self.params.auv_radius;
-        let clear = |q: Vec2, by: f64| {
+        let covering = |q: Vec2, by: f64| {
             prepared
                 .iter()
                 .position(|o| o.distance_lower_bound(q) < by && o.distance(q) < by)
         };
         if let Some(ps) = &self.start.positions {
             for (i, p) in ps.iter().enumerate() {
-                if let Some(j) = clear(*p, r) {
+                if let Some(j) = covering(*p, r) {
                     return Err(Error::field(
                         format!("obstacles[{j}]"),
                         format!(
@@ -291,12 +291,12 @@ impl Scenario {
         const K: usize = 17;
         let room = (0..K * K).any(|k| {
             let f = |i: usize| 2.0 * i as f64 / (K - 1) as f64 - 1.0;
-            clear(c + Vec2::new(f(k % K) * h.x, f(k / K) * h.y), 2.0 * r).is_none()
+            covering(c + Vec2::new(f(k % K) * h.x, f(k / K) * h.y), 2.0 * r).is_none()
         });
         if room {
             return Ok(());
         }
-        let over = clear(c, 2.0 * r).map_or(String::new(), |j| {
+        let over = covering(c, 2.0 * r).map_or(String::new(), |j| {
             format!(" (obstacles[{j}] covers its centre)")
         });
         Err(Error::field(

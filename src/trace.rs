@@ -51,6 +51,13 @@ impl TraceLog {
         }
     }
 
+    /// A log of `w`'s run, its current tick kept.
+    pub fn starting(w: &World) -> TraceLog {
+        let mut log = TraceLog::new(w.positions().len());
+        log.record(w);
+        log
+    }
+
     /// Keeps the world's current tick when it is due (and not kept already).
     pub fn record(&mut self, w: &World) {
         let t = w.tick();

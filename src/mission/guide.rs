@@ -259,8 +259,7 @@ impl World {
         let (radius, hull) = (p.auv_radius, p.auv_radius + p.d_min);
         // Tries count only while the formation holds at the goal: before, a key point that moved
         // on during a detour is no failure of it.
-        let at_goal = self.formation.leader_key.distance(self.setup.goal) <= p.goal_tolerance
-            && self.guidance.sub_goal.is_none();
+        let at_goal = self.at_goal();
         for i in 0..self.swarm.positions.len() {
             let x = self.swarm.positions[i];
             let key = self.formation.key_points[self.formation.slot_of[i]];

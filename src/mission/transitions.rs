@@ -12,9 +12,7 @@ impl World {
         let p = &self.setup.params;
         let eps = p.eps();
         let k = p.converge_ticks;
-        let q = self.formation.leader_key;
-        let at_goal =
-            q.distance(self.setup.goal) <= p.goal_tolerance && self.guidance.sub_goal.is_none();
+        let at_goal = self.at_goal();
         // Arrival is in the scenario's own shape: a formation still in line at the goal restores
         // first (below), the leader holding at the goal meanwhile.
         let in_own_shape = self.formation.shape_now == self.setup.shape;
@@ -59,6 +57,7 @@ impl World {
                             q_star: p.influence_distance,
                             corridor,
                         };
+                        let q = self.formation.leader_key;
                         self.formation.past_dir = (self.setup.goal - q).unit_or_zero();
                         self.clear_run = 0;
                         self.switch_shape(st, Shape::Line);

@@ -503,6 +503,12 @@ impl World {
     pub(super) fn converged(&self) -> bool {
         self.converged_run >= self.setup.params.converge_ticks
     }
+
+    /// Whether the leader key point holds at the goal (within `goal_tolerance`, no sub-goal left).
+    pub(super) fn at_goal(&self) -> bool {
+        self.formation.leader_key.distance(self.setup.goal) <= self.setup.params.goal_tolerance
+            && self.guidance.sub_goal.is_none()
+    }
 }
 
 /// How far the leader looks for its nearest obstacle: beyond twice `Q* + hysteresis` no switch can

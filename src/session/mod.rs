@@ -68,10 +68,8 @@ impl Session {
     /// A session on a scenario (validated), in an 800 × 480 px view.
     pub fn new(s: Scenario) -> Result<Session, Error> {
         let world = World::new(s.clone())?;
-        let mut trace = TraceLog::new(world.positions().len());
-        trace.record(&world);
         let mut session = Session {
-            trace,
+            trace: TraceLog::starting(&world),
             rings: Default::default(),
             world,
             stepper: Stepper::new(),
@@ -119,8 +117,7 @@ impl Session {
     /// any placing end.
     pub(super) fn restart(&mut self, s: Scenario) -> Result<(), Error> {
         self.world = World::new(s.clone())?;
-        self.trace = TraceLog::new(self.world.positions().len());
-        self.trace.record(&self.world);
+        self.trace = TraceLog::starting(&self.world);
         self.initial = s;
         self.field_version += 1;
         self.selected = None;
