@@ -79,6 +79,7 @@ fn pso_alone(c: &mut Criterion) {
                             &mut rng,
                             0,
                             &mut terms,
+                            shoal::pso::Sea::default(),
                         )
                     })
                 },

@@ -161,7 +161,19 @@ impl Near {
     /// for the far ones).
     #[inline]
     pub fn probe<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> Near {
+        Near::probe_beyond(obstacles, x, p, 0.0)
+    }
+
+    /// [`Near::probe`] for steps up to `extra` longer than `v_max` (a current's drift on top).
+    #[inline]
+    pub fn probe_beyond<O: AsRef<Prepared>>(
+        obstacles: &[O],
+        x: Vec2,
+        p: &Params,
+        extra: f64,
+    ) -> Near {
         let mut n = Near::default();
+        let near_radius = |p: &Params| near_radius(p) + extra;
         let reach = near_radius(p) + p.auv_radius;
         for (j, o) in obstacles.iter().map(AsRef::as_ref).enumerate() {
             if !o.within(x, reach) || o.box_lower_bound(x) > reach {
@@ -250,7 +262,7 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
     if near.len == 0 && !near.overflow {
         return (v, push, cap);
     }
-    let (v, clearance) = guard_near(obstacles, &near, x, v, p);
+    let (v, clearance) = guard_near(obstacles, &near, x, v, p, 0.0);
     (v, push, clearance)
 }
 
@@ -267,7 +279,7 @@ pub fn guard_step<O: AsRef<Prepared>>(
     if near.len == 0 && !near.overflow {
         return (v, p.influence_distance + p.auv_radius);
     }
-    guard_near(obstacles, &near, x, v, p)
+    guard_near(obstacles, &near, x, v, p, 0.0)
 }
 
 fn guard_near<O: AsRef<Prepared>>(
@@ -276,8 +288,10 @@ fn guard_near<O: AsRef<Prepared>>(
     x: Vec2,
     mut v: Vec2,
     p: &Params,
+    extra: f64,
 ) -> (Vec2, f64) {
     let cap = p.influence_distance + p.auv_radius;
+    let near_radius = |p: &Params| near_radius(p) + extra;
     let guard_one = |v: &mut Vec2, d: f64, n: Vec2| {
         let inward = -v.dot(n);
         let allowed = (d - p.d_min).max(0.0);
@@ -306,8 +320,7 @@ fn guard_near<O: AsRef<Prepared>>(
             clearance = clearance.min(after);
             // Entering: ending closer than d_min and closer than now, or (from clear water)
             // touching the obstacle anywhere on the way, a step through a thin one included.
-            if after - r < now && after - r < p.d_min
-                || now >= 0.0 && o.path_touches(x, x + v, now + r, after, r)
+            if after - r < now && after - r < p.d_min || touches_on_the_way(o, x, v, now, after, r)
             {
                 enters = true;
             }
@@ -333,6 +346,47 @@ fn guard_near<O: AsRef<Prepared>>(
         .map(|o| o.as_ref().distance(x))
         .fold(cap, f64::min);
     (Vec2::ZERO, clearance)
+}
+
+/// Whether the hull (radius `r`, at hull distance `now` from `o` before its step `v`, centre
+/// distance `after` after it) touches `o` on the way. For an obstacle that moved over the tick the
+/// step is taken relative to it, from `x − moved`: an obstacle crossing a still AUV is caught too.
+#[inline(always)]
+pub fn touches_on_the_way(o: &Prepared, x: Vec2, v: Vec2, now: f64, after: f64, r: f64) -> bool {
+    if o.moved == Vec2::ZERO {
+        return now >= 0.0 && o.path_touches(x, x + v, now + r, after, r);
+    }
+    let a = x - o.moved;
+    let da = o.distance(a);
+    da >= r && o.path_touches(a, x + v, da, after, r)
+}
+
+/// [`obstacle_step`] for an AUV whose command is not its motion: the tracker's raw step plus the
+/// repulsion is what it wants over ground; `command` turns that into the command through the water
+/// (clamped to `v_max`, minus the current when current-aware, through the vehicle's limits); the
+/// motion is the command plus the current's `drift`, guarded like any step (its reach grown by the
+/// drift). Returns `(motion, repulsion term, clearance after it)`.
+pub fn commanded_step<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    x: Vec2,
+    raw: Vec2,
+    drift: Vec2,
+    p: &Params,
+    command: impl FnOnce(Vec2) -> Vec2,
+) -> (Vec2, Vec2, f64) {
+    let extra = drift.length();
+    let near = Near::probe_beyond(obstacles, x, p, extra);
+    let push = if p.k_rep == 0.0 || near.len == 0 && !near.overflow {
+        Vec2::ZERO
+    } else {
+        (near.repulsion(obstacles, x, p) * p.k_rep).clamp_norm(p.v_max)
+    };
+    let v = command(raw + push) + drift;
+    if near.len == 0 && !near.overflow {
+        return (v, push, p.influence_distance + p.auv_radius);
+    }
+    let (v, clearance) = guard_near(obstacles, &near, x, v, p, extra);
+    (v, push, clearance)
 }
 
 /// The field acting on the leader key point, term by term (the page shows each).

@@ -20,16 +20,19 @@
 //! [`geometry`] → [`obstacle`] → [`apf`] (formulas 1–3) → [`formation`] (formula 4's key points) →
 //! [`pso`] and [`som`] (the trackers) → [`mission`] (Algorithm 2) → [`metrics`]; [`scenario`] and
 //! [`params`] are the data; [`scene`], [`svg`] and [`figures`] draw; [`report`] and [`trials`] summarise;
-//! [`trace`] writes the trajectories out.
+//! [`trace`] writes the trajectories out. Beyond the paper, the moving world: [`current`] (the
+//! water's flow), [`motion`] (obstacles that move), [`vehicle`] (limits, and failures).
 
 pub mod apf;
 pub mod assignment;
 pub mod budget;
+pub mod current;
 pub mod error;
 pub mod formation;
 pub mod geometry;
 pub mod metrics;
 pub mod mission;
+pub mod motion;
 pub mod nearest;
 pub mod obstacle;
 pub mod params;
@@ -40,6 +43,7 @@ pub mod scenario;
 pub mod separation;
 pub mod session;
 pub mod som;
+pub mod vehicle;
 
 pub use error::Error;
 pub use formation::Shape;

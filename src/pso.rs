@@ -14,12 +14,35 @@
 //! The obstacle term is ours, after the paper's conclusion ("the effect of static obstacles on each
 //! AUV is regarded as the repulsion force"); it is bounded by `v_max` before the sum, and
 //! [`apf::obstacle_step`] then guards the step against entering an obstacle.
+//!
+//! In a moving world ([`Sea`]) the update is what the AUV wants to do over ground; the command
+//! through the water is that (minus the current when current-aware) within `v_max`, through the
+//! vehicle's limits, and the motion is the command plus the current ([`apf::commanded_step`]). A
+//! failed AUV is not updated.
 
 use crate::apf;
-use crate::geometry::Vec2;
+use crate::geometry::{Planar, Vec2};
 use crate::obstacle::Prepared;
 use crate::params::Params;
 use crate::rng::SimRng;
+use crate::vehicle::Vehicle;
+
+/// What moves an AUV besides its tracker: the water, the vehicle, failure.
+#[derive(Debug, Default)]
+pub struct Sea<'a> {
+    /// The current at each AUV this tick, m/tick (empty: still water).
+    pub drift: &'a [Vec2],
+    /// Commands allow for the current (`current_aware`).
+    pub aware: bool,
+    /// The vehicle model.
+    pub vehicle: Vehicle,
+    /// Unicycle headings (empty for point masses).
+    pub headings: &'a mut [f64],
+    /// Unicycle speeds (empty for point masses).
+    pub speeds: &'a mut [f64],
+    /// `failed[i]`: AUV i has failed (empty: none).
+    pub failed: &'a [bool],
+}
 
 /// The terms of one AUV's last velocity update (the page's "learn" panel).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -66,7 +89,10 @@ pub fn step(
     rng: &mut SimRng,
     watch: usize,
     terms: &mut Terms,
+    sea: Sea<'_>,
 ) -> usize {
+    let plain = sea.drift.is_empty() && sea.vehicle.is_point_mass();
+    let unicycle = !sea.vehicle.is_point_mass();
     let Swarm {
         positions,
         velocities,
@@ -87,6 +113,11 @@ pub fn step(
     for i in 0..n {
         let x = positions[i];
         let t = targets[i];
+        if sea.failed.get(i).copied().unwrap_or(false) {
+            velocities[i] = Vec2::ZERO;
+            errors[i] = x.distance(t);
+            continue;
+        }
         if x.distance_squared(t) < pbest[i].distance_squared(t) {
             pbest[i] = x;
         }
@@ -99,7 +130,26 @@ pub fn step(
         if let Some(s) = push.get(i).filter(|_| p.k_sep > 0.0) {
             raw += *s;
         }
-        let (v, repulsion, c) = apf::obstacle_step(obstacles, x, raw, p);
+        let (v, repulsion, c) = if plain {
+            apf::obstacle_step(obstacles, x, raw, p)
+        } else {
+            let u = sea.drift.get(i).copied().unwrap_or(Vec2::ZERO);
+            let (mut h, mut s) = (0.0, 0.0);
+            if unicycle {
+                (h, s) = (sea.headings[i], sea.speeds[i]);
+            }
+            let out = apf::commanded_step(obstacles, x, raw, u, p, |want| {
+                let cmd = if sea.aware { want - u } else { want };
+                sea.vehicle
+                    .track(cmd.clamp_norm(p.v_max), &mut h, &mut s, p.v_max)
+            });
+            if unicycle {
+                // The guard may have stopped it short: its speed is at most what it made good.
+                sea.headings[i] = h;
+                sea.speeds[i] = s.min((out.0 - u).length());
+            }
+            out
+        };
         let next = x + v;
         if v.is_finite() && next.is_finite() {
             velocities[i] = v;
@@ -155,6 +205,7 @@ mod tests {
                 &mut rng,
                 0,
                 &mut terms,
+                Sea::default(),
             );
             for i in 0..2 {
                 assert!(before[i].distance(x[i]) <= p.v_max + 1e-12);

@@ -6,16 +6,20 @@
 //! defaults. Floats are parsed with `float_roundtrip`, so a scenario written and read back is the
 //! same bits and gives the same run.
 
+use crate::current::Current;
 use crate::error::{check_count, check_range, num, Error};
 use crate::formation::Shape;
 use crate::geometry::Planar;
 use crate::geometry::{Bounds, Vec2};
+use crate::motion::Motion;
 use crate::obstacle::{Obstacle, Prepared, MAX_COORD};
 use crate::params::Params;
+use crate::vehicle::{Failure, Vehicle};
 use serde::{Deserialize, Serialize};
 
-/// The scenario format version this build reads and writes.
-pub const VERSION: u32 = 1;
+/// The scenario format version this build writes. It reads versions 1 and 2: version 2 adds the
+/// moving world (`current`, `motions`, `failures`, `vehicle`); a version-1 file runs as it always did.
+pub const VERSION: u32 = 2;
 /// Most AUVs in one run (the shapes are designed for 1..=64; beyond that they scale by the same
 /// rules, for benchmarks and stress runs).
 pub const MAX_AGENTS: usize = 16_384;
@@ -114,6 +118,18 @@ pub struct Scenario {
     /// Every parameter; omitted ones take their defaults.
     #[serde(default)]
     pub params: Params,
+    /// The water's current (version 2; absent: still water).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub current: Option<Current>,
+    /// Obstacles that move (version 2), each naming its index in `obstacles`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motions: Vec<Motion>,
+    /// AUVs that fail, and when (version 2).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub failures: Vec<Failure>,
+    /// The vehicle model (version 2; absent: the paper's point mass).
+    #[serde(default, skip_serializing_if = "Vehicle::is_point_mass")]
+    pub vehicle: Vehicle,
 }
 
 fn check_point(field: &str, p: Vec2) -> Result<(), Error> {
@@ -173,10 +189,10 @@ impl Scenario {
 
     /// Checks every field and the rules between them.
     pub fn validate(&self) -> Result<(), Error> {
-        if self.version != VERSION {
+        if !(1..=VERSION).contains(&self.version) {
             return Err(Error::field(
                 "version",
-                format!("must be {VERSION}, got {}", self.version),
+                format!("must be 1 or {VERSION}, got {}", self.version),
             ));
         }
         check_count("agents", self.agents as u64, 1, MAX_AGENTS as u64)?;
@@ -259,7 +275,92 @@ impl Scenario {
             }
             prepared.push(prep);
         }
-        self.check_starts(&prepared)
+        self.check_starts(&prepared)?;
+        self.check_moving_world()
+    }
+
+    /// The version-2 fields: each by name and range, and none in a version-1 file.
+    fn check_moving_world(&self) -> Result<(), Error> {
+        let used = [
+            ("current", self.current.is_some()),
+            ("motions", !self.motions.is_empty()),
+            ("failures", !self.failures.is_empty()),
+            ("vehicle", !self.vehicle.is_point_mass()),
+        ];
+        if let Some((field, _)) = used.iter().find(|u| u.1) {
+            if self.version < 2 {
+                return Err(Error::field(
+                    *field,
+                    "is a version-2 field: set \"version\": 2 to use it",
+                ));
+            }
+            if self.tracker != Tracker::Pso && *field != "motions" {
+                return Err(Error::field(
+                    *field,
+                    format!(
+                        "needs the pso tracker (the SOM baseline moves AUVs by learning, without commands to drift, limit or stop), got {}",
+                        self.tracker.name()
+                    ),
+                ));
+            }
+        }
+        if let Some(c) = &self.current {
+            c.validate()?;
+        }
+        self.vehicle.validate()?;
+        for (k, m) in self.motions.iter().enumerate() {
+            let field = format!("motions[{k}]");
+            let Some(o) = self.obstacles.get(m.obstacle) else {
+                return Err(Error::field(
+                    format!("{field}.obstacle"),
+                    format!(
+                        "no obstacle {}: there are {}",
+                        m.obstacle,
+                        self.obstacles.len()
+                    ),
+                ));
+            };
+            if self.motions[..k].iter().any(|n| n.obstacle == m.obstacle) {
+                return Err(Error::field(
+                    format!("{field}.obstacle"),
+                    format!("obstacle {} already has a motion", m.obstacle),
+                ));
+            }
+            m.path
+                .validate(&format!("{field}.path"), o.center(), &self.bounds)?;
+        }
+        if self.failures.len() >= self.agents {
+            return Err(Error::field(
+                "failures",
+                format!(
+                    "at most N − 1 = {} failures (one AUV must be left), got {}",
+                    self.agents - 1,
+                    self.failures.len()
+                ),
+            ));
+        }
+        for (k, f) in self.failures.iter().enumerate() {
+            let field = format!("failures[{k}]");
+            check_count(
+                &format!("{field}.auv"),
+                f.auv as u64,
+                0,
+                self.agents as u64 - 1,
+            )?;
+            check_count(
+                &format!("{field}.step"),
+                f.step,
+                1,
+                self.params.max_ticks as u64,
+            )?;
+            if self.failures[..k].iter().any(|g| g.auv == f.auv) {
+                return Err(Error::field(
+                    format!("{field}.auv"),
+                    format!("AUV {} already fails", f.auv),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The AUVs' starts: explicit ones outside every obstacle (by `r_auv`), or a start box with
@@ -369,6 +470,10 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
                 max: bounds.1,
             },
             params: params.clone(),
+            current: None,
+            motions: Vec::new(),
+            failures: Vec::new(),
+            vehicle: Vehicle::PointMass,
         };
     let world = (Vec2::new(0.0, 0.0), Vec2::new(100.0, 60.0));
     let s = match name {

@@ -152,6 +152,10 @@ pub fn random_world_with(seed: u64) -> (Scenario, Layout) {
             max: Vec2::new(w, h),
         },
         params,
+        current: None,
+        motions: Vec::new(),
+        failures: Vec::new(),
+        vehicle: crate::vehicle::Vehicle::PointMass,
     };
     if layout != Layout::Gap {
         let n = count(&mut rng, 3, 16);

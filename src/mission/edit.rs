@@ -104,7 +104,7 @@ impl World {
     /// Recomputes what the view shows of the leader (its field and nearest obstacle) after an
     /// edit, so a paused run reacts at once. The trajectory does not depend on it: both are
     /// recomputed before use on the next tick, and the vortex senses are left as they were.
-    fn refresh_view(&mut self) {
+    pub(super) fn refresh_view(&mut self) {
         // A route planned for the old world is planned again on the next tick; an unreachable run
         // goes on.
         self.guidance.replan = !self.guidance.route.is_empty();

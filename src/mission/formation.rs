@@ -8,6 +8,7 @@ use crate::formation::Shape;
 use crate::geometry::{smoothstep, Planar, Vec2};
 use crate::params::{Assignment, Params};
 use crate::scenario::Scenario;
+use crate::scenario::MAX_OPTIMAL_AGENTS;
 
 /// Most points of the leader key point's path kept for the `trail` option.
 const TRAIL_CAPACITY: usize = 8192;
@@ -37,6 +38,11 @@ pub(super) struct Formation {
     pub past_dir: Vec2,
     /// The leader key point's recent path (`trail` option).
     pub trail: Trail,
+    /// The AUV that leads (tracks slot 0): AUV 0 until it fails.
+    pub leader: usize,
+    /// The AUVs still working: slots `0..live` are the shape's key points; a failed AUV's slot
+    /// (from `live` on, in the order they failed) is where it lies.
+    pub live: usize,
 }
 
 impl Formation {
@@ -58,6 +64,8 @@ impl Formation {
             morph_start: 0,
             past_dir: (s.goal - s.start.leader).unit_or_zero(),
             trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
+            leader: 0,
+            live: n,
         }
     }
 
@@ -77,7 +85,7 @@ impl Formation {
 
     /// Re-scales the offsets for a new spacing (a parameter edit mid-run).
     pub fn respace(&mut self, spacing: f64) {
-        let n = self.slot_of.len();
+        let n = self.live;
         let mut o = Vec::with_capacity(n);
         self.shape_now.offsets_into(n, spacing, &mut o);
         self.offsets_from.clone_from(&o);
@@ -86,7 +94,7 @@ impl Formation {
 
     /// Line followers on the leader key point's past path, slot k at arc length k·spacing.
     fn trail_key_points(&mut self, spacing: f64) {
-        let n = self.key_points.len();
+        let n = self.live;
         let s = spacing;
         let mut k = 1;
         let mut walked = 0.0;
@@ -178,6 +186,9 @@ impl World {
         if p.trail && f.shape_now == Shape::Line && !morphing {
             f.trail_key_points(p.spacing);
         }
+        for (i, _) in self.swarm.failed.iter().enumerate().filter(|f| *f.1) {
+            f.key_points[f.slot_of[i]] = self.swarm.positions[i];
+        }
         for (i, t) in f.targets.iter_mut().enumerate() {
             *t = f.key_points[f.slot_of[i]];
         }
@@ -189,54 +200,67 @@ impl World {
     /// Changes the virtual formation to `shape`: assignment, offsets (at once or by morph), and a
     /// pbest reset when the key points jump.
     pub(super) fn switch_shape(&mut self, st: &mut Stepper, shape: Shape) {
-        let n = self.agents();
+        let assignment = self.setup.params.assignment;
+        self.reform(st, shape, assignment);
+    }
+
+    /// [`World::switch_shape`] with the assignment given: the live AUVs take the shape's slots (the
+    /// leader slot 0), the failed ones the slots after them, in the order they failed.
+    pub(super) fn reform(&mut self, st: &mut Stepper, shape: Shape, assignment: Assignment) {
         let p = &self.setup.params;
         let f = &mut self.formation;
+        let n = f.live;
+        let failed = &self.swarm.failed;
+        let is_live = |i: usize| !failed.get(i).copied().unwrap_or(false);
         f.offsets_now(self.tick, p.morph_ticks, &mut st.points);
         f.offsets_from.clone_from(&st.points);
         shape.offsets_into(n, p.spacing, &mut st.offsets);
-        match p.assignment {
-            Assignment::Fixed => {
-                if shape == Shape::Line {
-                    // Leader keeps slot 0; followers ordered by how far back their slot was.
-                    st.order.clear();
-                    st.order.extend((0..n).filter(|&i| f.slot_of[i] != 0));
-                    let from = &f.offsets_to;
-                    let slot_of = &f.slot_of;
-                    st.order.sort_by(|&a, &b| {
-                        from[slot_of[b]]
-                            .x
-                            .total_cmp(&from[slot_of[a]].x)
-                            .then(slot_of[a].cmp(&slot_of[b]))
-                    });
-                    for (rank, &i) in st.order.iter().enumerate() {
-                        f.slot_of[i] = rank + 1;
-                    }
-                } else {
-                    for (i, s) in f.slot_of.iter_mut().enumerate() {
-                        *s = i;
-                    }
-                }
+        // The followers: every live AUV but the leader, by index.
+        st.order.clear();
+        st.order
+            .extend((0..self.swarm.positions.len()).filter(|&i| is_live(i) && i != f.leader));
+        f.slot_of[f.leader] = 0;
+        let optimal = assignment == Assignment::Optimal && n <= MAX_OPTIMAL_AGENTS;
+        if optimal {
+            let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
+            st.points.clear();
+            st.points.extend(
+                st.offsets
+                    .iter()
+                    .skip(1)
+                    .map(|o| f.leader_key + o.rotate_cs(c, s)),
+            );
+            st.previous.clear();
+            st.previous
+                .extend(st.order.iter().map(|&i| self.swarm.positions[i]));
+            let mut slots = std::mem::take(&mut st.assigned);
+            slots.clear();
+            slots.resize(n - 1, 0);
+            st.hungarian.assign(&st.previous, &st.points, &mut slots);
+            for (&i, &slot) in st.order.iter().zip(&slots) {
+                f.slot_of[i] = slot + 1;
             }
-            Assignment::Optimal => {
-                let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
-                st.points.clear();
-                st.points.extend(
-                    st.offsets
-                        .iter()
-                        .skip(1)
-                        .map(|o| f.leader_key + o.rotate_cs(c, s)),
-                );
-                st.previous.clear();
-                st.previous.extend_from_slice(&self.swarm.positions[1..]);
-                st.order.clear();
-                st.order.resize(n - 1, 0);
-                st.hungarian.assign(&st.previous, &st.points, &mut st.order);
-                f.slot_of[0] = 0;
-                for (i, &slot) in st.order.iter().enumerate() {
-                    f.slot_of[i + 1] = slot + 1;
-                }
+            st.assigned = slots;
+        } else if shape == Shape::Line && f.offsets_to.len() == n {
+            // Followers ordered by how far back their slot was.
+            let from = &f.offsets_to;
+            let slot_of = &f.slot_of;
+            st.order.sort_by(|&a, &b| {
+                from[slot_of[b]]
+                    .x
+                    .total_cmp(&from[slot_of[a]].x)
+                    .then(slot_of[a].cmp(&slot_of[b]))
+            });
+            for (rank, &i) in st.order.iter().enumerate() {
+                f.slot_of[i] = rank + 1;
             }
+        } else {
+            for (rank, &i) in st.order.iter().enumerate() {
+                f.slot_of[i] = rank + 1;
+            }
+        }
+        for (k, &i) in self.record.failed.iter().enumerate() {
+            f.slot_of[i] = n + k;
         }
         f.offsets_to.clone_from(&st.offsets);
         f.morph_start = self.tick;

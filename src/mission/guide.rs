@@ -20,6 +20,7 @@
 //!   key point waits, so the group stays together (for at most three stall windows at a time: an
 //!   AUV that cannot catch up does not hold the others for ever; its detours go on).
 
+use super::obstacles::Slot;
 use super::step::Stepper;
 use super::world::World;
 use super::{Phase, Reason, Trigger};
@@ -138,8 +139,10 @@ impl World {
     fn probe(&mut self, st: &mut Stepper, from: Vec2) -> Result<(), NoRoute> {
         let need = self.line_need();
         let mut scratch = std::mem::take(&mut self.guidance.route_check);
+        // Moving obstacles pass: whether a way exists is a question for the still world.
+        let still: Vec<&Slot> = self.slots.iter().filter(|s| s.mover().is_none()).collect();
         let plan = st.planner.plan(
-            &self.slots,
+            &still,
             self.setup.bounds,
             from,
             self.setup.goal,

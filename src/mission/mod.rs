@@ -33,12 +33,15 @@
 //! virtual sub-goal), `guide` (a route when the field fails, detours for AUVs left behind, the
 //! formation waiting for them, unreachable worlds), `formation` (key points, shape switches, the
 //! trail), `obstacles` (the obstacle slots and the queries over them), `reason` (why each event
-//! happened).
+//! happened), and beyond the paper `moving` (moving obstacles and the current each tick) and
+//! `failure` (an AUV that fails, a new leader).
 
 mod edit;
 mod escape;
+mod failure;
 mod formation;
 mod guide;
+mod moving;
 mod obstacles;
 mod reason;
 mod step;
@@ -48,7 +51,7 @@ mod world;
 pub use obstacles::Slot;
 pub use reason::{Corridor, Progress, Reason, Stall, Trigger};
 pub use step::Stepper;
-pub use world::{Event, World, MAX_EVENTS};
+pub use world::{Event, LeaderChange, World, MAX_EVENTS};
 
 /// The phases of Algorithm 2, in the vocabulary used everywhere (engine, CLI, page, tests).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,7 +4,8 @@
 //! edit can never leave the parts out of step; and the queries the mission makes over them.
 
 use crate::apf::{FieldObstacle, WithSense};
-use crate::geometry::Vec2;
+use crate::geometry::{Bounds, Vec2};
+use crate::motion::{Mover, Path};
 use crate::obstacle::{Obstacle, Prepared};
 
 /// One obstacle of a world.
@@ -14,6 +15,17 @@ pub struct Slot {
     body: Prepared,
     met: bool,
     sense: i8,
+    moving: Option<Box<Moving>>,
+    wreck: Option<usize>,
+}
+
+/// A moving obstacle's pose at tick 0 and its mover.
+#[derive(Clone, Debug)]
+struct Moving {
+    origin: Obstacle,
+    mover: Mover,
+    /// Touching an AUV at the last tick (a run-into is noted once per contact).
+    touching: bool,
 }
 
 impl Slot {
@@ -24,12 +36,86 @@ impl Slot {
             obstacle,
             met: false,
             sense: 0,
+            moving: None,
+            wreck: None,
         }
     }
 
-    /// The obstacle as the scenario gives it.
+    /// The slot of failed AUV `auv`: a circle of its hull where it stopped.
+    pub(super) fn wreck_of(auv: usize, at: Vec2, r_auv: f64) -> Slot {
+        Slot {
+            wreck: Some(auv),
+            ..Slot::new(Obstacle::Circle {
+                center: at,
+                radius: r_auv,
+            })
+        }
+    }
+
+    /// This obstacle, moving along `path` from where it is (obstacle `j` of a run seeded `seed`).
+    pub(super) fn moving(&self, path: Path, seed: u64, j: usize) -> Slot {
+        let origin = self.origin().clone();
+        let mover = Mover::new(path, origin.center(), seed, j);
+        Slot {
+            moving: Some(Box::new(Moving {
+                origin,
+                mover,
+                touching: false,
+            })),
+            ..self.replaced(self.obstacle.clone())
+        }
+    }
+
+    /// The same obstacle standing still where it is now.
+    pub(super) fn still(&self) -> Slot {
+        Slot {
+            moving: None,
+            ..self.replaced(self.obstacle.clone())
+        }
+    }
+
+    /// Moves the obstacle to its pose at `tick` (nothing for a still one). Returns how far it moved.
+    pub(super) fn advance(&mut self, tick: u64, b: &Bounds) -> Vec2 {
+        let Some(m) = &mut self.moving else {
+            return Vec2::ZERO;
+        };
+        let c = m.mover.advance(tick, b);
+        let before = self.body.center;
+        self.obstacle = m.origin.translated(c - m.mover.start());
+        self.body = Prepared::new(&self.obstacle);
+        self.body.moved = self.body.center - before;
+        self.body.moved
+    }
+
+    /// The obstacle as it is now (where its motion has taken it).
     pub fn obstacle(&self) -> &Obstacle {
         &self.obstacle
+    }
+
+    /// The obstacle where it was at tick 0 (as it is now, for a still one).
+    pub fn origin(&self) -> &Obstacle {
+        self.moving.as_ref().map_or(&self.obstacle, |m| &m.origin)
+    }
+
+    /// Its motion, if it moves.
+    pub fn mover(&self) -> Option<&Mover> {
+        self.moving.as_ref().map(|m| &m.mover)
+    }
+
+    /// Whether it touched an AUV at the last tick (moving obstacles only).
+    pub(super) fn touching(&self) -> bool {
+        self.moving.as_ref().is_some_and(|m| m.touching)
+    }
+
+    pub(super) fn set_touching(&mut self, on: bool) {
+        if let Some(m) = &mut self.moving {
+            m.touching = on;
+        }
+    }
+
+    /// The AUV it is the wreck of, if it is one.
+    pub fn wreck(&self) -> Option<usize> {
+        self.wreck
     }
 
     /// Its geometry, prepared for queries.
@@ -47,11 +133,23 @@ impl Slot {
     }
 
     /// A slot for `obstacle` that keeps this slot's memory (an edited obstacle stays met, and keeps
-    /// its vortex sense).
+    /// its vortex sense). A moving one keeps moving: its path moves with the obstacle's centre, and
+    /// its pose at tick 0 takes the same change.
     pub(super) fn replaced(&self, obstacle: Obstacle) -> Slot {
+        let moving = self.moving.as_ref().map(|m| {
+            let d = obstacle.center() - self.obstacle.center();
+            let back = m.origin.center() - self.obstacle.center();
+            Box::new(Moving {
+                origin: obstacle.translated(back),
+                mover: m.mover.translated(d),
+                touching: m.touching,
+            })
+        });
         Slot {
             met: self.met,
             sense: self.sense,
+            moving,
+            wreck: self.wreck,
             ..Slot::new(obstacle)
         }
     }

@@ -248,6 +248,50 @@ pub enum Reason {
     },
     /// Everyone within the bound again: the formation goes on (a note).
     WaitOver,
+    /// An AUV failed: it stops and becomes an obstacle of its hull's size (a note).
+    Failed {
+        /// The AUV.
+        auv: usize,
+        /// Where it stopped, m.
+        at: Vec2,
+        /// Whether it led.
+        led: bool,
+        /// The AUVs still working.
+        left: usize,
+    },
+    /// A new leader, after the leader failed: the live AUV nearest the leader key point, lowest
+    /// index on a tie (a note).
+    NewLeader {
+        /// The AUV that led.
+        from: usize,
+        /// The AUV that leads now.
+        to: usize,
+        /// Its distance to the leader key point, m.
+        distance: f64,
+    },
+    /// The current where an AUV is runs faster than it can move through the water: it cannot hold
+    /// its place, and the run ends `stalled`.
+    Overpowered {
+        /// The AUV.
+        auv: usize,
+        /// Where, m.
+        at: Vec2,
+        /// The current's speed there, m/tick.
+        speed: f64,
+        /// The AUV's top speed through the water, m/tick.
+        v_max: f64,
+    },
+    /// A moving obstacle ran into an AUV (a note; the contact is counted in `collisions`).
+    RunInto {
+        /// The obstacle.
+        obstacle: usize,
+        /// The AUV.
+        auv: usize,
+        /// The obstacle's speed, m/tick.
+        speed: f64,
+        /// The AUVs' top speed, m/tick.
+        v_max: f64,
+    },
     /// A stall with no escape left: the run ends.
     Stalled {
         /// The stall.
@@ -457,6 +501,41 @@ impl fmt::Display for Reason {
                 "the formation waits: AUV {auv} is {error:.1} m from its key point (> {bound} m)"
             ),
             Reason::WaitOver => f.write_str("every AUV within the bound again: the formation goes on"),
+            Reason::Failed { auv, at, led, left } => write!(
+                f,
+                "AUV {auv} failed at ({:.1}, {:.1}){}: it stops there, an obstacle to the others; the formation re-forms for {left}",
+                at.x,
+                at.y,
+                if *led { ", the leader" } else { "" }
+            ),
+            Reason::NewLeader { from, to, distance } => write!(
+                f,
+                "AUV {to} leads now (AUV {from} failed): the live AUV nearest the leader key point, {distance:.1} m from it"
+            ),
+            Reason::Overpowered {
+                auv,
+                at,
+                speed,
+                v_max,
+            } => write!(
+                f,
+                "the current at AUV {auv} ({:.1}, {:.1}) runs at {speed:.3} m/tick, faster than it can move through the water (v_max = {v_max} m/tick): it cannot hold its place",
+                at.x, at.y
+            ),
+            Reason::RunInto {
+                obstacle,
+                auv,
+                speed,
+                v_max,
+            } => write!(
+                f,
+                "obstacle {obstacle} ran into AUV {auv}: it moves at {speed:.2} m/tick{}",
+                if speed > v_max {
+                    format!(", faster than an AUV can flee (v_max = {v_max} m/tick)")
+                } else {
+                    String::new()
+                }
+            ),
             Reason::Stalled {
                 stall,
                 escape_on,
@@ -496,6 +575,10 @@ impl Reason {
             Reason::DetourDone { .. } => "detour_done",
             Reason::Wait { .. } => "wait",
             Reason::WaitOver => "wait_over",
+            Reason::Failed { .. } => "failed",
+            Reason::NewLeader { .. } => "new_leader",
+            Reason::Overpowered { .. } => "overpowered",
+            Reason::RunInto { .. } => "run_into",
             Reason::Stalled { .. } => "stalled",
         }
     }
@@ -601,6 +684,29 @@ mod tests {
             },
             Reason::RouteDone,
             Reason::Reopened,
+            Reason::Failed {
+                auv: 0,
+                at: Vec2::ZERO,
+                led: true,
+                left: 3,
+            },
+            Reason::NewLeader {
+                from: 0,
+                to: 2,
+                distance: 1.0,
+            },
+            Reason::Overpowered {
+                auv: 1,
+                at: Vec2::ZERO,
+                speed: 0.6,
+                v_max: 0.5,
+            },
+            Reason::RunInto {
+                obstacle: 2,
+                auv: 1,
+                speed: 0.6,
+                v_max: 0.5,
+            },
             Reason::Unreachable {
                 need: 1.5,
                 gap: 1.0,

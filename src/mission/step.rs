@@ -21,6 +21,9 @@ pub struct Stepper {
     pub(super) offsets: Vec<Vec2>,
     pub(super) previous: Vec<Vec2>,
     pub(super) order: Vec<usize>,
+    pub(super) assigned: Vec<usize>,
+    /// The current at each AUV this tick (empty in still water).
+    drift: Vec<Vec2>,
     pub(super) points: Vec<Vec2>,
     pub(super) hungarian: Hungarian,
     som: SomScratch,
@@ -75,6 +78,16 @@ impl Stepper {
             return;
         }
         w.tick += 1;
+        if !w.slots.is_empty() {
+            w.move_obstacles();
+        }
+        if !w.setup.failures.is_empty() {
+            w.scheduled_failures(self);
+        }
+        w.read_current(&mut self.drift);
+        if w.is_done() {
+            return;
+        }
         if w.phase != super::Phase::Forming && !w.formation_waits() {
             w.advance_leader();
         }
@@ -104,6 +117,14 @@ impl Stepper {
                     &mut w.rng,
                     w.watch,
                     &mut w.terms,
+                    pso::Sea {
+                        drift: &self.drift,
+                        aware: p.current_aware,
+                        vehicle: w.setup.vehicle,
+                        headings: &mut s.headings,
+                        speeds: &mut s.speeds,
+                        failed: &s.failed,
+                    },
                 ) as u64;
             }
             Tracker::Som | Tracker::SomExclusive => {
@@ -258,6 +279,7 @@ impl World {
         let s = &mut self.swarm;
         let key_points = &self.formation.key_points;
         let som = self.setup.tracker != Tracker::Pso;
+        let moving = self.slots.iter().any(|o| o.mover().is_some());
         let mut max_e: f64 = 0.0;
         let mut sum_e = 0.0;
         let cap = p.influence_distance + p.auv_radius;
@@ -267,17 +289,21 @@ impl World {
             som::nearest_errors(&s.positions, key_points, &mut s.errors, &mut st.som);
         }
         for i in 0..s.positions.len() {
+            if s.failed.get(i).copied().unwrap_or(false) {
+                continue;
+            }
             let e = s.errors[i];
             max_e = max_e.max(e);
             sum_e += e;
             let c = s.clearance[i];
-            if c < p.auv_radius || swept_contact(&self.slots, s.positions[i], s.velocities[i], c, p)
+            if c < p.auv_radius
+                || swept_contact(&self.slots, s.positions[i], s.velocities[i], c, p, moving)
             {
                 hits += 1;
             }
             min_c = min_c.min(c);
         }
-        let n = s.positions.len();
+        let n = self.formation.live;
         let r = &mut self.record;
         let hint = r.sample.min_separation + 2.0 * p.v_max;
         let sep = st.grid.min_separation(&s.positions, p.spacing, hint);
@@ -322,16 +348,21 @@ impl World {
 /// Whether the hull touched an obstacle on its way this tick, from `x − v` to `x`, with both ends
 /// clear (`c` the clearance at `x`, a lower bound): a collision a test of tick ends would miss. It
 /// is measured apart from the guard that prevents it, so `collisions` is a check, not a promise.
-fn swept_contact(slots: &[Slot], x: Vec2, v: Vec2, c: f64, p: &Params) -> bool {
+///
+/// The step is taken relative to each obstacle (from `x − v − moved`): one that moved over the tick
+/// and crossed the AUV is caught too.
+fn swept_contact(slots: &[Slot], x: Vec2, v: Vec2, c: f64, p: &Params, moving: bool) -> bool {
     let r = p.auv_radius;
     let len = v.length();
-    if c - len >= r {
+    if c - len >= r && !moving {
         return false;
     }
-    let a = x - v;
     slots.iter().any(|o| {
         let o = o.body();
+        let rel = v + o.moved;
+        let len = rel.length();
         o.distance_lower_bound(x) - len < r && {
+            let a = x - rel;
             let (da, db) = (o.distance(a), o.distance(x));
             da >= r && db >= r && o.path_touches(a, x, da, db, r)
         }

@@ -118,7 +118,7 @@ impl World {
         let p = self.params();
         self.setup
             .shape
-            .offsets_into(self.agents(), p.spacing, &mut st.points);
+            .offsets_into(self.live(), p.spacing, &mut st.points);
         Corridor {
             width: self.corridor_width(),
             formation: formation::width(&st.points) + 2.0 * p.auv_radius,
@@ -135,7 +135,9 @@ impl World {
             .swarm
             .positions
             .iter()
-            .map(|x| x.dot(dir))
+            .enumerate()
+            .filter(|(i, _)| !self.has_failed(*i))
+            .map(|(_, x)| x.dot(dir))
             .fold(f64::INFINITY, f64::min)
             - r;
         self.slots

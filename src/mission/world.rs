@@ -61,12 +61,25 @@ pub(super) struct Swarm {
     pub clearance: Vec<f64>,
     /// Path length so far, m.
     pub path_lengths: Vec<f64>,
+    /// `failed[i]`: AUV i has failed (empty until the first failure).
+    pub failed: Vec<bool>,
+    /// Unicycle headings `θ_i`, rad (empty for point masses).
+    pub headings: Vec<f64>,
+    /// Unicycle speeds `s_i`, m/tick (empty for point masses).
+    pub speeds: Vec<f64>,
 }
 
 impl Swarm {
-    fn new(positions: Vec<Vec2>) -> Swarm {
+    fn new(positions: Vec<Vec2>, unicycle: Option<f64>) -> Swarm {
         let n = positions.len();
+        let (headings, speeds) = match unicycle {
+            Some(h) => (vec![h; n], vec![0.0; n]),
+            None => (Vec::new(), Vec::new()),
+        };
         Swarm {
+            failed: Vec::new(),
+            headings,
+            speeds,
             velocities: vec![Vec2::ZERO; n],
             pbest: positions.clone(),
             positions,
@@ -100,6 +113,23 @@ pub(super) struct Record {
     pub quarantined: u64,
     /// FNV-1a over the bits of every position at every tick (see `step.rs`).
     pub hash: u64,
+    /// The AUVs that failed, in order.
+    pub failed: Vec<usize>,
+    /// Each change of leader.
+    pub leader_changes: Vec<LeaderChange>,
+}
+
+/// A change of leader: at which tick, from which AUV to which, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LeaderChange {
+    /// The tick.
+    pub step: u64,
+    /// The AUV that led.
+    pub from: usize,
+    /// The AUV that leads now.
+    pub to: usize,
+    /// Why, in words.
+    pub why: String,
 }
 
 /// The whole state of one run.
@@ -137,10 +167,15 @@ impl World {
     /// A world at tick 0 for a scenario (validated here).
     pub fn new(mut scenario: Scenario) -> Result<World, Error> {
         scenario.validate()?;
-        let slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
+        let motions = std::mem::take(&mut scenario.motions);
+        let mut slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
             .into_iter()
             .map(Slot::new)
             .collect();
+        for m in motions {
+            let j = m.obstacle;
+            slots[j] = slots[j].moving(m.path, scenario.seed, j);
+        }
         let n = scenario.agents;
         let mut rng = SimRng::new(scenario.seed);
         let positions = match &scenario.start.positions {
@@ -158,7 +193,10 @@ impl World {
             timed_out: false,
             converged_run: 0,
             clear_run: 0,
-            swarm: Swarm::new(positions),
+            swarm: Swarm::new(
+                positions,
+                (!scenario.vehicle.is_point_mass()).then(|| scenario.initial_heading()),
+            ),
             formation,
             field: LeaderField::default(),
             nearest: None,
@@ -176,6 +214,8 @@ impl World {
                 events_dropped: 0,
                 quarantined: 0,
                 hash: FNV_OFFSET,
+                failed: Vec::new(),
+                leader_changes: Vec::new(),
             },
             rng,
             setup: scenario,
@@ -206,12 +246,65 @@ impl World {
         Ok(w)
     }
 
-    /// The scenario as it is now (with every edit of obstacles, goal and parameters).
+    /// The scenario as it is now (with every edit of obstacles, goal and parameters): the obstacles
+    /// where they were at tick 0, with their motions; the AUVs that failed are not obstacles of it.
     pub fn scenario(&self) -> Scenario {
+        let mut motions = Vec::new();
+        let mut obstacles = Vec::new();
+        for s in self.slots.iter().filter(|s| s.wreck().is_none()) {
+            if let Some(m) = s.mover() {
+                motions.push(crate::motion::Motion {
+                    obstacle: obstacles.len(),
+                    path: m.path().clone(),
+                });
+            }
+            obstacles.push(s.origin().clone());
+        }
         Scenario {
-            obstacles: self.slots.iter().map(|s| s.obstacle().clone()).collect(),
+            obstacles,
+            motions,
             ..self.setup.clone()
         }
+    }
+
+    /// The water's current (`None`: still water).
+    pub fn current(&self) -> Option<&crate::current::Current> {
+        self.setup.current.as_ref()
+    }
+
+    /// The vehicle model.
+    pub fn vehicle(&self) -> crate::vehicle::Vehicle {
+        self.setup.vehicle
+    }
+
+    /// Unicycle headings, rad (empty for point masses).
+    pub fn headings(&self) -> &[f64] {
+        &self.swarm.headings
+    }
+
+    /// Whether AUV `i` has failed.
+    pub fn has_failed(&self, i: usize) -> bool {
+        self.swarm.failed.get(i).copied().unwrap_or(false)
+    }
+
+    /// The AUVs that failed, in order.
+    pub fn failed(&self) -> &[usize] {
+        &self.record.failed
+    }
+
+    /// The AUVs still working.
+    pub fn live(&self) -> usize {
+        self.formation.live
+    }
+
+    /// The AUV that leads: the one on the leader key point (AUV 0 until it fails).
+    pub fn leader(&self) -> usize {
+        self.formation.leader
+    }
+
+    /// Each change of leader, in order.
+    pub fn leader_changes(&self) -> &[LeaderChange] {
+        &self.record.leader_changes
     }
 
     /// The run's parameters.

@@ -13,6 +13,9 @@ pub struct Prepared {
     pub center: Vec2,
     /// Radius of a circle about `center` that contains the obstacle.
     pub bound_radius: f64,
+    /// How far the obstacle moved over the last tick (zero for a still one): the guard and the
+    /// collision count test the AUV's step relative to it.
+    pub moved: Vec2,
 }
 
 #[derive(Clone, Debug)]
@@ -55,6 +58,7 @@ impl Prepared {
                 geom: Geom::Circle { radius: *radius },
                 center,
                 bound_radius: *radius,
+                moved: Vec2::ZERO,
             },
             Obstacle::Ellipse {
                 semi_axes, angle, ..
@@ -75,6 +79,7 @@ impl Prepared {
                     },
                     center,
                     bound_radius: e0,
+                    moved: Vec2::ZERO,
                 }
             }
             Obstacle::Rectangle { size, angle, .. } => Prepared {
@@ -85,6 +90,7 @@ impl Prepared {
                 },
                 center,
                 bound_radius: (*size * 0.5).length(),
+                moved: Vec2::ZERO,
             },
             Obstacle::Polygon { vertices } => Prepared {
                 bound_radius: vertices
@@ -100,6 +106,7 @@ impl Prepared {
                     },
                 },
                 center,
+                moved: Vec2::ZERO,
             },
         }
     }

@@ -91,6 +91,10 @@ pub struct Params {
     /// The no-penetration guard on AUV pairs: a step that would bring two hulls closer than
     /// `sep_min_gap` (and closer than they were) is shortened.
     pub separation_guard: bool,
+    /// With a current (`current.rs`): the tracker subtracts the water's flow at each AUV from its
+    /// command, so the step over ground is the one it wants (within `v_max` through the water).
+    /// Off: the command ignores the current and the PSO's feedback alone fights the drift.
+    pub current_aware: bool,
     /// Ge & Cui's goal-aware repulsion: `U_rep · (rho/d*)^n` (ours: normalised by `d*`).
     pub ge_cui: bool,
     /// The exponent `n` of the goal-aware repulsion.
@@ -175,6 +179,7 @@ impl Default for Params {
             sep_range: 1.0,
             sep_min_gap: 0.05,
             separation_guard: true,
+            current_aware: true,
             ge_cui: false,
             ge_cui_n: 2.0,
             vortex: false,

@@ -370,6 +370,12 @@ pub const TABLE: &[Info] = &[
         true,
     ),
     switch(
+        "current_aware",
+        "commands allow for the current",
+        "v_cmd = v − u(x, t)",
+        true,
+    ),
+    switch(
         "ge_cui",
         "Ge–Cui goal-aware repulsion",
         "U_rep·(rho/d*)^n",

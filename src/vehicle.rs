@@ -1,0 +1,147 @@
+//! The vehicles: the paper's point mass, or a unicycle with limits (beyond the paper); and the
+//! failures a scenario schedules.
+//!
+//! A point mass goes where the tracker's step says (within `v_max`). A unicycle has a heading `θ`
+//! and a speed `s`; the tracker's step `v` is its command: it turns towards `atan2(v)` by at most
+//! `turn_rate` a tick and changes its speed by at most `accel` a tick towards `|v|·max(0, cos δ)`,
+//! `δ` the turn still to make (ours: it slows for a sharp turn instead of driving on the wrong
+//! way at full speed), capped at `v_max`; it moves `s` along its new heading.
+//!
+//! The no-penetration guard comes after the vehicle and may stop it faster than `accel` allows:
+//! safety over limits.
+
+use crate::error::{check_range, Error};
+use crate::geometry::{wrap_angle, Planar, Vec2};
+use serde::{Deserialize, Serialize};
+
+/// How the AUVs move.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Vehicle {
+    /// The paper's: the tracker's step is the motion.
+    #[default]
+    PointMass,
+    /// A heading and a speed with limits.
+    Unicycle {
+        /// Largest turn a tick, rad.
+        turn_rate: f64,
+        /// Largest change of speed a tick, m/tick².
+        accel: f64,
+    },
+}
+
+impl Vehicle {
+    /// The kinds, as the file and the CLI name them.
+    pub const KINDS: [&'static str; 2] = ["point-mass", "unicycle"];
+
+    /// A unicycle that turns 0.25 rad and gains 0.05 m/tick a tick (a vehicle of the paper's scale
+    /// that turns about in 13 ticks and reaches its top speed in 10).
+    pub const UNICYCLE: Vehicle = Vehicle::Unicycle {
+        turn_rate: 0.25,
+        accel: 0.05,
+    };
+
+    /// Whether this is the paper's point mass (then a file leaves it out).
+    pub fn is_point_mass(&self) -> bool {
+        *self == Vehicle::PointMass
+    }
+
+    /// The kind's name.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Vehicle::PointMass => "point-mass",
+            Vehicle::Unicycle { .. } => "unicycle",
+        }
+    }
+
+    /// The vehicle of a kind, with the defaults above.
+    pub fn from_name(s: &str) -> Result<Vehicle, Error> {
+        match s {
+            "point-mass" => Ok(Vehicle::PointMass),
+            "unicycle" => Ok(Vehicle::UNICYCLE),
+            _ => Err(Error::field(
+                "vehicle",
+                format!("unknown vehicle {s:?}; expected point-mass or unicycle"),
+            )),
+        }
+    }
+
+    /// Checks the limits by name.
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Vehicle::Unicycle { turn_rate, accel } = self {
+            check_range(
+                "vehicle.turn_rate",
+                *turn_rate,
+                1e-3,
+                std::f64::consts::PI,
+                "rad/tick",
+            )?;
+            check_range("vehicle.accel", *accel, 1e-4, 10.0, "m/tick²")?;
+        }
+        Ok(())
+    }
+
+    /// The motion for the command `cmd` (already within `v_max`), updating the heading and speed.
+    pub fn track(&self, cmd: Vec2, heading: &mut f64, speed: &mut f64, v_max: f64) -> Vec2 {
+        let Vehicle::Unicycle { turn_rate, accel } = *self else {
+            return cmd;
+        };
+        let want = cmd.length();
+        let mut left = 0.0;
+        if want > 0.0 {
+            let delta = wrap_angle(cmd.heading() - *heading);
+            let turn = delta.clamp(-turn_rate, turn_rate);
+            *heading = wrap_angle(*heading + turn);
+            left = delta - turn;
+        }
+        let target = want * libm::cos(left).max(0.0);
+        *speed = (*speed + (target - *speed).clamp(-accel, accel)).clamp(0.0, v_max);
+        Vec2::from_heading(*heading) * *speed
+    }
+}
+
+/// An AUV that fails at a tick: it stops where it is and becomes an obstacle of its hull's size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Failure {
+    /// Which AUV.
+    pub auv: usize,
+    /// At which tick (≥ 1).
+    pub step: u64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_unicycle_turns_and_speeds_up_within_its_limits() {
+        let v = Vehicle::UNICYCLE;
+        let (mut h, mut s) = (0.0, 0.0);
+        // Asked to go straight back: it turns at its rate and does not drive off the wrong way.
+        let m = v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);
+        assert!((h - 0.25).abs() < 1e-12 && s == 0.0 && m == Vec2::ZERO);
+        let mut last = s;
+        for _ in 0..40 {
+            v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);
+            assert!(s - last <= 0.05 + 1e-12 && s <= 0.5);
+            last = s;
+        }
+        assert!((h.abs() - std::f64::consts::PI).abs() < 1e-9 && (s - 0.5).abs() < 1e-12);
+        assert_eq!(
+            Vehicle::PointMass.track(Vec2::new(0.1, 0.2), &mut h, &mut s, 0.5),
+            Vec2::new(0.1, 0.2)
+        );
+    }
+
+    #[test]
+    fn limits_are_checked_by_name() {
+        let e = Vehicle::Unicycle {
+            turn_rate: 0.0,
+            accel: 0.1,
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("vehicle.turn_rate"));
+    }
+}
