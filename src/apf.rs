@@ -292,9 +292,22 @@ fn guard_near<O: AsRef<Prepared>>(
 ) -> (Vec2, f64) {
     let cap = p.influence_distance + p.auv_radius;
     let near_radius = |p: &Params| near_radius(p) + extra;
-    let guard_one = |v: &mut Vec2, d: f64, n: Vec2| {
-        let inward = -v.dot(n);
-        let allowed = (d - p.d_min).max(0.0);
+    // In the frame of an obstacle that moves (`moved` over the last tick, taken as its motion
+    // over this one), the step is `v − moved`: the guard keeps that from closing in, so an AUV
+    // gives way to an obstacle coming at it (within `v_max`), and it checks the end of the step
+    // against where the obstacle is and where it is going.
+    let mut moving = false;
+    // A moving obstacle is kept `d_min` plus its speed away, so one that turns back does not
+    // touch either.
+    let mut guard_one = |v: &mut Vec2, d: f64, n: Vec2, m: Vec2| {
+        let gap = if m == Vec2::ZERO {
+            p.d_min
+        } else {
+            moving = true;
+            p.d_min + m.length()
+        };
+        let inward = -(*v - m).dot(n);
+        let allowed = (d - gap).max(0.0);
         if inward > allowed {
             *v += n * (inward - allowed);
         }
@@ -303,25 +316,36 @@ fn guard_near<O: AsRef<Prepared>>(
         for o in obstacles.iter().map(AsRef::as_ref) {
             if o.within(x, near_radius(p) + p.auv_radius) {
                 let pr = o.probe(x);
-                guard_one(&mut v, pr.distance - p.auv_radius, pr.normal);
+                guard_one(&mut v, pr.distance - p.auv_radius, pr.normal, o.moved);
             }
         }
     } else {
         for k in 0..near.len {
-            guard_one(&mut v, near.distance[k], near.normal[k]);
+            let m = obstacles[near.index[k]].as_ref().moved;
+            guard_one(&mut v, near.distance[k], near.normal[k], m);
         }
+    }
+    if moving {
+        v = v.clamp_norm(p.v_max + extra);
     }
     for _ in 0..8 {
         let mut clearance = cap;
         let mut enters = false;
         let mut check = |o: &Prepared, now: f64| {
             let r = p.auv_radius;
-            let after = o.distance(x + v);
-            clearance = clearance.min(after);
-            // Entering: ending closer than d_min and closer than now, or (from clear water)
+            let end = o.distance(x + v);
+            let (after, gap) = if o.moved == Vec2::ZERO {
+                (end, p.d_min)
+            } else {
+                (
+                    end.min(o.distance(x + v - o.moved)),
+                    p.d_min + o.moved.length(),
+                )
+            };
+            clearance = clearance.min(end);
+            // Entering: ending closer than the gap and closer than now, or (from clear water)
             // touching the obstacle anywhere on the way, a step through a thin one included.
-            if after - r < now && after - r < p.d_min || touches_on_the_way(o, x, v, now, after, r)
-            {
+            if after - r < now && after - r < gap || touches_on_the_way(o, x, v, now, end, r) {
                 enters = true;
             }
         };

@@ -67,6 +67,23 @@ pub struct Summary {
     pub phase_ticks: Vec<u64>,
     /// Trajectory hash (hex).
     pub hash: String,
+    /// The AUVs that failed, in order.
+    pub failed: Vec<usize>,
+    /// Each change of leader: `{step, from, to, why}`.
+    pub leader_changes: Vec<LeaderChangeRecord>,
+}
+
+/// A change of leader in the report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LeaderChangeRecord {
+    /// The tick.
+    pub step: u64,
+    /// The AUV that led.
+    pub from: usize,
+    /// The AUV that leads now.
+    pub to: usize,
+    /// Why, in words.
+    pub why: String,
 }
 
 impl Summary {
@@ -114,6 +131,17 @@ impl Summary {
             path_lengths: w.path_lengths().to_vec(),
             phase_ticks,
             hash: format!("{:016x}", w.hash()),
+            failed: w.failed().to_vec(),
+            leader_changes: w
+                .leader_changes()
+                .iter()
+                .map(|c| LeaderChangeRecord {
+                    step: c.step,
+                    from: c.from,
+                    to: c.to,
+                    why: c.why.clone(),
+                })
+                .collect(),
         }
     }
 
@@ -163,6 +191,17 @@ impl Summary {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
+        if !self.failed.is_empty() {
+            let failed: Vec<String> = self.failed.iter().map(|i| i.to_string()).collect();
+            let _ = writeln!(s, "failed: AUV {}", failed.join(", "));
+        }
+        for c in &self.leader_changes {
+            let _ = writeln!(
+                s,
+                "leader: AUV {} → AUV {} at tick {}",
+                c.from, c.to, c.step
+            );
+        }
         let _ = writeln!(s, "final errors (m): {}", list(&self.final_errors));
         let _ = writeln!(s, "path lengths (m): {}", list(&self.path_lengths));
         let _ = writeln!(s, "trajectory hash: {}", self.hash);

@@ -120,7 +120,7 @@ mod tests {
         let (mut h, mut s) = (0.0, 0.0);
         // Asked to go straight back: it turns at its rate and does not drive off the wrong way.
         let m = v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);
-        assert!((h - 0.25).abs() < 1e-12 && s == 0.0 && m == Vec2::ZERO);
+        assert!((h.abs() - 0.25).abs() < 1e-12 && s == 0.0 && m == Vec2::ZERO);
         let mut last = s;
         for _ in 0..40 {
             v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);

@@ -214,7 +214,10 @@ impl Obstacle {
             } else {
                 Err(Error::field(
                     format!("{path}.{field}"),
-                    format!("must be a number in (0, {MAX_SIZE}] m, got {v}"),
+                    format!(
+                        "must be a number in (0, {MAX_SIZE}] m, got {}",
+                        crate::error::num(v)
+                    ),
                 ))
             }
         };

@@ -10,4 +10,7 @@ pub const PINNED: &[(&str, u64)] = &[
     ("slalom", 0x0fda9afca5007d13),
     ("gnron", 0x054d986ae1365a26),
     ("sandbox", 0xf134ce1939490951),
+    ("ocean-current", 0x296442c2e055045c),
+    ("moving-obstacles", 0x23f25e1e5ad6d642),
+    ("leader-failure", 0x0363690a804a3f5e),
 ];
