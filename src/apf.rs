@@ -298,16 +298,21 @@ fn guard_near<O: AsRef<Prepared>>(
     // against where the obstacle is and where it is going.
     let mut moving = false;
     // A moving obstacle is kept `d_min` plus its speed away, so one that turns back does not
-    // touch either.
+    // touch either; an AUV it came too close to is moved out to that gap (as far as `v_max`
+    // allows), not just kept from closing in.
+    // The nearest moving obstacle's distance and motion: going along with it is the last resort.
+    let mut along = (f64::INFINITY, Vec2::ZERO);
     let mut guard_one = |v: &mut Vec2, d: f64, n: Vec2, m: Vec2| {
-        let gap = if m == Vec2::ZERO {
-            p.d_min
+        let allowed = if m == Vec2::ZERO {
+            (d - p.d_min).max(0.0)
         } else {
             moving = true;
-            p.d_min + m.length()
+            if d < along.0 {
+                along = (d, m);
+            }
+            d - p.d_min - m.length()
         };
         let inward = -(*v - m).dot(n);
-        let allowed = (d - gap).max(0.0);
         if inward > allowed {
             *v += n * (inward - allowed);
         }
@@ -328,7 +333,15 @@ fn guard_near<O: AsRef<Prepared>>(
     if moving {
         v = v.clamp_norm(p.v_max + extra);
     }
-    for _ in 0..8 {
+    for k in 0..9 {
+        if k == 8 {
+            // Halving found no safe step: with an obstacle coming, the step that keeps the AUV
+            // where it is relative to the nearest moving one (within v_max).
+            if !moving || along.1.length() > p.v_max + extra {
+                break;
+            }
+            v = along.1;
+        }
         let mut clearance = cap;
         let mut enters = false;
         let mut check = |o: &Prepared, now: f64| {
@@ -373,16 +386,26 @@ fn guard_near<O: AsRef<Prepared>>(
 }
 
 /// Whether the hull (radius `r`, at hull distance `now` from `o` before its step `v`, centre
-/// distance `after` after it) touches `o` on the way. For an obstacle that moved over the tick the
-/// step is taken relative to it, from `x − moved`: an obstacle crossing a still AUV is caught too.
+/// distance `after` after it) touches `o` on the way (from clear water). The obstacle has already
+/// moved this tick (obstacles move first), so the step is tested against where it is now.
 #[inline(always)]
-pub fn touches_on_the_way(o: &Prepared, x: Vec2, v: Vec2, now: f64, after: f64, r: f64) -> bool {
+fn touches_on_the_way(o: &Prepared, x: Vec2, v: Vec2, now: f64, after: f64, r: f64) -> bool {
+    now >= 0.0 && o.path_touches(x, x + v, now + r, after, r)
+}
+
+/// Whether obstacle `o`, moving by `o.moved` at the start of this tick, swept over a hull of radius
+/// `r` standing at `x` on its way: in its own frame, the AUV went from `x + moved` to `x`.
+pub fn swept_over(o: &Prepared, x: Vec2, r: f64) -> bool {
     if o.moved == Vec2::ZERO {
-        return now >= 0.0 && o.path_touches(x, x + v, now + r, after, r);
+        return false;
     }
-    let a = x - o.moved;
-    let da = o.distance(a);
-    da >= r && o.path_touches(a, x + v, da, after, r)
+    let len = o.moved.length();
+    if o.distance_lower_bound(x) - len >= r {
+        return false;
+    }
+    let a = x + o.moved;
+    let (da, db) = (o.distance(a), o.distance(x));
+    db < r || da >= r && o.path_touches(a, x, da, db, r)
 }
 
 /// [`obstacle_step`] for an AUV whose command is not its motion: the tracker's raw step plus the

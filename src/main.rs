@@ -92,6 +92,10 @@ mod cli {
             /// How many worlds (with `--worlds`).
             #[arg(long, default_value_t = 100)]
             count: u64,
+            /// Run every seed twice, as point masses and as unicycles (`vehicle.rs`), and print
+            /// both.
+            #[arg(long, conflicts_with = "vehicle")]
+            compare_vehicles: bool,
         },
         /// Measure the engine's step cost in ns per AUV-step.
         Bench {
@@ -135,6 +139,10 @@ mod cli {
         /// in the scenario file's `params`).
         #[arg(long = "param", value_name = "NAME=VALUE")]
         params: Vec<String>,
+        /// Override the vehicle model: point-mass (the paper's) or unicycle (turn and acceleration
+        /// limits).
+        #[arg(long)]
+        vehicle: Option<String>,
     }
 
     impl Pick {
@@ -168,6 +176,10 @@ mod cli {
             if let Some(n) = self.agents {
                 s.agents = n;
                 s.start.positions = None;
+            }
+            if let Some(v) = &self.vehicle {
+                s.vehicle = shoal::vehicle::Vehicle::from_name(v)?;
+                s.version = shoal::scenario::VERSION;
             }
             for kv in &self.params {
                 let (k, val) = kv.split_once('=').ok_or_else(|| {
@@ -305,6 +317,7 @@ mod cli {
                 json,
                 worlds,
                 count,
+                compare_vehicles,
             } => {
                 if worlds.is_some() {
                     shoal::trials::check_batch(pick.seed.unwrap_or(1), count, "--seed", "--count")?;
@@ -320,7 +333,7 @@ mod cli {
                     (seeds, "seeds")
                 };
                 let mut printed = 0;
-                let progress = |done: u64| {
+                let mut progress = |done: u64| {
                     if tty {
                         eprint!("\r{done}/{total} {what}");
                         if done == total {
@@ -333,46 +346,71 @@ mod cli {
                         }
                     }
                 };
-                let (trials, title) = if worlds.is_some() {
-                    let first = pick.seed.unwrap_or(1);
-                    let make = |seed: u64| {
-                        let mut s = shoal::worlds::random_world(seed);
-                        Pick {
-                            seed: None,
-                            ..pick.clone()
-                        }
-                        .apply(&mut s)
-                        .map(|()| s)
-                    };
-                    let trials = shoal::trials::run_many(first, count, threads, progress, make)?;
-                    (trials, format!("random worlds {first}..{}", first + count))
+                let vehicles: &[Option<&str>] = if compare_vehicles {
+                    &[Some("point-mass"), Some("unicycle")]
                 } else {
-                    let s = pick.load()?;
-                    let trials = run_batch(&s, first, seeds, threads, progress)?;
-                    let title = format!(
-                        "{} ({} seeds from {}, {}, {} shape, {} AUVs)",
-                        s.name,
-                        seeds,
-                        first,
-                        s.tracker.name(),
-                        s.shape.name(),
-                        s.agents
-                    );
-                    (trials, title)
+                    &[None]
                 };
-                let stats = Stats::of(&trials);
-                if json {
+                let mut all = serde_json::Map::new();
+                for vehicle in vehicles {
+                    let pick = Pick {
+                        vehicle: vehicle.map(str::to_string).or(pick.vehicle.clone()),
+                        ..pick.clone()
+                    };
+                    let (trials, title) = if worlds.is_some() {
+                        let first = pick.seed.unwrap_or(1);
+                        let make = |seed: u64| {
+                            let mut s = shoal::worlds::random_world(seed);
+                            Pick {
+                                seed: None,
+                                ..pick.clone()
+                            }
+                            .apply(&mut s)
+                            .map(|()| s)
+                        };
+                        let trials =
+                            shoal::trials::run_many(first, count, threads, &mut progress, make)?;
+                        (trials, format!("random worlds {first}..{}", first + count))
+                    } else {
+                        let s = pick.load()?;
+                        let trials = run_batch(&s, first, seeds, threads, &mut progress)?;
+                        let title = format!(
+                            "{} ({} seeds from {}, {}, {} shape, {} AUVs)",
+                            s.name,
+                            seeds,
+                            first,
+                            s.tracker.name(),
+                            s.shape.name(),
+                            s.agents
+                        );
+                        (trials, title)
+                    };
+                    let stats = Stats::of(&trials);
+                    if json {
+                        let v = serde_json::to_value(&stats).unwrap_or_default();
+                        if !compare_vehicles {
+                            w(
+                                &mut out,
+                                &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
+                            );
+                        }
+                        all.insert(vehicle.unwrap_or("").to_string(), v);
+                    } else {
+                        let by = vehicle.map_or(String::new(), |v| format!(", vehicle {v}"));
+                        let line = format!(
+                            "{title}{by} in {:.3} s on {threads} threads\n",
+                            t0.elapsed().as_secs_f64()
+                        );
+                        w(&mut out, &line);
+                        w(&mut out, &stats.to_text());
+                    }
+                }
+                if json && compare_vehicles {
+                    let v = serde_json::Value::Object(all);
                     w(
                         &mut out,
-                        &(serde_json::to_string_pretty(&stats).unwrap_or_default() + "\n"),
+                        &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
                     );
-                } else {
-                    let line = format!(
-                        "{title} in {:.3} s on {threads} threads\n",
-                        t0.elapsed().as_secs_f64()
-                    );
-                    w(&mut out, &line);
-                    w(&mut out, &stats.to_text());
                 }
             }
             Command::Bench {

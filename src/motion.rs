@@ -222,6 +222,8 @@ impl Path {
 #[derive(Clone, Debug)]
 pub struct Mover {
     path: Path,
+    /// The tick its clock starts (0 for a motion from the file; the tick of the edit otherwise).
+    since: u64,
     start: Vec2,
     at: Vec2,
     heading: f64,
@@ -234,8 +236,8 @@ fn walk_rng(seed: u64, j: usize) -> SimRng {
 }
 
 impl Mover {
-    /// The mover of obstacle `j` (its centre at tick 0 is `start`) in a run seeded `seed`.
-    pub fn new(path: Path, start: Vec2, seed: u64, j: usize) -> Mover {
+    /// The mover of obstacle `j` (its centre at tick `since` is `start`) in a run seeded `seed`.
+    pub fn new(path: Path, start: Vec2, seed: u64, j: usize, since: u64) -> Mover {
         let mut rng = walk_rng(seed, j);
         let heading = match path {
             Path::RandomWalk { .. } => rng.range(-std::f64::consts::PI, std::f64::consts::PI),
@@ -243,6 +245,7 @@ impl Mover {
         };
         Mover {
             path,
+            since,
             start,
             at: start,
             heading,
@@ -264,6 +267,7 @@ impl Mover {
     pub fn translated(&self, d: Vec2) -> Mover {
         Mover {
             path: self.path.translated(d),
+            since: self.since,
             start: self.start + d,
             at: self.at + d,
             heading: self.heading,
@@ -273,7 +277,7 @@ impl Mover {
 
     /// The centre at `tick` (call once a tick, in order: a walk steps on each call).
     pub fn advance(&mut self, tick: u64, b: &Bounds) -> Vec2 {
-        let t = tick as f64;
+        let t = tick.saturating_sub(self.since) as f64;
         self.at = match &self.path {
             Path::Linear { velocity } => Vec2::new(
                 reflect(self.start.x + velocity.x * t, b.min.x, b.max.x),
@@ -306,7 +310,7 @@ impl Mover {
 /// `x` folded into `[lo, hi]` as a ball bouncing between two walls.
 fn reflect(x: f64, lo: f64, hi: f64) -> f64 {
     let w = hi - lo;
-    if !(w > 0.0) || !x.is_finite() {
+    if w.is_nan() || w <= 0.0 || !x.is_finite() {
         return lo.max(x.min(hi));
     }
     let z = (x - lo).rem_euclid(2.0 * w);
@@ -321,7 +325,7 @@ fn along(start: Vec2, waypoints: &[Vec2], s: f64) -> Vec2 {
         total += prev.distance(*w);
         prev = *w;
     }
-    if !(total > 0.0) || !s.is_finite() {
+    if total.is_nan() || total <= 0.0 || !s.is_finite() {
         return start;
     }
     let mut s = s.rem_euclid(2.0 * total);
@@ -360,6 +364,7 @@ mod tests {
             Vec2::new(90.0, 30.0),
             1,
             0,
+            0,
         );
         assert_eq!(m.advance(5, &world()), Vec2::new(95.0, 30.0));
         assert_eq!(m.advance(15, &world()), Vec2::new(95.0, 30.0));
@@ -372,7 +377,7 @@ mod tests {
             waypoints: vec![Vec2::new(10.0, 0.0), Vec2::new(10.0, 10.0)],
             speed: 1.0,
         };
-        let mut m = Mover::new(path, Vec2::ZERO, 1, 0);
+        let mut m = Mover::new(path, Vec2::ZERO, 1, 0, 0);
         let b = world();
         assert_eq!(m.advance(5, &b), Vec2::new(5.0, 0.0));
         assert_eq!(m.advance(15, &b), Vec2::new(10.0, 5.0));
@@ -391,6 +396,7 @@ mod tests {
             Vec2::new(60.0, 30.0),
             1,
             0,
+            0,
         );
         let q = m.advance(25, &b);
         assert!((q - Vec2::new(50.0, 40.0)).length() < 1e-9, "{q:?}");
@@ -402,6 +408,7 @@ mod tests {
             Vec2::new(5.0, 5.0),
             7,
             3,
+            0,
         );
         let mut last = w.start();
         for t in 1..5000 {
@@ -411,10 +418,10 @@ mod tests {
             last = q;
         }
         // Its own stream: another obstacle index walks elsewhere.
-        let mut other = Mover::new(w.path().clone(), Vec2::new(5.0, 5.0), 7, 4);
+        let mut other = Mover::new(w.path().clone(), Vec2::new(5.0, 5.0), 7, 4, 0);
         assert_ne!(
             other.advance(1, &b),
-            Mover::new(w.path().clone(), Vec2::new(5.0, 5.0), 7, 3).advance(1, &b)
+            Mover::new(w.path().clone(), Vec2::new(5.0, 5.0), 7, 3, 0).advance(1, &b)
         );
     }
 

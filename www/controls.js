@@ -7,6 +7,7 @@ import { refreshParams } from './params.js';
 import { resetPanels } from './panels.js';
 import { LINK_CAP, download, link, writeShared } from './share.js';
 import { vetted } from './budget.js';
+import { failSelected, syncMoving, wireMoving } from './moving.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -24,6 +25,7 @@ function showRunning() {
 /** The controls show the running scenario (after a restart of any kind). */
 export function syncControls() {
   showRunning();
+  syncMoving();
   refreshParams();
   resetPanels();
   writeShared(app.pg);
@@ -46,6 +48,7 @@ function wireCanvas() {
     canvas.setPointerCapture(ev.pointerId);
     canvas.focus();
     $('selection').textContent = pg.pointerDown(...pointerXY(ev));
+    $('motion-kind').value = pg.motionKind();
   });
   canvas.addEventListener('pointermove', (ev) => {
     try { pg.pointerMove(...pointerXY(ev)); } catch (e) { say(String(e.message || e)); }
@@ -61,6 +64,11 @@ function wireCanvas() {
       if (before === 'start' && now !== 'start') return;
       $('selection').textContent = now;
       ev.preventDefault();
+      return;
+    }
+    if (ev.key === 'f' || ev.key === 'F') {
+      ev.preventDefault();
+      failSelected();
       return;
     }
     if (EDIT_KEYS.includes(ev.key)) {
@@ -125,7 +133,10 @@ export function wire() {
     if (!pg.describe()) { say('Select an obstacle first (click it, or Select next).'); return; }
     if (attempt(() => pg.key(b.dataset.key, false))) writeShared(pg);
   }));
-  $('select-next').addEventListener('click', () => { $('selection').textContent = pg.selectNext(); });
+  $('select-next').addEventListener('click', () => {
+    $('selection').textContent = pg.selectNext();
+    $('motion-kind').value = pg.motionKind();
+  });
   $('delete').addEventListener('click', () => {
     attempt(() => pg.key('Delete', false));
     $('selection').textContent = pg.describe();
@@ -137,6 +148,7 @@ export function wire() {
   }));
   $('paper-values').addEventListener('click', () => { attempt(() => pg.paperParams()); refreshParams(); writeShared(pg); });
   wireSharing();
+  wireMoving();
   window.addEventListener('resize', layout);
 }
 

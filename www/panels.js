@@ -17,6 +17,9 @@ function fmt(v, d = 2) { return Number.isFinite(v) ? v.toFixed(d) : '—'; }
 function vec(s, k) { return `(${fmt(s[k], 2)}, ${fmt(s[k + 1], 2)})`; }
 function len(s, k) { return Math.hypot(s[k], s[k + 1]); }
 
+/** Notes the banner shows too: who failed, who leads now, an obstacle that ran into an AUV. */
+const NEWS = ['failed', 'new_leader', 'run_into'];
+
 /** New events go to the phase log and the banner (cheap: only when the count grew). */
 export function updateEvents() {
   const s = state();
@@ -28,6 +31,10 @@ export function updateEvents() {
     li.textContent = `t=${e.tick} ${e.change ? e.phase : 'note'}: ${e.why}`;
     li.dataset.kind = e.reason.kind;
     $('log').append(li);
+    if (!e.change && NEWS.includes(e.reason.kind)) {
+      const b = $('banner');
+      b.textContent = `${app.PHASES[s[S.PHASE]]} — ${e.why}`;
+    }
     if (e.change) {
       const pt = seen.phaseTicks;
       if (pt.length) pt[pt.length - 1][1] = e.tick - seen.phaseStart;

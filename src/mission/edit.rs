@@ -5,11 +5,21 @@
 use super::obstacles::{dry_run, Slot};
 use super::world::{nearest_limit, World};
 use crate::apf;
+use crate::current::Current;
 use crate::error::Error;
+use crate::motion::Path;
 use crate::obstacle::{Obstacle, Prepared};
 use crate::params::Params;
-use crate::scenario::MAX_OBSTACLES;
+use crate::scenario::{Tracker, MAX_OBSTACLES, VERSION};
 use crate::Vec2;
+
+/// The refusal of an edit of a failed AUV's wreck.
+fn wreck_refusal(j: usize, auv: usize) -> Error {
+    Error::field(
+        "obstacle",
+        format!("obstacle {j} is failed AUV {auv}: it stays where it stopped"),
+    )
+}
 
 impl World {
     /// Replaces obstacle `j` (it stays met and keeps its vortex sense). Refused, with nothing
@@ -21,9 +31,67 @@ impl World {
                 format!("no obstacle {j}: there are {}", self.slots.len()),
             ));
         };
+        if let Some(i) = old.wreck() {
+            return Err(wreck_refusal(j, i));
+        }
         self.check_obstacle(j, &o)?;
+        if let Some(m) = old.mover() {
+            let d = o.center() - old.obstacle().center();
+            m.path().translated(d).validate(
+                &format!("obstacles[{j}].motion"),
+                m.start() + d,
+                &self.setup.bounds,
+            )?;
+        }
         self.slots[j] = old.replaced(o);
         self.refresh_view();
+        Ok(())
+    }
+
+    /// Sets obstacle `j` moving along `path` from where it is now (its motion's clock starts now),
+    /// or (`None`) standing still where it is. Refused, with nothing changed, for a path that leaves
+    /// the world or a failed AUV's wreck.
+    pub fn set_motion(&mut self, j: usize, path: Option<Path>) -> Result<(), Error> {
+        let Some(old) = self.slots.get(j) else {
+            return Err(Error::field(
+                "obstacle",
+                format!("no obstacle {j}: there are {}", self.slots.len()),
+            ));
+        };
+        if let Some(i) = old.wreck() {
+            return Err(wreck_refusal(j, i));
+        }
+        let slot = match path {
+            Some(path) => {
+                path.validate(
+                    &format!("obstacles[{j}].motion"),
+                    old.obstacle().center(),
+                    &self.setup.bounds,
+                )?;
+                old.still().moving(path, self.setup.seed, j, self.tick)
+            }
+            None => old.still(),
+        };
+        self.setup.version = VERSION;
+        self.slots[j] = slot;
+        self.refresh_view();
+        Ok(())
+    }
+
+    /// Sets the water's current (`None`: still water) from the next tick on. Refused, with the
+    /// running current kept, when out of range or with the SOM tracker.
+    pub fn set_current(&mut self, current: Option<Current>) -> Result<(), Error> {
+        if let Some(c) = &current {
+            c.validate()?;
+            if self.setup.tracker != Tracker::Pso {
+                return Err(Error::field(
+                    "current",
+                    format!("needs the pso tracker, got {}", self.setup.tracker.name()),
+                ));
+            }
+        }
+        self.setup.version = VERSION;
+        self.setup.current = current;
         Ok(())
     }
 
@@ -37,7 +105,14 @@ impl World {
             ));
         }
         self.check_obstacle(j, &o)?;
-        self.slots.push(Slot::new(o));
+        // Before the wrecks, so the scenario's obstacles keep the slots' order.
+        let at = self
+            .slots
+            .iter()
+            .position(|s| s.wreck().is_some())
+            .unwrap_or(j);
+        self.slots.insert(at, Slot::new(o));
+        let j = at;
         self.refresh_view();
         Ok(j)
     }
@@ -46,6 +121,9 @@ impl World {
     pub fn remove_obstacle(&mut self, j: usize) -> Result<(), Error> {
         if j >= self.slots.len() {
             return Err(Error::field("obstacle", format!("no obstacle {j}")));
+        }
+        if let Some(i) = self.slots[j].wreck() {
+            return Err(wreck_refusal(j, i));
         }
         self.slots.remove(j);
         self.refresh_view();

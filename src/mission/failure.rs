@@ -18,6 +18,23 @@ use crate::scenario::{Tracker, VERSION};
 use crate::vehicle::Failure;
 
 impl World {
+    /// Whether AUV `i`'s key point lies where a failed AUV's hull keeps it from going (within
+    /// `r_auv + d_min + eps` of a wreck): it cannot reach it, so it counts in neither the
+    /// convergence test nor the follower watch until its key point moves on. (A leader that fails
+    /// while the formation forms leaves its wreck on the leader key point.)
+    pub(super) fn key_covered(&self, i: usize) -> bool {
+        if self.record.failed.is_empty() {
+            return false;
+        }
+        let p = &self.setup.params;
+        let key = self.formation.targets[i];
+        let reach = p.auv_radius + p.d_min + p.eps();
+        self.slots
+            .iter()
+            .filter(|s| s.wreck().is_some())
+            .any(|s| s.body().distance(key) < reach)
+    }
+
     /// Fails AUV `i` now, as if the scenario scheduled it for the next tick (so a reset or a shared
     /// link runs the same): the page's "Fail this AUV". Refused, with nothing changed, for no such
     /// AUV, one failed already, the last one working, a run that has ended, or the SOM tracker.

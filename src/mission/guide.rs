@@ -139,8 +139,13 @@ impl World {
     fn probe(&mut self, st: &mut Stepper, from: Vec2) -> Result<(), NoRoute> {
         let need = self.line_need();
         let mut scratch = std::mem::take(&mut self.guidance.route_check);
-        // Moving obstacles pass: whether a way exists is a question for the still world.
-        let still: Vec<&Slot> = self.slots.iter().filter(|s| s.mover().is_none()).collect();
+        // Moving obstacles pass, and failed AUVs are not the world's: whether a way exists is a
+        // question for the still world as drawn.
+        let still: Vec<&Slot> = self
+            .slots
+            .iter()
+            .filter(|s| s.mover().is_none() && s.wreck().is_none())
+            .collect();
         let plan = st.planner.plan(
             &still,
             self.setup.bounds,
@@ -264,6 +269,9 @@ impl World {
         // on during a detour is no failure of it.
         let at_goal = self.at_goal();
         for i in 0..self.swarm.positions.len() {
+            if self.has_failed(i) || self.key_covered(i) {
+                continue;
+            }
             let x = self.swarm.positions[i];
             let key = self.formation.key_points[self.formation.slot_of[i]];
             let e = x.distance(key);

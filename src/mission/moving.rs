@@ -10,7 +10,7 @@
 
 use super::world::World;
 use super::{Phase, Reason};
-use crate::apf::touches_on_the_way;
+use crate::apf::swept_over;
 use crate::geometry::Vec2;
 
 impl World {
@@ -28,13 +28,8 @@ impl World {
             let moved = self.slots[j].advance(tick, &bounds);
             any |= moved != Vec2::ZERO;
             let body = self.slots[j].body();
-            let hit = (0..self.swarm.positions.len()).find(|&i| {
-                let x = self.swarm.positions[i];
-                !self.has_failed(i) && body.distance_lower_bound(x) - moved.length() < r && {
-                    let d = body.distance(x);
-                    d < r || touches_on_the_way(body, x, Vec2::ZERO, d - r, d, r)
-                }
-            });
+            let hit = (0..self.swarm.positions.len())
+                .find(|&i| !self.has_failed(i) && swept_over(body, self.swarm.positions[i], r));
             let was = self.slots[j].touching();
             self.slots[j].set_touching(hit.is_some());
             if let (Some(auv), false) = (hit, was) {

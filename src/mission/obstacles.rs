@@ -52,10 +52,11 @@ impl Slot {
         }
     }
 
-    /// This obstacle, moving along `path` from where it is (obstacle `j` of a run seeded `seed`).
-    pub(super) fn moving(&self, path: Path, seed: u64, j: usize) -> Slot {
+    /// This obstacle, moving along `path` from where it is (obstacle `j` of a run seeded `seed`),
+    /// its motion's clock starting at tick `since`.
+    pub(super) fn moving(&self, path: Path, seed: u64, j: usize, since: u64) -> Slot {
         let origin = self.origin().clone();
-        let mover = Mover::new(path, origin.center(), seed, j);
+        let mover = Mover::new(path, origin.center(), seed, j, since);
         Slot {
             moving: Some(Box::new(Moving {
                 origin,

@@ -24,6 +24,8 @@ pub struct Stepper {
     pub(super) assigned: Vec<usize>,
     /// The current at each AUV this tick (empty in still water).
     drift: Vec<Vec2>,
+    /// `covered[i]`: AUV i's key point is under a failed AUV's hull (empty with no failures).
+    covered: Vec<bool>,
     pub(super) points: Vec<Vec2>,
     pub(super) hungarian: Hungarian,
     som: SomScratch,
@@ -275,11 +277,17 @@ impl World {
 
     /// Measures this tick: errors, clearance, separation, convergence, the history and the hash.
     pub(super) fn measure(&mut self, st: &mut Stepper) {
+        st.covered.clear();
+        if !self.record.failed.is_empty() {
+            st.covered
+                .extend((0..self.agents()).map(|i| self.key_covered(i)));
+        }
         let p = &self.setup.params;
         let s = &mut self.swarm;
         let key_points = &self.formation.key_points;
         let som = self.setup.tracker != Tracker::Pso;
         let moving = self.slots.iter().any(|o| o.mover().is_some());
+        let covered = |i: usize| st.covered.get(i).copied().unwrap_or(false);
         let mut max_e: f64 = 0.0;
         let mut sum_e = 0.0;
         let cap = p.influence_distance + p.auv_radius;
@@ -293,7 +301,9 @@ impl World {
                 continue;
             }
             let e = s.errors[i];
-            max_e = max_e.max(e);
+            if !covered(i) {
+                max_e = max_e.max(e);
+            }
             sum_e += e;
             let c = s.clearance[i];
             if c < p.auv_radius
@@ -348,23 +358,23 @@ impl World {
 /// Whether the hull touched an obstacle on its way this tick, from `x − v` to `x`, with both ends
 /// clear (`c` the clearance at `x`, a lower bound): a collision a test of tick ends would miss. It
 /// is measured apart from the guard that prevents it, so `collisions` is a check, not a promise.
-///
-/// The step is taken relative to each obstacle (from `x − v − moved`): one that moved over the tick
-/// and crossed the AUV is caught too.
+/// With moving obstacles (`moving`), an obstacle that swept over the AUV before it stepped (they
+/// move first) counts too.
 fn swept_contact(slots: &[Slot], x: Vec2, v: Vec2, c: f64, p: &Params, moving: bool) -> bool {
     let r = p.auv_radius;
     let len = v.length();
-    if c - len >= r && !moving {
+    let start = x - v;
+    if moving && slots.iter().any(|o| apf::swept_over(o.body(), start, r)) {
+        return true;
+    }
+    if c - len >= r {
         return false;
     }
     slots.iter().any(|o| {
         let o = o.body();
-        let rel = v + o.moved;
-        let len = rel.length();
         o.distance_lower_bound(x) - len < r && {
-            let a = x - rel;
-            let (da, db) = (o.distance(a), o.distance(x));
-            da >= r && db >= r && o.path_touches(a, x, da, db, r)
+            let (da, db) = (o.distance(start), o.distance(x));
+            da >= r && db >= r && o.path_touches(start, x, da, db, r)
         }
     })
 }

@@ -174,7 +174,7 @@ impl World {
             .collect();
         for m in motions {
             let j = m.obstacle;
-            slots[j] = slots[j].moving(m.path, scenario.seed, j);
+            slots[j] = slots[j].moving(m.path, scenario.seed, j, 0);
         }
         let n = scenario.agents;
         let mut rng = SimRng::new(scenario.seed);

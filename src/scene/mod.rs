@@ -8,9 +8,11 @@
 //! virtual formation, vehicles, paths, axes, the goal); `world.rs` puts a whole world together with
 //! its overlays (the heat map, forces, PSO terms).
 
+mod moving;
 mod parts;
 mod world;
 
+pub use moving::*;
 pub use parts::*;
 pub use world::*;
 
@@ -66,6 +68,8 @@ pub mod palette {
     pub const GRID: Color = Color::rgb(0xe3, 0xe3, 0xe3);
     /// The APF direction arrow.
     pub const FIELD: Color = Color::rgb(0x8e, 0x24, 0xaa);
+    /// The current's arrows.
+    pub const CURRENT: Color = Color::rgb(0x2b, 0x7a, 0xa8);
     /// Per-AUV colours, cycled.
     pub const AUV: [Color; 8] = [
         Color::rgb(0x1b, 0x9e, 0x4b),

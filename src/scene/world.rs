@@ -25,6 +25,8 @@ pub struct Overlays {
     pub forces: bool,
     /// PSO terms: each AUV's `pbest` and a line to its key point; the watched AUV's four terms.
     pub pso_terms: bool,
+    /// The current's arrows and the moving obstacles' paths (when there are any).
+    pub current: bool,
 }
 
 impl Default for Overlays {
@@ -38,13 +40,14 @@ impl Default for Overlays {
             heat_map: false,
             forces: false,
             pso_terms: false,
+            current: true,
         }
     }
 }
 
 impl Overlays {
     /// The overlays' names, as the page and [`Overlays::set`] use them.
-    pub const NAMES: [&'static str; 8] = [
+    pub const NAMES: [&'static str; 9] = [
         "trails",
         "formation",
         "rings",
@@ -53,6 +56,7 @@ impl Overlays {
         "heat",
         "forces",
         "pso",
+        "current",
     ];
 
     /// Switches an overlay by its name (one of [`Overlays::NAMES`]).
@@ -66,6 +70,7 @@ impl Overlays {
             "heat" => &mut self.heat_map,
             "forces" => &mut self.forces,
             "pso" => &mut self.pso_terms,
+            "current" => &mut self.current,
             _ => {
                 return Err(crate::Error::field(
                     "overlay",
@@ -162,14 +167,31 @@ pub fn draw_world(
             Style::stroke(palette::FIELD, 1.5).dashed(3.0, 2.0),
         );
     }
+    if ov.current {
+        push_motions(scene, view, world);
+        push_current(scene, view, world);
+    }
+    // A unicycle points where it heads; a point mass where it went.
+    let headings: Vec<Vec2>;
+    let pointing = if world.headings().is_empty() {
+        world.velocities()
+    } else {
+        headings = world
+            .headings()
+            .iter()
+            .map(|h| Vec2::from_heading(*h))
+            .collect();
+        &headings
+    };
     push_vehicles(
         scene,
         view,
         world.positions(),
-        Some(world.velocities()),
+        Some(pointing),
         p.auv_radius,
         ov.labels,
     );
+    push_failed(scene, view, world);
     if ov.forces {
         push_forces(scene, view, world);
     }

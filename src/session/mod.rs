@@ -11,6 +11,7 @@
 //! world: obstacles, goal, parameters), which writes the change back into the scenario a reset
 //! returns to and bumps the field version.
 
+mod moving;
 mod pointer;
 mod state;
 
@@ -57,6 +58,8 @@ pub struct Session {
     placing: Option<Vec<Vec2>>,
     /// Bumped by every change to what the potential field depends on (a cache key).
     field_version: u64,
+    /// Failed AUVs when the caches were last drawn.
+    wrecks: usize,
     state: Vec<f64>,
     /// The run's trajectory so far, for the trajectory export (bounded memory).
     trace: TraceLog,
@@ -81,6 +84,7 @@ impl Session {
             drag: None,
             placing: None,
             field_version: 0,
+            wrecks: 0,
             state: vec![0.0; slot::LEN],
         };
         session.pack();
@@ -119,6 +123,7 @@ impl Session {
         self.world = World::new(s.clone())?;
         self.trace = TraceLog::starting(&self.world);
         self.initial = s;
+        self.wrecks = 0;
         self.field_version += 1;
         self.selected = None;
         self.drag = None;
@@ -144,6 +149,10 @@ impl Session {
         self.initial.obstacles = now.obstacles;
         self.initial.goal = now.goal;
         self.initial.params = now.params;
+        self.initial.version = now.version;
+        self.initial.current = now.current;
+        self.initial.motions = now.motions;
+        self.initial.failures = now.failures;
         self.field_version += 1;
         self.pack();
         Ok(out)
@@ -261,6 +270,12 @@ impl Session {
             self.stepper.step(&mut self.world);
             self.trace.record(&self.world);
             ran += 1;
+        }
+        // Moving obstacles and new wrecks change what the field caches drew.
+        let moving = self.world.obstacles().iter().any(|o| o.mover().is_some());
+        if ran > 0 && (moving || self.world.failed().len() != self.wrecks) {
+            self.wrecks = self.world.failed().len();
+            self.field_version += 1;
         }
         self.pack();
         ran

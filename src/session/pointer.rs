@@ -18,6 +18,8 @@ pub enum Pick {
     Goal,
     /// The start (the leader's start and the start box with it).
     Start,
+    /// AUV `i` (to fail it; it is not dragged).
+    Auv(usize),
 }
 
 /// Pick radius around the goal and the start, px; obstacles are hit within half of it.
@@ -38,6 +40,18 @@ impl Session {
         let tol = HIT_PX / self.view().scale;
         if at.distance(self.world.goal()) <= tol {
             return Some(Pick::Goal);
+        }
+        let hover = HOVER_PX / self.view().scale;
+        let auv = self
+            .world
+            .positions()
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i, p.distance(at)))
+            .filter(|(i, d)| *d <= hover && !self.world.has_failed(*i))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, _)) = auv {
+            return Some(Pick::Auv(i));
         }
         for (j, o) in self.world.obstacles().iter().enumerate().rev() {
             if o.body().distance(at) <= tol * 0.5 {
@@ -61,6 +75,7 @@ impl Session {
             Pick::Obstacle(j) => self.world.obstacle(j).map_or(Vec2::ZERO, |o| o.center()),
             Pick::Goal => self.world.goal(),
             Pick::Start => self.initial.start.leader,
+            Pick::Auv(i) => self.world.positions().get(i).copied().unwrap_or(Vec2::ZERO),
         }
     }
 
@@ -76,7 +91,13 @@ impl Session {
             return format!("key point {} placed", pts.len());
         }
         self.selected = self.hit(at);
-        self.drag = self.selected.map(|p| (p, at));
+        if let Some(Pick::Auv(i)) = self.selected {
+            self.world.set_watch(i);
+        }
+        self.drag = self
+            .selected
+            .filter(|p| !matches!(p, Pick::Auv(_)))
+            .map(|p| (p, at));
         self.describe()
     }
 
@@ -133,6 +154,7 @@ impl Session {
                 self.selected = sel;
                 Ok(())
             }
+            Pick::Auv(_) => Ok(()),
         }
     }
 
@@ -151,6 +173,14 @@ impl Session {
                 .map_or_else(String::new, |o| format!("obstacle {j} ({})", o.kind())),
             Some(Pick::Goal) => "goal".into(),
             Some(Pick::Start) => "start".into(),
+            Some(Pick::Auv(i)) => {
+                let role = if self.world.leader() == i {
+                    ", the leader"
+                } else {
+                    ""
+                };
+                format!("AUV {i}{role} (F fails it)")
+            }
             None => String::new(),
         }
     }
@@ -162,7 +192,7 @@ impl Session {
             None => 0,
             Some(Pick::Obstacle(j)) => j + 1,
             Some(Pick::Goal) => m + 1,
-            Some(Pick::Start) => 0,
+            Some(Pick::Start) | Some(Pick::Auv(_)) => 0,
         };
         self.selected = Some(match k {
             k if k < m => Pick::Obstacle(k),
@@ -187,6 +217,12 @@ impl Session {
             "ArrowDown" => Some(Vec2::new(0.0, -d)),
             _ => None,
         };
+        if let Pick::Auv(_) = pick {
+            if key == "f" || key == "F" {
+                self.fail_selected()?;
+            }
+            return Ok(());
+        }
         if let Some(delta) = delta {
             return self.move_pick(pick, delta);
         }

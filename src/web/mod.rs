@@ -436,6 +436,48 @@ impl Playground {
         self.s.key(key, big).map_err(js)
     }
 
+    /// Sets the current (`none`, `uniform`, `tidal`, `shear`, `eddies`) at `speed` m/tick towards
+    /// `direction_deg`, live. On error the running current stays.
+    #[wasm_bindgen(js_name = setCurrent)]
+    pub fn set_current(
+        &mut self,
+        kind: &str,
+        speed: f64,
+        direction_deg: f64,
+    ) -> Result<(), JsError> {
+        self.s.set_current(kind, speed, direction_deg).map_err(js)
+    }
+
+    /// The current as `{"kind", "speed", "direction_deg"}`.
+    #[wasm_bindgen(js_name = currentJson)]
+    pub fn current_json(&self) -> String {
+        self.s.current_json()
+    }
+
+    /// Sets the selected obstacle moving (`none`, `linear`, `patrol`, `orbit`, `random-walk`) at
+    /// `speed` m/tick, live.
+    #[wasm_bindgen(js_name = setMotion)]
+    pub fn set_motion(&mut self, kind: &str, speed: f64) -> Result<(), JsError> {
+        self.s.set_motion(kind, speed).map_err(js)
+    }
+
+    /// The selected obstacle's motion kind (`none` if it stands still).
+    #[wasm_bindgen(js_name = motionKind)]
+    pub fn motion_kind(&self) -> String {
+        self.s.motion_kind().to_string()
+    }
+
+    /// Fails the selected AUV now; returns what happened in words.
+    #[wasm_bindgen(js_name = failSelected)]
+    pub fn fail_selected(&mut self) -> Result<String, JsError> {
+        self.s.fail_selected().map_err(js)
+    }
+
+    /// The AUV that leads now.
+    pub fn leader(&self) -> usize {
+        self.s.world().leader()
+    }
+
     /// Adds an obstacle of a kind and selects it; returns the selection in words.
     #[wasm_bindgen(js_name = addObstacle)]
     pub fn add_obstacle(&mut self, kind: &str) -> Result<String, JsError> {

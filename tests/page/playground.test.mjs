@@ -362,6 +362,94 @@ test('a link beyond the work budget asks first, and the page answers clicks all 
   await p.close();
 });
 
+/** AUV positions now, from the page's own trajectory log (its last rows). */
+async function positions(p = page) {
+  return p.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const rows = app.pg.trajectoryCsv().trim().split('\n').slice(1).map((r) => r.split(','));
+    const last = rows[rows.length - 1][0];
+    return rows.filter((r) => r[0] === last).map((r) => [Number(r[2]), Number(r[3])]);
+  });
+}
+
+test('the current is set through its labelled controls, drifts the run and is drawn', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByLabel('Current', { exact: true }).selectOption('uniform');
+  await page.getByLabel('Current direction (°)').fill('-90');
+  await page.getByLabel('Current speed (m/tick)').fill('0.12');
+  const s = await sharedScenario();
+  assert.equal(s.version, 2);
+  assert.equal(s.current.kind, 'uniform');
+  assert.ok(Math.abs(s.current.velocity[1] + 0.12) < 1e-9 && Math.abs(s.current.velocity[0]) < 1e-9, JSON.stringify(s.current));
+  // The overlay draws it: the canvas differs with and without it.
+  const canvas = page.locator('#world');
+  const on = await canvas.screenshot();
+  await page.getByLabel('Current and moving paths').uncheck();
+  const off = await canvas.screenshot();
+  assert.notDeepEqual(on, off);
+  await page.getByLabel('Current and moving paths').check();
+  await page.screenshot({ path: `${SHOTS}current.png` });
+  // A current past what an AUV can stem ends the run with the reason, by name.
+  await page.getByLabel('Current speed (m/tick)').fill('0.4');
+  await page.getByRole('button', { name: 'Play' }).click();
+  await page.waitForFunction(() => document.getElementById('banner').dataset.phase === 'stalled', null, { timeout: 10000 });
+  assert.match(await page.locator('#banner').textContent(), /faster than it can move through the water/);
+});
+
+test('"Fail this AUV" on the leader elects a new one and the banner says so', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const s = await sharedScenario();
+  const [x, y] = (await positions())[0];
+  const at = await toPage(page, s, x, y);
+  await page.mouse.click(at.x, at.y);
+  assert.match(await page.locator('#selection').textContent(), /^AUV 0, the leader/);
+  await page.getByRole('button', { name: 'Fail this AUV' }).click();
+  const banner = await page.locator('#banner').textContent();
+  assert.match(banner, /AUV \d leads now \(AUV 0 failed\)/);
+  const log = await page.locator('#log').textContent();
+  assert.match(log, /AUV 0 failed at/);
+  const after = await sharedScenario();
+  assert.equal(after.failures.length, 1);
+  assert.equal(after.failures[0].auv, 0);
+  // The key does the same for another AUV; a failed one cannot fail twice.
+  const [x1, y1] = (await positions())[2];
+  const at1 = await toPage(page, s, x1, y1);
+  await page.mouse.click(at1.x, at1.y);
+  await page.keyboard.press('f');
+  assert.equal((await sharedScenario()).failures.length, 2);
+  await page.getByRole('button', { name: 'Play' }).click();
+  await page.waitForTimeout(500);
+  await page.screenshot({ path: `${SHOTS}failed.png` });
+});
+
+test('a moving obstacle dragged takes its path along', async () => {
+  await page.getByLabel('Preset').selectOption('moving-obstacles');
+  await page.waitForTimeout(400);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const s = await sharedScenario();
+  assert.equal(s.motions[0].obstacle, 2);
+  // The patrol has moved from its start: drag it where it is now (the file keeps its start).
+  await page.waitForTimeout(300);
+  const here = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    return Array.from(app.pg.obstacleCenter(2));
+  });
+  assert.notDeepEqual(here, centre(s.obstacles[2]));
+  const from = await toPage(page, s, ...here);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(from.x - 4 * k, from.y);
+  await page.mouse.up();
+  const moved = await sharedScenario();
+  const dx = -40 / from.scale;
+  assert.ok(Math.abs(centre(moved.obstacles[2])[0] - centre(s.obstacles[2])[0] - dx) < 0.05, 'the obstacle moved');
+  assert.ok(Math.abs(moved.motions[0].path.waypoints[0][0] - s.motions[0].path.waypoints[0][0] - dx) < 0.05, 'its path moved with it');
+  assert.equal(await page.getByLabel('Selected obstacle moves').inputValue(), 'patrol');
+  // Its motion is edited through its label: stopped, it stands where it is.
+  await page.getByLabel('Selected obstacle moves').selectOption('none');
+  assert.equal((await sharedScenario()).motions, undefined);
+});
+
 test('a phone-sized screen gets a usable layout', async () => {
   const p = await open(URL, { width: 390, height: 844 });
   const box = await p.locator('#world').boundingBox();
