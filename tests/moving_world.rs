@@ -407,3 +407,56 @@ fn print_moving_worlds() {
         }
     }
 }
+
+#[test]
+fn the_playground_sets_currents_motions_and_failures_and_a_refusal_changes_nothing() {
+    use shoal::Session;
+    let mut s = Session::from_preset("paper").unwrap();
+    let mut twin = Session::from_preset("paper").unwrap();
+    s.step(120);
+    twin.step(120);
+    // Refused: out of range, unknown kind, nothing selected. The run goes on bit for bit.
+    let e = s.set_current("uniform", 99.0, 0.0).unwrap_err();
+    assert_eq!(e.field.as_deref(), Some("current.speed"));
+    assert!(s.set_current("vortex", 0.1, 0.0).is_err());
+    assert_eq!(
+        s.set_motion("orbit", 0.05).unwrap_err().field.as_deref(),
+        Some("motion")
+    );
+    assert_eq!(s.fail_selected().unwrap_err().field.as_deref(), Some("auv"));
+    s.step(50);
+    twin.step(50);
+    assert_eq!(s.hash_hex(), twin.hash_hex());
+    // Accepted: each is in the scenario a reset returns to.
+    s.set_current("tidal", 0.1, -90.0).unwrap();
+    let c: serde_json::Value = serde_json::from_str(&s.current_json()).unwrap();
+    assert_eq!(c["kind"], "tidal");
+    assert!((c["speed"].as_f64().unwrap() - 0.1).abs() < 1e-12);
+    assert!((c["direction_deg"].as_f64().unwrap() + 90.0).abs() < 1e-9);
+    s.select_next();
+    s.set_motion("orbit", 0.05).unwrap();
+    assert_eq!(s.motion_kind(), "orbit");
+    let px = s.view().px(s.world().positions()[0]);
+    s.pointer_down(px);
+    s.pointer_up();
+    assert!(
+        s.describe().starts_with("AUV 0, the leader"),
+        "{}",
+        s.describe()
+    );
+    s.fail_selected().unwrap();
+    assert_ne!(s.world().leader(), 0);
+    assert_eq!(s.fail_selected().unwrap_err().field.as_deref(), Some("auv"));
+    let scenario = s.scenario().clone();
+    assert_eq!(scenario.version, 2);
+    assert_eq!(scenario.current.as_ref().map(|c| c.kind()), Some("tidal"));
+    assert_eq!(scenario.motions.len(), 1);
+    assert_eq!(scenario.failures, vec![Failure { auv: 0, step: 171 }]);
+    // The failed AUV's wreck is not an obstacle to move.
+    let wreck = s.world().obstacles().len() - 1;
+    let mut w = s.world().clone();
+    let moved = w.obstacle(wreck).unwrap().translated(Vec2::X);
+    let e = w.set_obstacle(wreck, moved).unwrap_err();
+    assert!(e.message.contains("failed AUV 0"), "{e}");
+    assert!(w.remove_obstacle(wreck).is_err());
+}

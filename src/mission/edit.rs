@@ -13,27 +13,29 @@ use crate::params::Params;
 use crate::scenario::{Tracker, MAX_OBSTACLES, VERSION};
 use crate::Vec2;
 
-/// The refusal of an edit of a failed AUV's wreck.
-fn wreck_refusal(j: usize, auv: usize) -> Error {
-    Error::field(
-        "obstacle",
-        format!("obstacle {j} is failed AUV {auv}: it stays where it stopped"),
-    )
-}
-
 impl World {
-    /// Replaces obstacle `j` (it stays met and keeps its vortex sense). Refused, with nothing
-    /// changed, when the new obstacle is invalid or would sit on an AUV or on the goal.
-    pub fn set_obstacle(&mut self, j: usize, o: Obstacle) -> Result<(), Error> {
-        let Some(old) = self.slots.get(j) else {
+    /// Obstacle `j`, if there is one and it is not a failed AUV's wreck (which stays where it
+    /// stopped).
+    fn editable(&self, j: usize) -> Result<&Slot, Error> {
+        let Some(slot) = self.slots.get(j) else {
             return Err(Error::field(
                 "obstacle",
                 format!("no obstacle {j}: there are {}", self.slots.len()),
             ));
         };
-        if let Some(i) = old.wreck() {
-            return Err(wreck_refusal(j, i));
+        if let Some(auv) = slot.wreck() {
+            return Err(Error::field(
+                "obstacle",
+                format!("obstacle {j} is failed AUV {auv}: it stays where it stopped"),
+            ));
         }
+        Ok(slot)
+    }
+
+    /// Replaces obstacle `j` (it stays met and keeps its vortex sense). Refused, with nothing
+    /// changed, when the new obstacle is invalid or would sit on an AUV or on the goal.
+    pub fn set_obstacle(&mut self, j: usize, o: Obstacle) -> Result<(), Error> {
+        let old = self.editable(j)?;
         self.check_obstacle(j, &o)?;
         if let Some(m) = old.mover() {
             let d = o.center() - old.obstacle().center();
@@ -52,15 +54,7 @@ impl World {
     /// or (`None`) standing still where it is. Refused, with nothing changed, for a path that leaves
     /// the world or a failed AUV's wreck.
     pub fn set_motion(&mut self, j: usize, path: Option<Path>) -> Result<(), Error> {
-        let Some(old) = self.slots.get(j) else {
-            return Err(Error::field(
-                "obstacle",
-                format!("no obstacle {j}: there are {}", self.slots.len()),
-            ));
-        };
-        if let Some(i) = old.wreck() {
-            return Err(wreck_refusal(j, i));
-        }
+        let old = self.editable(j)?;
         let slot = match path {
             Some(path) => {
                 path.validate(
@@ -119,12 +113,7 @@ impl World {
 
     /// Removes obstacle `j`.
     pub fn remove_obstacle(&mut self, j: usize) -> Result<(), Error> {
-        if j >= self.slots.len() {
-            return Err(Error::field("obstacle", format!("no obstacle {j}")));
-        }
-        if let Some(i) = self.slots[j].wreck() {
-            return Err(wreck_refusal(j, i));
-        }
+        self.editable(j)?;
         self.slots.remove(j);
         self.refresh_view();
         Ok(())

@@ -56,18 +56,8 @@ pub fn push_motions(scene: &mut Scene, view: &View, world: &World) {
         };
         match m.path() {
             Path::Patrol { waypoints, .. } => {
-                let points = std::iter::once(m.start())
-                    .chain(waypoints.iter().copied())
-                    .map(|q| view.px(q))
-                    .collect();
-                scene.push(
-                    Layer::Formation,
-                    Prim::Path {
-                        points,
-                        closed: false,
-                    },
-                    style,
-                );
+                let points = std::iter::once(m.start()).chain(waypoints.iter().copied());
+                push_open_path(scene, view, points, style);
             }
             Path::Orbit { center, .. } => {
                 scene.push(

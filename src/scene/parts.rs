@@ -259,6 +259,24 @@ pub fn push_vehicles(
     }
 }
 
+/// An open polyline through world points, on the formation layer (routes, detours, patrols).
+pub fn push_open_path(
+    scene: &mut Scene,
+    view: &View,
+    points: impl Iterator<Item = Vec2>,
+    style: Style,
+) {
+    let points = points.map(|q| view.px(q)).collect();
+    scene.push(
+        Layer::Formation,
+        Prim::Path {
+            points,
+            closed: false,
+        },
+        style,
+    );
+}
+
 /// Most points drawn per path (longer histories are thinned evenly, keeping the last point).
 pub const MAX_PATH_POINTS: usize = 512;
 

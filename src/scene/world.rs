@@ -143,16 +143,11 @@ pub fn draw_world(
     );
     for (from, corners, color) in routes {
         if !corners.is_empty() {
-            let points = std::iter::once(from)
-                .chain(corners.iter().copied())
-                .map(|q| view.px(q))
-                .collect();
-            scene.push(
-                Layer::Formation,
-                Prim::Path {
-                    points,
-                    closed: false,
-                },
+            let points = std::iter::once(from).chain(corners.iter().copied());
+            push_open_path(
+                scene,
+                view,
+                points,
                 Style::stroke(color, 2.0).dashed(6.0, 3.0),
             );
         }

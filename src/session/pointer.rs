@@ -35,33 +35,39 @@ const TURN_DEG: f64 = 10.0;
 
 impl Session {
     /// What lies under world point `at` within the pick tolerance: the goal first, then the
-    /// obstacles from the top (last drawn) down, then the start.
+    /// obstacles from the top (last drawn) down, then the start or a working AUV, the nearer.
     pub fn hit(&self, at: Vec2) -> Option<Pick> {
         let tol = HIT_PX / self.view().scale;
         if at.distance(self.world.goal()) <= tol {
             return Some(Pick::Goal);
-        }
-        let hover = HOVER_PX / self.view().scale;
-        let auv = self
-            .world
-            .positions()
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (i, p.distance(at)))
-            .filter(|(i, d)| *d <= hover && !self.world.has_failed(*i))
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((i, _)) = auv {
-            return Some(Pick::Auv(i));
         }
         for (j, o) in self.world.obstacles().iter().enumerate().rev() {
             if o.body().distance(at) <= tol * 0.5 {
                 return Some(Pick::Obstacle(j));
             }
         }
-        if at.distance(self.initial.start.leader) <= tol {
-            return Some(Pick::Start);
+        // An AUV or the start, whichever is nearer (the AUVs start about the start).
+        let start = at.distance(self.initial.start.leader);
+        let auv = self.auv_under(at).filter(|&i| !self.world.has_failed(i));
+        match auv {
+            Some(i) if self.world.positions()[i].distance(at) < start => Some(Pick::Auv(i)),
+            _ if start <= tol => Some(Pick::Start),
+            Some(i) => Some(Pick::Auv(i)),
+            None => None,
         }
-        None
+    }
+
+    /// The AUV nearest world point `at` within the hover tolerance.
+    fn auv_under(&self, at: Vec2) -> Option<usize> {
+        let tol = HOVER_PX / self.view().scale;
+        self.world
+            .positions()
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i, p.distance(at)))
+            .filter(|(_, d)| *d <= tol)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
     }
 
     /// The selection.
@@ -111,16 +117,7 @@ impl Session {
             self.drag = Some((pick, at));
             return Ok(());
         }
-        let tol = HOVER_PX / self.view().scale;
-        let under = self
-            .world
-            .positions()
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (i, p.distance(at)))
-            .filter(|(_, d)| *d <= tol)
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((i, _)) = under {
+        if let Some(i) = self.auv_under(at) {
             self.world.set_watch(i);
         }
         Ok(())
