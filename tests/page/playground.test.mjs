@@ -289,7 +289,11 @@ test('links saved on 2026-12-15 open: both versions, the same scenario', async (
     const p = await open(`${URL}#${fragment}`);
     assert.equal(await p.locator('#message').textContent(), '', fragment.slice(0, 3));
     const s = await sharedScenario(p);
-    for (const [k, v] of Object.entries(saved.carries)) assert.deepEqual(s[k], v, k);
+    for (const [k, v] of Object.entries(saved.carries)) {
+      // Parameters added since that day join with their defaults; every saved one keeps its value.
+      if (k === 'params') for (const [n, x] of Object.entries(v)) assert.deepEqual(s.params[n], x, n);
+      else assert.deepEqual(s[k], v, k);
+    }
     await p.close();
   }
   assert.ok(saved.v2.length < 0.6 * saved.v1.length, 'version 2 is compressed');
