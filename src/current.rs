@@ -36,7 +36,7 @@ pub struct Vortex {
 
 /// A current field.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "kebab-case", try_from = "CurrentFile")]
 pub enum Current {
     /// The same flow everywhere, always.
     Uniform {
@@ -66,6 +66,63 @@ pub enum Current {
         /// The vortices.
         vortices: Vec<Vortex>,
     },
+}
+
+/// A current as a file holds it, read flat (`tagged.rs`).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentFile {
+    kind: String,
+    velocity: Option<Vec2>,
+    amplitude: Option<f64>,
+    period: Option<f64>,
+    center: Option<Vec2>,
+    width: Option<f64>,
+    vortices: Option<Vec<Vortex>>,
+}
+
+impl TryFrom<CurrentFile> for Current {
+    type Error = String;
+    fn try_from(f: CurrentFile) -> Result<Current, String> {
+        use crate::tagged::{need, only, unknown};
+        let k = f.kind.as_str();
+        let what = "current";
+        let present = [
+            ("velocity", f.velocity.is_some()),
+            ("amplitude", f.amplitude.is_some()),
+            ("period", f.period.is_some()),
+            ("center", f.center.is_some()),
+            ("width", f.width.is_some()),
+            ("vortices", f.vortices.is_some()),
+        ];
+        let allowed: &[&str] = match k {
+            "uniform" => &["velocity"],
+            "tidal" => &["velocity", "amplitude", "period"],
+            "shear" => &["velocity", "center", "width"],
+            "eddies" => &["vortices"],
+            _ => return Err(unknown(what, k, &Current::KINDS)),
+        };
+        only(what, k, &present, allowed)?;
+        let velocity = || need(f.velocity, k, what, "velocity");
+        Ok(match k {
+            "uniform" => Current::Uniform {
+                velocity: velocity()?,
+            },
+            "tidal" => Current::Tidal {
+                velocity: velocity()?,
+                amplitude: need(f.amplitude, k, what, "amplitude")?,
+                period: need(f.period, k, what, "period")?,
+            },
+            "shear" => Current::Shear {
+                velocity: velocity()?,
+                center: need(f.center, k, what, "center")?,
+                width: need(f.width, k, what, "width")?,
+            },
+            _ => Current::Eddies {
+                vortices: need(f.vortices, k, what, "vortices")?,
+            },
+        })
+    }
 }
 
 impl Current {

@@ -58,6 +58,7 @@ pub mod plot;
 pub mod report;
 pub mod scene;
 pub mod svg;
+pub mod tagged;
 pub mod trace;
 pub mod trials;
 #[cfg(target_arch = "wasm32")]

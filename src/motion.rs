@@ -23,7 +23,7 @@ pub const MAX_SPEED: f64 = 20.0;
 
 /// The path an obstacle's centre follows.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "kebab-case", try_from = "PathFile")]
 pub enum Path {
     /// Constant velocity, reflecting at the world's edges.
     Linear {
@@ -61,6 +61,62 @@ pub struct Motion {
     pub obstacle: usize,
     /// Its path.
     pub path: Path,
+}
+
+/// A path as a file holds it, read flat (`tagged.rs`).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathFile {
+    kind: String,
+    velocity: Option<Vec2>,
+    waypoints: Option<Vec<Vec2>>,
+    speed: Option<f64>,
+    center: Option<Vec2>,
+    period: Option<f64>,
+    turn: Option<f64>,
+}
+
+impl TryFrom<PathFile> for Path {
+    type Error = String;
+    fn try_from(f: PathFile) -> Result<Path, String> {
+        use crate::tagged::{need, only, unknown};
+        let k = f.kind.as_str();
+        let what = "motion";
+        let present = [
+            ("velocity", f.velocity.is_some()),
+            ("waypoints", f.waypoints.is_some()),
+            ("speed", f.speed.is_some()),
+            ("center", f.center.is_some()),
+            ("period", f.period.is_some()),
+            ("turn", f.turn.is_some()),
+        ];
+        let allowed: &[&str] = match k {
+            "linear" => &["velocity"],
+            "patrol" => &["waypoints", "speed"],
+            "orbit" => &["center", "period"],
+            "random-walk" => &["speed", "turn"],
+            _ => return Err(unknown(what, k, &Path::KINDS)),
+        };
+        only(what, k, &present, allowed)?;
+        let speed = || need(f.speed, k, what, "speed");
+        Ok(match k {
+            "linear" => Path::Linear {
+                velocity: need(f.velocity, k, what, "velocity")?,
+            },
+            "patrol" => Path::Patrol {
+                waypoints: need(f.waypoints, k, what, "waypoints")?,
+                speed: speed()?,
+            },
+            "orbit" => Path::Orbit {
+                center: need(f.center, k, what, "center")?,
+                period: need(f.period, k, what, "period")?,
+            },
+            _ => Path::RandomWalk {
+                speed: speed()?,
+                turn: need(f.turn, k, what, "turn")?,
+            },
+        })
+    }
 }
 
 impl Path {

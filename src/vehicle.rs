@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 /// How the AUVs move.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "kebab-case", try_from = "VehicleFile")]
 pub enum Vehicle {
     /// The paper's: the tracker's step is the motion.
     #[default]
@@ -28,6 +28,39 @@ pub enum Vehicle {
         /// Largest change of speed a tick, m/tick².
         accel: f64,
     },
+}
+
+/// A vehicle as a file holds it, read flat (`tagged.rs`).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleFile {
+    kind: String,
+    turn_rate: Option<f64>,
+    accel: Option<f64>,
+}
+
+impl TryFrom<VehicleFile> for Vehicle {
+    type Error = String;
+    fn try_from(f: VehicleFile) -> Result<Vehicle, String> {
+        use crate::tagged::{need, only, unknown};
+        let k = f.kind.as_str();
+        let what = "vehicle";
+        let present = [
+            ("turn_rate", f.turn_rate.is_some()),
+            ("accel", f.accel.is_some()),
+        ];
+        match k {
+            "point-mass" => {
+                only(what, k, &present, &[])?;
+                Ok(Vehicle::PointMass)
+            }
+            "unicycle" => Ok(Vehicle::Unicycle {
+                turn_rate: need(f.turn_rate, k, what, "turn_rate")?,
+                accel: need(f.accel, k, what, "accel")?,
+            }),
+            _ => Err(unknown(what, k, &Vehicle::KINDS)),
+        }
+    }
 }
 
 impl Vehicle {

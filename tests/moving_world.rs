@@ -174,8 +174,23 @@ fn new_fields_are_refused_by_name() {
         ),
         (
             "/current",
-            "current",
+            "current.speed",
             serde_json::json!({"kind": "uniform", "velocity": [0, 0], "speed": 1}),
+        ),
+        (
+            "/current",
+            "current",
+            serde_json::json!({"kind": "uniform", "velocity": [0, 0], "amplitude": 1}),
+        ),
+        (
+            "/current",
+            "current",
+            serde_json::json!({"kind": "tidal", "velocity": [0, 0]}),
+        ),
+        (
+            "/vehicle",
+            "vehicle",
+            serde_json::json!({"kind": "bicycle"}),
         ),
         (
             "/motions",

@@ -67,11 +67,10 @@ fn a_wrong_type_names_the_field_its_range_and_what_it_got() {
             "must be a number, got a list",
         ),
         (
-            // An obstacle's kind is its tag: serde reads the member after the tag, and the path
-            // stops at the obstacle.
+            // An obstacle is read flat (`tagged.rs`): the path reaches its member.
             "/obstacles/0/semi_axes",
             json!({}),
-            "obstacles[0]",
+            "obstacles[0].semi_axes",
             "must be a point [x, y] of two numbers, got an object",
         ),
         (

@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 /// A static obstacle, as a scenario file describes it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "snake_case", try_from = "ObstacleFile")]
 pub enum Obstacle {
     /// A disc.
     Circle {
@@ -57,6 +57,64 @@ pub enum Obstacle {
         /// Vertices, m; at least 3, at most [`MAX_POLYGON_VERTICES`].
         vertices: Vec<Vec2>,
     },
+}
+
+/// An obstacle as a file holds it, read flat (`tagged.rs`).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleFile {
+    kind: String,
+    center: Option<Vec2>,
+    radius: Option<f64>,
+    semi_axes: Option<Vec2>,
+    size: Option<Vec2>,
+    angle: Option<f64>,
+    vertices: Option<Vec<Vec2>>,
+}
+
+impl TryFrom<ObstacleFile> for Obstacle {
+    type Error = String;
+    fn try_from(f: ObstacleFile) -> Result<Obstacle, String> {
+        use crate::tagged::{need, only, unknown};
+        let k = f.kind.as_str();
+        let present = [
+            ("center", f.center.is_some()),
+            ("radius", f.radius.is_some()),
+            ("semi_axes", f.semi_axes.is_some()),
+            ("size", f.size.is_some()),
+            ("angle", f.angle.is_some()),
+            ("vertices", f.vertices.is_some()),
+        ];
+        let what = "obstacle";
+        let allowed: &[&str] = match k {
+            "circle" => &["center", "radius"],
+            "ellipse" => &["center", "semi_axes", "angle"],
+            "rectangle" => &["center", "size", "angle"],
+            "polygon" => &["vertices"],
+            _ => return Err(unknown(what, k, &Obstacle::KINDS)),
+        };
+        only(what, k, &present, allowed)?;
+        let center = || need(f.center, k, what, "center");
+        Ok(match k {
+            "circle" => Obstacle::Circle {
+                center: center()?,
+                radius: need(f.radius, k, what, "radius")?,
+            },
+            "ellipse" => Obstacle::Ellipse {
+                center: center()?,
+                semi_axes: need(f.semi_axes, k, what, "semi_axes")?,
+                angle: f.angle.unwrap_or(0.0),
+            },
+            "rectangle" => Obstacle::Rectangle {
+                center: center()?,
+                size: need(f.size, k, what, "size")?,
+                angle: f.angle.unwrap_or(0.0),
+            },
+            _ => Obstacle::Polygon {
+                vertices: need(f.vertices, k, what, "vertices")?,
+            },
+        })
+    }
 }
 
 /// Largest accepted polygon.
