@@ -363,6 +363,6 @@ fn fuzzed_scenario_files_never_panic_never_give_nan_and_every_refusal_names_a_fi
         }
     }
     eprintln!("fuzz: refused {refused}, ran {ran}");
-    // Both sides were exercised (measured: 2,143 refused, 857 ran).
+    // Both sides were exercised (measured: 2,147 refused, 853 ran).
     assert!(refused > 500 && ran > 500, "refused {refused}, ran {ran}");
 }
