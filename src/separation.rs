@@ -165,7 +165,9 @@ impl Separation {
 
     /// The pair guard (see the module docs). `before` are the positions at the start of the tick;
     /// `positions` and `velocities` are updated in place; [`Separation::shortened`] then lists the
-    /// AUVs whose step changed.
+    /// AUVs whose step changed. `pressed[i]` (empty: none) marks an AUV a moving obstacle is close
+    /// to: in a pair with one that is not, the other gives way all of the excess (it is pushed
+    /// aside), so the pressed one is not pinned between its neighbour and the obstacle.
     pub fn guard(
         &mut self,
         before: &[Vec2],
@@ -173,6 +175,7 @@ impl Separation {
         velocities: &mut [Vec2],
         obstacles: &[impl AsRef<Prepared>],
         p: &Params,
+        pressed: &[bool],
     ) {
         let n = positions.len();
         self.scale.clear();
@@ -208,10 +211,12 @@ impl Separation {
             if approach > allowed {
                 let excess = approach - allowed;
                 let (p_i, p_j) = (a_i.max(0.0), a_j.max(0.0));
-                let (s_i, s_j) = if p_i + p_j > 0.0 {
-                    (p_i / (p_i + p_j), p_j / (p_i + p_j))
-                } else {
-                    (0.5, 0.5)
+                let is = |k: usize| pressed.get(k).copied().unwrap_or(false);
+                let (s_i, s_j) = match (is(i), is(j)) {
+                    (true, false) => (0.0, 1.0),
+                    (false, true) => (1.0, 0.0),
+                    _ if p_i + p_j > 0.0 => (p_i / (p_i + p_j), p_j / (p_i + p_j)),
+                    _ => (0.5, 0.5),
                 };
                 positions[i] = before[i] + v_i + n_ij * (excess * s_i);
                 positions[j] = before[j] + v_j - n_ij * (excess * s_j);
@@ -391,7 +396,7 @@ mod tests {
         let before = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
         let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
         let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p);
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
         let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
         assert!(gap >= p.sep_min_gap, "gap {gap}");
         assert_eq!(g.shortened().collect::<Vec<_>>(), [0, 1]);
@@ -404,7 +409,7 @@ mod tests {
         // Moving apart is never shortened.
         let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
         let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p);
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
     }
 }

@@ -284,6 +284,9 @@ fn unicycles_keep_their_limits_and_still_arrive() {
     assert_ne!(w.hash(), pinned::PINNED[0].1);
 }
 
+/// The fastest moving obstacle of [`moving_world`], as a share of `v_max`.
+const MOTION_SHARE: f64 = 0.4;
+
 /// A random moving world within the envelope the engine promises to keep safe: a random world
 /// (`worlds.rs`) with a current of at most 40 % of `v_max`, up to two obstacles moving at most
 /// 40 % of `v_max`, up to two failures, and either vehicle.
@@ -312,7 +315,7 @@ fn moving_world(seed: u64) -> Scenario {
         let path = Path::example(
             Path::KINDS[(rng.uniform() * 4.0) as usize % 4],
             c,
-            rng.range(0.05, 0.4) * v_max,
+            rng.range(0.05, MOTION_SHARE) * v_max,
         )
         .unwrap();
         if path.validate("m", c, &s.bounds).is_ok() {
@@ -361,9 +364,9 @@ fn random_moving_worlds_never_panic_nor_give_nan_and_every_contact_is_named() {
         }
     }
     assert!(arrived >= 50, "{arrived} of 60 arrived");
-    // Measured: 9 of these 60 worlds see a moving obstacle touch an AUV (pinned between it and a
-    // wall or a neighbour in line), every one named above.
-    assert!(touched <= 12, "{touched} of 60 touched");
+    // Measured: 6 of these 60 worlds see a moving obstacle touch an AUV (closing a gap against a
+    // wall or another obstacle with the AUV in it), every one named above.
+    assert!(touched <= 8, "{touched} of 60 touched");
 }
 
 #[test]
@@ -390,6 +393,9 @@ fn an_eddy_turns_the_way_its_circulation_says() {
     assert!(c.at(Vec2::new(55.0, 30.0), 0).y < 0.0);
 }
 
+/// Prints the random moving worlds that did not arrive or were touched, with why (for measuring
+/// the numbers in the README: `cargo test --release --test moving_world print -- --ignored
+/// --nocapture`).
 #[test]
 #[ignore]
 fn print_moving_worlds() {

@@ -26,6 +26,8 @@ pub struct Stepper {
     drift: Vec<Vec2>,
     /// `covered[i]`: AUV i's key point is under a failed AUV's hull (empty with no failures).
     covered: Vec<bool>,
+    /// `pressed[i]`: a moving obstacle is close to AUV i (empty when none moves).
+    pressed: Vec<bool>,
     pub(super) points: Vec<Vec2>,
     pub(super) hungarian: Hungarian,
     som: SomScratch,
@@ -150,12 +152,24 @@ impl Stepper {
                 }
             }
         }
+        self.pressed.clear();
+        if w.slots.iter().any(|o| o.body().moved != Vec2::ZERO) {
+            let reach = p.auv_radius + p.d_min + p.v_max;
+            self.pressed.extend(self.previous.iter().map(|x| {
+                w.slots.iter().any(|o| {
+                    let b = o.body();
+                    let m = b.moved.length();
+                    m > 0.0 && b.distance_lower_bound(*x) < reach + m && b.distance(*x) < reach + m
+                })
+            }));
+        }
         self.separation.guard(
             &self.previous,
             &mut s.positions,
             &mut s.velocities,
             &w.slots,
             p,
+            &self.pressed,
         );
         let cap = p.influence_distance + p.auv_radius;
         for i in self.separation.shortened() {

@@ -11,6 +11,6 @@ pub const PINNED: &[(&str, u64)] = &[
     ("gnron", 0x054d986ae1365a26),
     ("sandbox", 0xf134ce1939490951),
     ("ocean-current", 0x296442c2e055045c),
-    ("moving-obstacles", 0x23f25e1e5ad6d642),
+    ("moving-obstacles", 0x514da3e8c0956070),
     ("leader-failure", 0x0363690a804a3f5e),
 ];
