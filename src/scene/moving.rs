@@ -87,6 +87,30 @@ pub fn push_motions(scene: &mut Scene, view: &View, world: &World) {
     }
 }
 
+/// Each unicycle's bow: a pointed hull ahead of its round one, along its heading (point masses
+/// have none).
+pub fn push_headings(scene: &mut Scene, view: &View, world: &World) {
+    let r = view.len(world.params().auv_radius).max(2.5);
+    for (i, (x, h)) in world.positions().iter().zip(world.headings()).enumerate() {
+        let d = Vec2::from_heading(*h);
+        // Pixels run down: flip y.
+        let (d, side) = (Vec2::new(d.x, -d.y), Vec2::new(d.y, d.x));
+        let c = view.px(*x);
+        scene.push(
+            Layer::Vehicles,
+            Prim::Path {
+                points: vec![
+                    c + d * (r * 2.0),
+                    c + side * (r * 0.8),
+                    c - side * (r * 0.8),
+                ],
+                closed: true,
+            },
+            Style::fill(palette::auv(i)).with_stroke(palette::INK, 1.0),
+        );
+    }
+}
+
 /// A cross over every failed AUV.
 pub fn push_failed(scene: &mut Scene, view: &View, world: &World) {
     let r = view.len(world.params().auv_radius).max(2.5) * 1.2;

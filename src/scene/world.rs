@@ -166,26 +166,17 @@ pub fn draw_world(
         push_motions(scene, view, world);
         push_current(scene, view, world);
     }
-    // A unicycle points where it heads; a point mass where it went.
-    let headings: Vec<Vec2>;
-    let pointing = if world.headings().is_empty() {
-        world.velocities()
-    } else {
-        headings = world
-            .headings()
-            .iter()
-            .map(|h| Vec2::from_heading(*h))
-            .collect();
-        &headings
-    };
+    // A point mass shows where it went; a unicycle, its pointed hull, where it heads.
+    let unicycles = !world.headings().is_empty();
     push_vehicles(
         scene,
         view,
         world.positions(),
-        Some(pointing),
+        (!unicycles).then(|| world.velocities()),
         p.auv_radius,
         ov.labels,
     );
+    push_headings(scene, view, world);
     push_failed(scene, view, world);
     if ov.forces {
         push_forces(scene, view, world);
