@@ -240,6 +240,14 @@ fn new_fields_are_refused_by_name() {
         let e = Scenario::from_json(&v.to_string()).unwrap_err();
         assert_eq!(e.field.as_deref(), Some(*field), "{at} = {value}: {e}");
     }
+    // Each failed AUV becomes an obstacle: as many as obstacles may be, at most.
+    let mut s = preset("paper").unwrap();
+    s.version = 2;
+    s.agents = 300;
+    s.failures = (0..257).map(|auv| Failure { auv, step: 10 }).collect();
+    let e = s.validate().unwrap_err();
+    assert_eq!(e.field.as_deref(), Some("failures"));
+    assert!(e.message.contains("at most 256"), "{e}");
     // The SOM baseline has no commands to drift, limit or stop.
     let mut s = preset("som-failure").unwrap();
     s.version = 2;

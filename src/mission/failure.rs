@@ -14,7 +14,7 @@ use super::world::{LeaderChange, World};
 use super::Reason;
 use crate::error::Error;
 use crate::params::Assignment;
-use crate::scenario::{Tracker, VERSION};
+use crate::scenario::{Tracker, MAX_FAILURES, VERSION};
 use crate::vehicle::Failure;
 
 impl World {
@@ -50,6 +50,12 @@ impl World {
             return Err(Error::field(
                 "auv",
                 format!("AUV {i} is the last one working: at least one must be left"),
+            ));
+        }
+        if self.setup.failures.len() >= MAX_FAILURES {
+            return Err(Error::field(
+                "failures",
+                format!("at most {MAX_FAILURES} failures in a run"),
             ));
         }
         if self.is_done() {

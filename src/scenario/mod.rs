@@ -30,6 +30,8 @@ pub const MAX_AGENTS: usize = 16_384;
 pub const MAX_OPTIMAL_AGENTS: usize = 512;
 /// Most obstacles in one scenario.
 pub const MAX_OBSTACLES: usize = 256;
+/// Most failures in one run (each failed AUV becomes an obstacle: the same bound).
+pub const MAX_FAILURES: usize = MAX_OBSTACLES;
 
 /// Which formation tracker drives the AUVs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -331,6 +333,15 @@ impl Scenario {
             }
             m.path
                 .validate(&format!("{field}.path"), o.center(), &self.bounds)?;
+        }
+        if self.failures.len() > MAX_FAILURES {
+            return Err(Error::field(
+                "failures",
+                format!(
+                    "at most {MAX_FAILURES} failures, got {}",
+                    self.failures.len()
+                ),
+            ));
         }
         if self.failures.len() >= self.agents {
             return Err(Error::field(
