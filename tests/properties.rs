@@ -273,3 +273,95 @@ fn the_whole_accepted_range_is_safe() {
     }
     assert!(ran >= 150, "{ran} of 400 ran");
 }
+
+/// The moving world over its accepted ranges: currents of every kind from still water to faster
+/// than `v_max`, up to three failures, either vehicle with limits drawn from their ranges, and up to
+/// two obstacles moving at up to twice `v_max`. Whatever runs stays finite, ends with a reason,
+/// never lets two hulls overlap, and never touches an obstacle unnamed: a touch happens only where a
+/// moving obstacle ran into an AUV (a `run_into` note), never in a still world.
+#[test]
+fn the_moving_worlds_accepted_range_is_safe() {
+    use shoal::current::Current;
+    use shoal::mission::Reason;
+    use shoal::motion::{Motion, Path};
+    use shoal::rng::SimRng;
+    use shoal::vehicle::{Failure, Vehicle};
+    let mut st = Stepper::new();
+    let (mut ran, mut overpowered) = (0, 0);
+    for case in 0..160u64 {
+        let mut rng = SimRng::new(case ^ 0x5eed);
+        let mut s = preset("sandbox").unwrap();
+        s.version = 2;
+        s.seed = case;
+        s.agents = 2 + (rng.uniform() * 8.0) as usize;
+        s.params.max_ticks = 400;
+        let v_max = s.params.v_max;
+        let mid = Vec2::new(50.0, 30.0);
+        let kind = Current::KINDS[(rng.uniform() * 4.0) as usize % 4];
+        let speed = rng.range(0.0, 1.2) * v_max;
+        s.current = Some(
+            Current::example(kind, Vec2::new(speed, 0.0), mid)
+                .unwrap()
+                .with_flow(speed, rng.range(-3.1, 3.1)),
+        );
+        for k in 0..(rng.uniform() * 3.0) as usize {
+            s.obstacles.push(Obstacle::Circle {
+                center: Vec2::new(rng.range(30.0, 70.0), rng.range(10.0, 50.0)),
+                radius: rng.range(0.5, 4.0),
+            });
+            if rng.uniform() < 0.7 {
+                let c = s.obstacles[k].center();
+                let path = Path::example(
+                    Path::KINDS[(rng.uniform() * 4.0) as usize % 4],
+                    c,
+                    rng.range(0.0, 2.0) * v_max,
+                )
+                .unwrap();
+                s.motions.push(Motion { obstacle: k, path });
+            }
+        }
+        for k in 0..(rng.uniform() * 4.0) as usize {
+            let auv = (rng.uniform() * s.agents as f64) as usize;
+            s.failures.push(Failure {
+                auv,
+                step: 1 + (rng.uniform() * 300.0) as u64 + k as u64,
+            });
+        }
+        if rng.uniform() < 0.5 {
+            s.vehicle = Vehicle::Unicycle {
+                turn_rate: libm::exp(rng.range(libm::log(1e-3), libm::log(3.14))),
+                accel: libm::exp(rng.range(libm::log(1e-4), libm::log(10.0))),
+            };
+        }
+        let moving = !s.motions.is_empty();
+        let Ok(mut w) = World::new(s) else { continue };
+        ran += 1;
+        while !w.is_done() {
+            st.step(&mut w);
+            assert!(
+                all_finite(&w),
+                "case {case}: non-finite at tick {}",
+                w.tick()
+            );
+        }
+        let named = |f: fn(&Reason) -> bool| w.events().iter().any(|e| f(&e.reason));
+        assert!(
+            !w.events().is_empty() && w.outcome().name() != "running",
+            "case {case}"
+        );
+        assert_eq!(w.auv_contacts(), 0, "case {case}");
+        if w.collisions() > 0 {
+            assert!(moving, "case {case}: a touch in a still world");
+            assert!(
+                named(|r| matches!(r, Reason::RunInto { .. })),
+                "case {case}: unnamed"
+            );
+        }
+        if named(|r| matches!(r, Reason::Overpowered { .. })) {
+            overpowered += 1;
+        }
+    }
+    eprintln!("moving world cases: {ran} ran, {overpowered} overpowered");
+    assert!(ran >= 100, "{ran} of 160 ran");
+    assert!(overpowered > 0, "no case drew a current past v_max");
+}
