@@ -329,7 +329,7 @@ fn the_moving_worlds_accepted_range_is_safe() {
         }
         if rng.uniform() < 0.5 {
             s.vehicle = Vehicle::Unicycle {
-                turn_rate: libm::exp(rng.range(libm::log(1e-3), libm::log(3.14))),
+                turn_rate: libm::exp(rng.range(libm::log(1e-3), libm::log(std::f64::consts::PI))),
                 accel: libm::exp(rng.range(libm::log(1e-4), libm::log(10.0))),
             };
         }
