@@ -195,34 +195,86 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
 
 /// Tracking error per AUV against iteration, from a run (finished or not), `width × height` px.
 pub fn error_plot(w: &World, title: &str, width: f64, height: f64) -> Scene {
+    line_plot(&error_spec(w, title, width, height), &error_series(w))
+}
+
+/// Most AUVs the error plot draws one by one; beyond, it draws the max, mean and median and the
+/// watched AUV (a legend of four at any N).
+pub const EACH_UP_TO: usize = 8;
+
+/// The error plot's frame: axes, title, `eps` line.
+pub fn error_spec(w: &World, title: &str, width: f64, height: f64) -> PlotSpec {
+    PlotSpec {
+        title: title.to_string(),
+        x_label: "iteration (tick)".into(),
+        y_label: "tracking error (m)".into(),
+        width,
+        height,
+        y_range: None,
+        references: vec![(w.params().eps(), format!("eps = {:.2} m", w.params().eps()))],
+    }
+}
+
+/// The error plot's curves: one per AUV up to [`EACH_UP_TO`]; beyond, the largest and mean error
+/// of every AUV, the median of the AUVs the history tracks, and the watched AUV.
+pub fn error_series(w: &World) -> Vec<Series> {
     let h = &w.history();
-    let series: Vec<Series> = h
-        .errors
-        .iter()
+    let ticks = || h.samples.iter().map(|s| s.tick as f64);
+    let one = |i: usize, label: String| Series {
+        label,
+        color: palette::auv(i),
+        points: ticks().zip(h.errors[i].iter().copied()).collect(),
+    };
+    if w.agents() <= EACH_UP_TO {
+        return (0..h.errors.len())
+            .map(|i| one(i, format!("AUV {}", i + 1)))
+            .collect();
+    }
+    let mut column = Vec::with_capacity(h.errors.len());
+    let median: Vec<(f64, f64)> = ticks()
         .enumerate()
-        .map(|(i, e)| Series {
-            label: format!("AUV {}", i + 1),
-            color: palette::auv(i),
-            points: h
-                .samples
-                .iter()
-                .zip(e)
-                .map(|(s, e)| (s.tick as f64, *e))
-                .collect(),
+        .map(|(k, t)| {
+            column.clear();
+            column.extend(h.errors.iter().map(|e| e[k]));
+            column.sort_by(f64::total_cmp);
+            let m = column.len();
+            let mid = if m % 2 == 1 {
+                column[m / 2]
+            } else {
+                0.5 * (column[m / 2 - 1] + column[m / 2])
+            };
+            (t, mid)
         })
         .collect();
-    line_plot(
-        &PlotSpec {
-            title: title.to_string(),
-            x_label: "iteration (tick)".into(),
-            y_label: "tracking error (m)".into(),
-            width,
-            height,
-            y_range: None,
-            references: vec![(w.params().eps(), format!("eps = {:.2} m", w.params().eps()))],
+    let of = if w.agents() > h.errors.len() {
+        format!("median of the first {}", h.errors.len())
+    } else {
+        "median".to_string()
+    };
+    let mut out = vec![
+        Series {
+            label: "max".into(),
+            color: palette::INK,
+            points: ticks().zip(h.samples.iter().map(|s| s.max_error)).collect(),
         },
-        &series,
-    )
+        Series {
+            label: "mean".into(),
+            color: palette::KEY,
+            points: ticks()
+                .zip(h.samples.iter().map(|s| s.mean_error))
+                .collect(),
+        },
+        Series {
+            label: of,
+            color: palette::FIELD,
+            points: median,
+        },
+    ];
+    let i = w.watch();
+    if i < h.errors.len() {
+        out.push(one(i, format!("AUV {} (watched)", i + 1)));
+    }
+    out
 }
 
 /// Fig. 4: SOM on the rigid shape.

@@ -66,15 +66,66 @@ fn fmt_tick(v: f64) -> String {
     }
 }
 
+/// Where a plot's parts go: the plotting area and each legend entry's place.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The plotting area's left edge, px.
+    pub left: f64,
+    /// Its top edge, px.
+    pub top: f64,
+    /// Its width, px.
+    pub width: f64,
+    /// Its height, px.
+    pub height: f64,
+    /// Each legend entry's start (its line's left end, on the text's middle), in series order.
+    pub legend: Vec<Vec2>,
+}
+
+/// Margins around the plotting area, px: left (tick labels), right, bottom (tick labels and the
+/// x-axis name).
+const MARGIN: (f64, f64, f64) = (56.0, 12.0, 40.0);
+/// A legend or title row, px.
+const ROW: f64 = 16.0;
+
+/// An estimate of a label's width at 11 px (the legend's size), px.
+fn text_width(s: &str, size: f64) -> f64 {
+    s.chars().count() as f64 * size * 0.58
+}
+
+/// The layout of a plot: the title left on the top row, the legend after it in rows as wide as the
+/// plot, the plotting area below (so the legend never covers a curve and costs a row, not a band
+/// per four curves).
+pub fn frame(spec: &PlotSpec, labels: &[&str]) -> Frame {
+    let (left, right, bottom) = MARGIN;
+    let x_end = spec.width - right;
+    let mut x = left + text_width(&spec.title, 14.0) + 16.0;
+    let mut row = 0.0;
+    let mut legend = Vec::with_capacity(labels.len());
+    for l in labels {
+        let w = 28.0 + text_width(l, 11.0) + 14.0;
+        if x + w > x_end && x > left {
+            row += 1.0;
+            x = left;
+        }
+        legend.push(Vec2::new(x, 16.0 + row * ROW));
+        x += w;
+    }
+    let top = 28.0 + row * ROW;
+    Frame {
+        left,
+        top,
+        width: (spec.width - left - right).max(1.0),
+        height: (spec.height - top - bottom).max(1.0),
+        legend,
+    }
+}
+
 /// A line plot of `series` as a scene.
 pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
     let mut s = Scene::new(spec.width, spec.height);
-    let (left, right, top, bottom) = (64.0, 16.0, 34.0, 46.0);
-    let legend_h = 18.0 * series.len().div_ceil(4) as f64;
-    let (pw, ph) = (
-        spec.width - left - right,
-        spec.height - top - bottom - legend_h,
-    );
+    let labels: Vec<&str> = series.iter().map(|se| se.label.as_str()).collect();
+    let f = frame(spec, &labels);
+    let (left, top, pw, ph) = (f.left, f.top, f.width, f.height);
     let mut x_max: f64 = 1.0;
     let mut y_max: f64 = 0.0;
     let mut x_min = f64::INFINITY;
@@ -105,7 +156,7 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
         grid.extend([Vec2::new(x, top), Vec2::new(x, top + ph)]);
         ticks.extend([Vec2::new(x, top + ph), Vec2::new(x, top + ph + 5.0)]);
         s.text(
-            Vec2::new(x, top + ph + 18.0),
+            Vec2::new(x, top + ph + 16.0),
             fmt_tick(t),
             11.0,
             Anchor::Middle,
@@ -186,30 +237,28 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
         }
     }
     s.text(
-        Vec2::new(spec.width / 2.0, 20.0),
+        Vec2::new(left, 20.0),
         spec.title.clone(),
         14.0,
-        Anchor::Middle,
+        Anchor::Start,
     );
     s.text(
-        Vec2::new(left + pw / 2.0, top + ph + 36.0),
+        Vec2::new(left + pw / 2.0, top + ph + 34.0),
         spec.x_label.clone(),
         12.0,
         Anchor::Middle,
     );
     s.vertical_text(Vec2::new(16.0, top + ph / 2.0), spec.y_label.clone(), 12.0);
-    for (k, se) in series.iter().enumerate() {
-        let x = left + (k % 4) as f64 * (pw / 4.0);
-        let y = spec.height - legend_h + 18.0 * (k / 4) as f64 + 4.0;
+    for (se, at) in series.iter().zip(&f.legend) {
         s.push(
             Layer::Labels,
             Prim::Segments {
-                points: vec![Vec2::new(x, y), Vec2::new(x + 22.0, y)],
+                points: vec![*at, *at + Vec2::new(22.0, 0.0)],
             },
             Style::stroke(se.color, 2.5),
         );
         s.text(
-            Vec2::new(x + 28.0, y + 4.0),
+            *at + Vec2::new(28.0, 4.0),
             se.label.clone(),
             11.0,
             Anchor::Start,
@@ -221,6 +270,45 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_plotting_area_keeps_most_of_the_canvas_and_the_legend_wraps() {
+        let spec = PlotSpec {
+            title: "Tracking error per AUV".into(),
+            x_label: String::new(),
+            y_label: String::new(),
+            width: 985.0,
+            height: 315.0,
+            y_range: None,
+            references: Vec::new(),
+        };
+        let labels: Vec<String> = (1..=8).map(|i| format!("AUV {i}")).collect();
+        let labels: Vec<&str> = labels.iter().map(String::as_str).collect();
+        let f = frame(&spec, &labels);
+        assert!(
+            f.width * f.height >= 0.7 * spec.width * spec.height,
+            "{f:?}"
+        );
+        // Every entry inside the canvas, none overlapping the next on its row.
+        for (k, (a, l)) in f.legend.iter().zip(&labels).enumerate() {
+            assert!(
+                a.x >= 0.0 && a.x + 28.0 + text_width(l, 11.0) <= spec.width,
+                "{k}"
+            );
+            if let Some(b) = f.legend.get(k + 1).filter(|b| b.y == a.y) {
+                assert!(b.x >= a.x + 28.0 + text_width(l, 11.0), "{k}");
+            }
+        }
+        // A phone's plot wraps the legend onto rows above the area, and the area shrinks by them.
+        let narrow = PlotSpec {
+            width: 330.0,
+            height: 200.0,
+            ..spec
+        };
+        let g = frame(&narrow, &labels);
+        assert!(g.legend.last().unwrap().y > g.legend[0].y);
+        assert!(g.top > f.top && g.legend.iter().all(|a| a.y < g.top));
+    }
 
     #[test]
     fn ticks_are_round_and_cover_the_range() {

@@ -50,6 +50,17 @@ export function updateEvents() {
   if (pt.length) pt[pt.length - 1][1] = s[S.TICK] - seen.phaseStart;
 }
 
+/** Every path length up to 8 AUVs; beyond, min, median and max (the full list expands below). */
+function pathSummary(lengths) {
+  const all = Array.from(lengths);
+  const open = $('paths-all').open;
+  if (open) $('paths-list').textContent = all.map((l, i) => `${i + 1}: ${l.toFixed(1)}`).join('  ') + ' m';
+  if (all.length <= 8) return all.map((l) => l.toFixed(1)).join(' ') + ' m';
+  const sorted = all.slice().sort((a, b) => a - b);
+  const mid = sorted[Math.floor(sorted.length / 2)];
+  return `min ${sorted[0].toFixed(1)}, median ${mid.toFixed(1)}, max ${sorted[sorted.length - 1].toFixed(1)} m over ${all.length} AUVs`;
+}
+
 export function updatePanels() {
   const s = state();
   const { S, pg } = app;
@@ -62,7 +73,7 @@ export function updatePanels() {
     ['min clearance now / run', `${fmt(s[S.CLEARANCE])} / ${fmt(s[S.RUN_CLEARANCE])} m`],
     ['min separation now / run', `${fmt(s[S.SEPARATION])} / ${fmt(s[S.RUN_SEPARATION])} m`],
     ['collisions', `${s[S.COLLISIONS]} AUV-ticks`],
-    ['path lengths', Array.from(pg.pathLengths(), (l) => l.toFixed(1)).slice(0, 12).join(' ') + ' m'],
+    ['path lengths', pathSummary(pg.pathLengths())],
     ['ticks per phase', seen.phaseTicks.map(([p, t]) => `${p} ${t}`).join(', ')],
     ['trajectory hash', pg.hashHex()],
   ];

@@ -111,6 +111,9 @@ impl Session {
         self.overlays
     }
 
+    /// The live error plot's title.
+    const PLOT_TITLE: &str = "Tracking error per AUV";
+
     /// What the heat map and other field caches depend on: it changes with every edit of the
     /// obstacles, goal, parameters or view.
     pub fn field_version(&self) -> u64 {
@@ -392,7 +395,15 @@ impl Session {
 
     /// The live tracking-error plot (the paper's Figs. 4 and 5) as a scene of `width × height`.
     pub fn plot_scene(&self, width: f64, height: f64) -> Scene {
-        crate::figures::error_plot(&self.world, "Tracking error per AUV", width, height)
+        crate::figures::error_plot(&self.world, Self::PLOT_TITLE, width, height)
+    }
+
+    /// Where the error plot of that size puts its plotting area and legend.
+    pub fn plot_frame(&self, width: f64, height: f64) -> crate::plot::Frame {
+        let series = crate::figures::error_series(&self.world);
+        let labels: Vec<&str> = series.iter().map(|s| s.label.as_str()).collect();
+        let spec = crate::figures::error_spec(&self.world, Self::PLOT_TITLE, width, height);
+        crate::plot::frame(&spec, &labels)
     }
 
     /// The view as an SVG document (every overlay in force).

@@ -402,6 +402,14 @@ impl Playground {
         canvas::draw(ctx, &self.s.plot_scene(width, height));
     }
 
+    /// The error plot's plotting area at that size, `[left, top, width, height]` in CSS pixels, and
+    /// the number of legend entries after them.
+    #[wasm_bindgen(js_name = plotArea)]
+    pub fn plot_area(&self, width: f64, height: f64) -> Vec<f64> {
+        let f = self.s.plot_frame(width, height);
+        vec![f.left, f.top, f.width, f.height, f.legend.len() as f64]
+    }
+
     /// Pointer pressed at CSS pixel `(x, y)`; returns what was picked or placed, in words.
     #[wasm_bindgen(js_name = pointerDown)]
     pub fn pointer_down(&mut self, x: f64, y: f64) -> String {

@@ -454,6 +454,25 @@ test('a moving obstacle dragged takes its path along', async () => {
   assert.equal((await sharedScenario()).motions, undefined);
 });
 
+test('at 32 AUVs the error plot keeps 70 % of its canvas, with max, mean, median and the watched AUV', async () => {
+  await page.getByLabel('AUVs', { exact: true }).fill('32');
+  await page.getByLabel('AUVs', { exact: true }).press('Enter');
+  await page.waitForTimeout(800);
+  const [area, legend, w, h] = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const { canvases } = await import('./loop.js');
+    const [, , pw, ph, n] = app.pg.plotArea(canvases.plotW, canvases.plotH);
+    return [pw * ph, n, canvases.plotW, canvases.plotH];
+  });
+  assert.ok(area >= 0.7 * w * h, `plotting area ${area} of ${w} × ${h}`);
+  assert.equal(legend, 4);
+  await page.locator('#plot').screenshot({ path: `${SHOTS}plot-32.png` });
+  // The panel's long list is a summary that expands.
+  assert.match(await page.locator('#metrics').textContent(), /min [\d.]+, median [\d.]+, max [\d.]+ m over 32 AUVs/);
+  await page.getByText("Every AUV's path length").click();
+  await page.waitForFunction(() => document.getElementById('paths-list').textContent.includes('32: '));
+});
+
 test('a phone-sized screen gets a usable layout', async () => {
   const p = await open(URL, { width: 390, height: 844 });
   const box = await p.locator('#world').boundingBox();
