@@ -96,6 +96,14 @@ impl TraceLog {
         self.errors.truncate(k * n);
     }
 
+    /// Forgets every kept tick after `tick` (the run was taken back to it).
+    pub fn truncate_after(&mut self, tick: u64) {
+        let k = self.ticks.partition_point(|t| t.0 <= tick);
+        self.ticks.truncate(k);
+        self.positions.truncate(k * self.agents);
+        self.errors.truncate(k * self.agents);
+    }
+
     /// The ticks kept, and the interval between them now.
     pub fn kept(&self) -> (usize, u64) {
         (self.ticks.len(), self.every)

@@ -4,7 +4,7 @@
 import { $, app, attempt, say } from './engine.js';
 import { clock, draw, layout, setPlaying } from './loop.js';
 import { refreshParams } from './params.js';
-import { resetPanels } from './panels.js';
+import { resetPanels, updateEvents, updatePanels } from './panels.js';
 import { LINK_CAP, download, link, writeShared } from './share.js';
 import { vetted } from './budget.js';
 import { failSelected, syncMoving, wireMoving } from './moving.js';
@@ -105,6 +105,15 @@ export function wire() {
   restartOn('seed', 'change', () => pg.setSeed($('seed').value), 'seed');
   restartOn('newseed', 'click', () => pg.setSeed(randomSeed()));
   $('speed').addEventListener('change', () => { clock.speed = Number($('speed').value); });
+  // Scrubbing pauses and takes the run back (or forward) to the tick; it goes on from there.
+  $('timeline').addEventListener('input', () => {
+    setPlaying(false);
+    pg.scrub(Number($('timeline').value));
+    resetPanels();
+    updateEvents();
+    updatePanels();
+    draw(true);
+  });
   $('preset').addEventListener('change', () => {
     if (attempt(() => pg.loadPreset($('preset').value))) syncControls();
     showAbout();

@@ -61,9 +61,20 @@ function pathSummary(lengths) {
   return `min ${sorted[0].toFixed(1)}, median ${mid.toFixed(1)}, max ${sorted[sorted.length - 1].toFixed(1)} m over ${all.length} AUVs`;
 }
 
+/** The timeline slider follows the run (not while it is being dragged). */
+function syncTimeline(tick) {
+  const t = $('timeline');
+  const [lo, hi] = app.pg.timelineSpan();
+  t.min = String(lo);
+  t.max = String(hi);
+  if (!t.matches(':active')) t.value = String(tick);
+  $('timeline-out').textContent = t.value;
+}
+
 export function updatePanels() {
   const s = state();
   const { S, pg } = app;
+  syncTimeline(s[S.TICK]);
   const phase = app.PHASES[s[S.PHASE]];
   const m = [
     ['tick', `${s[S.TICK]} (${phase}, ${s[S.PHASE_TICKS]} ticks in it)`],

@@ -14,6 +14,9 @@
 mod moving;
 mod pointer;
 mod state;
+mod timeline;
+
+pub use timeline::{Timeline, MAX_SNAPSHOTS};
 
 pub use pointer::Pick;
 pub use state::{layout, slot, LAYOUT};
@@ -63,6 +66,8 @@ pub struct Session {
     state: Vec<f64>,
     /// The run's trajectory so far, for the trajectory export (bounded memory).
     trace: TraceLog,
+    /// Snapshots to take the run back to any tick it reached (`timeline.rs`).
+    timeline: Timeline,
     /// The obstacles' Q* rings, computed once per field version (drawing is `&self`).
     rings: std::cell::RefCell<scene::RingCache>,
 }
@@ -73,6 +78,7 @@ impl Session {
         let world = World::new(s.clone())?;
         let mut session = Session {
             trace: TraceLog::starting(&world),
+            timeline: Timeline::starting(&world),
             rings: Default::default(),
             world,
             stepper: Stepper::new(),
@@ -125,6 +131,7 @@ impl Session {
     pub(super) fn restart(&mut self, s: Scenario) -> Result<(), Error> {
         self.world = World::new(s.clone())?;
         self.trace = TraceLog::starting(&self.world);
+        self.timeline = Timeline::starting(&self.world);
         self.initial = s;
         self.wrecks = 0;
         self.field_version += 1;
@@ -148,6 +155,8 @@ impl Session {
     /// returns to.
     fn edit<T>(&mut self, f: impl FnOnce(&mut World) -> Result<T, Error>) -> Result<T, Error> {
         let out = f(&mut self.world)?;
+        self.timeline.edited(&self.world);
+        self.trace.truncate_after(self.world.tick());
         let now = self.world.scenario();
         self.initial.obstacles = now.obstacles;
         self.initial.goal = now.goal;
@@ -272,6 +281,7 @@ impl Session {
             }
             self.stepper.step(&mut self.world);
             self.trace.record(&self.world);
+            self.timeline.ticked(&self.world);
             ran += 1;
         }
         // Moving obstacles and new wrecks change what the field caches drew.

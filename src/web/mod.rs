@@ -402,6 +402,20 @@ impl Playground {
         canvas::draw(ctx, &self.s.plot_scene(width, height));
     }
 
+    /// Takes the run to tick `t` (within `timelineSpan`); it goes on from there.
+    pub fn scrub(&mut self, t: f64) {
+        if t.is_finite() && t >= 0.0 {
+            self.s.scrub(t as u64);
+        }
+    }
+
+    /// The ticks the timeline reaches, `[earliest, furthest]`.
+    #[wasm_bindgen(js_name = timelineSpan)]
+    pub fn timeline_span(&self) -> Vec<f64> {
+        let (a, b) = self.s.timeline_span();
+        vec![a as f64, b as f64]
+    }
+
     /// The error plot's plotting area at that size, `[left, top, width, height]` in CSS pixels, and
     /// the number of legend entries after them.
     #[wasm_bindgen(js_name = plotArea)]

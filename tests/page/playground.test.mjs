@@ -473,6 +473,26 @@ test('at 32 AUVs the error plot keeps 70 % of its canvas, with max, mean, median
   await page.waitForFunction(() => document.getElementById('paths-list').textContent.includes('32: '));
 });
 
+test('the timeline scrubs back to a tick: the same run as a fresh one stopped there, and it goes on', async () => {
+  await page.getByLabel('Speed', { exact: true }).selectOption('8');
+  await page.waitForFunction(() => Number(document.getElementById('timeline').max) >= 400, null, { timeout: 15000 });
+  await page.getByLabel('Timeline (tick)').fill('200');
+  assert.equal(await page.getByRole('button', { name: 'Play' }).count(), 1, 'scrubbing pauses');
+  const scrubbed = await page.evaluate(async () => {
+    const { app, state } = await import('./engine.js');
+    return [state()[app.S.TICK], app.pg.hashHex()];
+  });
+  assert.equal(scrubbed[0], 200);
+  await page.screenshot({ path: `${SHOTS}timeline.png` });
+  const fresh = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    app.pg.reset();
+    app.pg.step(200);
+    return app.pg.hashHex();
+  });
+  assert.equal(scrubbed[1], fresh);
+});
+
 test('a phone-sized screen gets a usable layout', async () => {
   const p = await open(URL, { width: 390, height: 844 });
   const box = await p.locator('#world').boundingBox();

@@ -1,0 +1,163 @@
+//! The timeline: every run can be taken back to any tick it has reached, and goes on from there
+//! (issue 10's first piece). Determinism makes it cheap: the session keeps snapshots of the world
+//! (every `every` ticks, and after every edit), and a scrub to tick T restores the last snapshot at
+//! or before T and steps on to T with a fresh stepper, which changes nothing (`mission/step.rs`).
+//!
+//! - Memory is bounded: at most [`MAX_SNAPSHOTS`]; when full, every other periodic snapshot goes and
+//!   `every` doubles. Snapshots taken after an edit are kept while any periodic one can go; past
+//!   that the oldest go, and the timeline's start (`floor`) moves up to the oldest kept.
+//! - An edit after a scrub back starts a branch: the snapshots after the current tick go, and the
+//!   furthest tick reached becomes the current one.
+
+use super::Session;
+use crate::mission::{Stepper, World};
+
+/// Most snapshots kept.
+pub const MAX_SNAPSHOTS: usize = 64;
+/// Most memory the snapshots may hold together, bytes (estimated; a large swarm keeps fewer).
+pub const MAX_BYTES: usize = 96 << 20;
+
+/// About what a world's clone holds, bytes: per AUV its dozen vectors and guidance, the history's
+/// samples and tracked series, the obstacles.
+fn size(w: &World) -> usize {
+    let h = w.history();
+    let tracked = h.errors.len();
+    w.agents() * 400 + h.samples.len() * (96 + 24 * tracked) + w.obstacles().len() * 2048
+}
+/// Ticks between periodic snapshots at first.
+const EVERY: u64 = 64;
+
+/// One kept world.
+#[derive(Clone, Debug)]
+struct Snapshot {
+    world: World,
+    /// Taken right after an edit (needed to replay past it).
+    edit: bool,
+}
+
+/// The run's snapshots.
+#[derive(Clone, Debug)]
+pub struct Timeline {
+    snapshots: Vec<Snapshot>,
+    every: u64,
+    /// The furthest tick reached in this branch.
+    reached: u64,
+    /// The earliest tick a scrub can reach.
+    floor: u64,
+}
+
+impl Timeline {
+    /// The timeline of a run starting at `w`.
+    pub fn starting(w: &World) -> Timeline {
+        Timeline {
+            snapshots: vec![Snapshot {
+                world: w.clone(),
+                edit: false,
+            }],
+            every: EVERY,
+            reached: w.tick(),
+            floor: w.tick(),
+        }
+    }
+
+    /// After a tick: keeps a periodic snapshot when due.
+    pub fn ticked(&mut self, w: &World) {
+        let t = w.tick();
+        self.reached = self.reached.max(t);
+        if t % self.every == 0 && self.snapshots.last().is_none_or(|s| s.world.tick() < t) {
+            self.push(w, false);
+        }
+    }
+
+    /// After an edit at the current tick: the later history goes (a branch), and the edited world
+    /// is kept so a scrub can replay past the edit.
+    pub fn edited(&mut self, w: &World) {
+        let t = w.tick();
+        self.snapshots
+            .retain(|s| s.world.tick() < t || s.world.tick() == t && !s.edit);
+        self.reached = t;
+        self.push(w, true);
+    }
+
+    fn push(&mut self, w: &World, edit: bool) {
+        let bytes = size(w);
+        while self.snapshots.len() > 1
+            && (self.snapshots.len() >= MAX_SNAPSHOTS
+                || (self.snapshots.len() + 1) * bytes > MAX_BYTES)
+        {
+            self.thin();
+        }
+        self.snapshots.push(Snapshot {
+            world: w.clone(),
+            edit,
+        });
+    }
+
+    /// Makes room (at least one goes; two or more are kept): every other periodic snapshot (at odd
+    /// multiples of `every`) goes and `every` doubles; with none to drop, the oldest goes and the
+    /// floor moves up.
+    fn thin(&mut self) {
+        let before = self.snapshots.len();
+        let every = self.every * 2;
+        let first = self.snapshots[0].world.tick();
+        self.snapshots
+            .retain(|s| s.edit || s.world.tick() % every == 0 || s.world.tick() == first);
+        self.every = every;
+        if self.snapshots.len() == before && self.snapshots.len() > 1 {
+            self.snapshots.remove(0);
+            self.floor = self.snapshots[0].world.tick();
+        }
+    }
+
+    /// The ticks a scrub can reach: `(floor, reached)`.
+    pub fn span(&self) -> (u64, u64) {
+        (self.floor, self.reached)
+    }
+
+    /// The world at tick `t` (clamped to the span), replayed from the last snapshot at or before it.
+    pub fn world_at(&self, t: u64) -> World {
+        let t = t.clamp(self.floor, self.reached);
+        let k = self
+            .snapshots
+            .iter()
+            .rposition(|s| s.world.tick() <= t)
+            .unwrap_or(0);
+        let mut w = self.snapshots[k].world.clone();
+        let mut st = Stepper::new();
+        while w.tick() < t && !w.is_done() {
+            st.step(&mut w);
+        }
+        w
+    }
+
+    /// Snapshots kept now.
+    pub fn len(&self) -> usize {
+        self.snapshots.len()
+    }
+
+    /// Whether none is kept (never: the start is always there until thinned past).
+    pub fn is_empty(&self) -> bool {
+        self.snapshots.is_empty()
+    }
+}
+
+impl Session {
+    /// Takes the run to tick `t` (within [`Session::timeline_span`]); the run goes on from there,
+    /// and an edit then starts a branch. The trajectory log forgets the ticks after `t`.
+    pub fn scrub(&mut self, t: u64) {
+        self.world = self.timeline.world_at(t);
+        self.trace.truncate_after(self.world.tick());
+        self.field_version += 1;
+        self.pack();
+    }
+
+    /// The ticks the timeline can reach: `(earliest, furthest)`.
+    pub fn timeline_span(&self) -> (u64, u64) {
+        self.timeline.span()
+    }
+
+    /// Snapshots the timeline keeps now (at most [`MAX_SNAPSHOTS`]).
+    pub fn timeline_len(&self) -> usize {
+        self.timeline.len()
+    }
+}
