@@ -4,6 +4,7 @@
 import { test, before, after, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { randomBytes } from 'node:crypto';
 import { chromium } from 'playwright-core';
 
@@ -491,6 +492,30 @@ test('the timeline scrubs back to a tick: the same run as a fresh one stopped th
     return app.pg.hashHex();
   });
   assert.equal(scrubbed[1], fresh);
+});
+
+/** axe-core's audit of the page as it is now: the violations, each with its rule and nodes. */
+async function audit(p = page) {
+  const axe = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+  await p.evaluate(axe);
+  return p.evaluate(async () => {
+    // eslint-disable-next-line no-undef
+    const r = await axe.run(document);
+    return r.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  });
+}
+
+test('an accessibility audit (axe-core) finds no violation, at rest and in use', async () => {
+  assert.deepEqual(await audit(), []);
+  // With the moving world's controls in use, an AUV selected, the path list open, scrubbed back.
+  await page.getByLabel('Current', { exact: true }).selectOption('eddies');
+  await page.getByText("Every AUV's path length").click();
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByLabel('Timeline (tick)').fill('10');
+  assert.deepEqual(await audit(), []);
+  // The audit sees what it should: an input with no label is a violation.
+  await page.evaluate(() => document.querySelector('main').append(Object.assign(document.createElement('input'), { id: 'unlabelled' })));
+  assert.ok((await audit()).some((v) => v.startsWith('label:')), 'an unlabelled input passed the audit');
 });
 
 test('a phone-sized screen gets a usable layout', async () => {

@@ -229,12 +229,13 @@ fn ensure_chromium() -> Res {
     run(c, "apt-get install chromium chromium-driver")
 }
 
-/// npm's playwright-core (no browser download), from package-lock.json.
+/// npm's playwright-core (no browser download) and axe-core, from package-lock.json.
 fn ensure_playwright() -> Res {
-    if root().join("node_modules/playwright-core").exists() {
+    let m = root().join("node_modules");
+    if m.join("playwright-core").exists() && m.join("axe-core").exists() {
         return Ok(());
     }
-    say("npm ci (playwright-core, no browser download)");
+    say("npm ci (playwright-core without a browser download, axe-core)");
     let mut c = Command::new("npm");
     c.current_dir(root())
         .args(["ci", "--no-audit", "--no-fund"])
