@@ -190,6 +190,18 @@ proptest! {
 /// accepted ranges (`params::TABLE`; log-uniform where a range spans decades), random obstacles and
 /// options. What validation refuses is skipped; whatever runs never touches an obstacle (counted on
 /// the swept steps) and stays finite.
+/// Steps `w` to its end, every state finite.
+fn run_finite(st: &mut Stepper, w: &mut World, case: u64) {
+    while !w.is_done() {
+        st.step(w);
+        assert!(
+            all_finite(w),
+            "case {case}: non-finite at tick {}",
+            w.tick()
+        );
+    }
+}
+
 #[test]
 fn the_whole_accepted_range_is_safe() {
     use shoal::rng::SimRng;
@@ -260,14 +272,7 @@ fn the_whole_accepted_range_is_safe() {
             .collect();
         let Ok(mut w) = World::new(s) else { continue };
         ran += 1;
-        while !w.is_done() {
-            st.step(&mut w);
-            assert!(
-                all_finite(&w),
-                "case {case}: non-finite at tick {}",
-                w.tick()
-            );
-        }
+        run_finite(&mut st, &mut w, case);
         assert_eq!(w.collisions(), 0, "case {case}: {:?}", w.params());
         assert!(w.min_clearance() >= w.params().auv_radius, "case {case}");
     }
@@ -336,14 +341,7 @@ fn the_moving_worlds_accepted_range_is_safe() {
         let moving = !s.motions.is_empty();
         let Ok(mut w) = World::new(s) else { continue };
         ran += 1;
-        while !w.is_done() {
-            st.step(&mut w);
-            assert!(
-                all_finite(&w),
-                "case {case}: non-finite at tick {}",
-                w.tick()
-            );
-        }
+        run_finite(&mut st, &mut w, case);
         let named = |f: fn(&Reason) -> bool| w.events().iter().any(|e| f(&e.reason));
         assert!(
             !w.events().is_empty() && w.outcome().name() != "running",
