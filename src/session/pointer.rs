@@ -34,25 +34,38 @@ const SCALE: f64 = 1.1;
 const TURN_DEG: f64 = 10.0;
 
 impl Session {
-    /// What lies under world point `at` within the pick tolerance: the goal first, then the
-    /// obstacles from the top (last drawn) down, then the start or a working AUV, the nearer.
+    /// What lies under world point `at` within the pick tolerance: the goal first; a working AUV
+    /// whose hull the point is on; the obstacles from the top (last drawn) down, failed AUVs' wrecks
+    /// aside (they stay where they stopped); then the start or a working AUV, the nearer.
     pub fn hit(&self, at: Vec2) -> Option<Pick> {
         let tol = HIT_PX / self.view().scale;
         if at.distance(self.world.goal()) <= tol {
             return Some(Pick::Goal);
         }
+        let auv = self
+            .auv_under(at)
+            .filter(|&i| !self.world.has_failed(i))
+            .map(|i| (i, self.world.positions()[i].distance(at)));
+        let start = at.distance(self.initial.start.leader);
+        let hull = self.world.params().auv_radius.max(0.3 * tol);
+        if let Some((i, d)) = auv.filter(|a| a.1 <= hull) {
+            // The leader sits on the start while the shape forms: the nearer of the two.
+            return Some(if start <= tol && start < d {
+                Pick::Start
+            } else {
+                Pick::Auv(i)
+            });
+        }
         for (j, o) in self.world.obstacles().iter().enumerate().rev() {
-            if o.body().distance(at) <= tol * 0.5 {
+            if o.wreck().is_none() && o.body().distance(at) <= tol * 0.5 {
                 return Some(Pick::Obstacle(j));
             }
         }
         // An AUV or the start, whichever is nearer (the AUVs start about the start).
-        let start = at.distance(self.initial.start.leader);
-        let auv = self.auv_under(at).filter(|&i| !self.world.has_failed(i));
         match auv {
-            Some(i) if self.world.positions()[i].distance(at) < start => Some(Pick::Auv(i)),
+            Some((i, d)) if d < start => Some(Pick::Auv(i)),
             _ if start <= tol => Some(Pick::Start),
-            Some(i) => Some(Pick::Auv(i)),
+            Some((i, _)) => Some(Pick::Auv(i)),
             None => None,
         }
     }

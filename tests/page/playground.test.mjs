@@ -402,6 +402,10 @@ test('the current is set through its labelled controls, drifts the run and is dr
 });
 
 test('"Fail this AUV" on the leader elects a new one and the banner says so', async () => {
+  // Once the shape has formed and moves on, the leader has left the start (which a click there
+  // would pick).
+  await page.waitForFunction(() => document.getElementById('banner').dataset.phase === 'tracking', null, { timeout: 15000 });
+  await page.waitForTimeout(600);
   await page.getByRole('button', { name: 'Pause' }).click();
   const s = await sharedScenario();
   const [x, y] = (await positions())[0];
@@ -418,8 +422,11 @@ test('"Fail this AUV" on the leader elects a new one and the banner says so', as
   assert.equal(after.failures[0].auv, 0);
   // The key does the same for another AUV; a failed one cannot fail twice.
   const [x1, y1] = (await positions())[2];
+  // The button is far down the panel: bring the canvas back into view before clicking on it.
+  await page.locator('#world').scrollIntoViewIfNeeded();
   const at1 = await toPage(page, s, x1, y1);
   await page.mouse.click(at1.x, at1.y);
+  assert.match(await page.locator('#selection').textContent(), /^AUV 2/);
   await page.keyboard.press('f');
   assert.equal((await sharedScenario()).failures.length, 2);
   await page.getByRole('button', { name: 'Play' }).click();
