@@ -29,9 +29,11 @@ impl World {
         let p = &self.setup.params;
         let key = self.formation.targets[i];
         let reach = p.auv_radius + p.d_min + p.eps();
+        // Wrecks are the last slots (obstacles added later go before them).
         self.slots
             .iter()
-            .filter(|s| s.wreck().is_some())
+            .rev()
+            .take_while(|s| s.wreck().is_some())
             .any(|s| s.body().distance(key) < reach)
     }
 
