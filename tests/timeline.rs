@@ -115,3 +115,50 @@ fn a_long_run_keeps_few_snapshots_and_still_scrubs_exactly() {
         assert_eq!(Some(&s.world().hash()), at.get(&t), "at {t}");
     }
 }
+
+#[test]
+fn the_camera_zooms_about_the_pointer_and_edits_still_hit_in_world_coordinates() {
+    use shoal::Vec2;
+    let mut s = Session::from_preset("paper").unwrap();
+    s.step(50);
+    let px = Vec2::new(300.0, 200.0);
+    let at = s.view().world(px);
+    let fit = s.view().scale;
+    s.zoom_at(px, 3.0);
+    assert!((s.view().scale - 3.0 * fit).abs() < 1e-9);
+    assert!(
+        s.view().world(px).distance(at) < 1e-9,
+        "the point under the pointer stays"
+    );
+    s.pan(-40.0, 25.0);
+    // Drag obstacle 1 by 30 px right: it moves 30 px / scale metres, under the pointer.
+    let c = s.world().obstacle(1).unwrap().center();
+    let from = s.view().px(c);
+    s.pointer_down(from);
+    s.pointer_move(from + Vec2::new(30.0, 0.0)).unwrap();
+    s.pointer_up();
+    let moved = s.world().obstacle(1).unwrap().center() - c;
+    assert!(
+        (moved.x - 30.0 / s.view().scale).abs() < 1e-9 && moved.y.abs() < 1e-9,
+        "{moved:?}"
+    );
+    // A drag on open water pans: the world point under the pointer follows it.
+    let water = Vec2::new(20.0, 20.0);
+    let w0 = s.view().world(water);
+    s.pointer_down(water);
+    s.pointer_move(water + Vec2::new(50.0, 10.0)).unwrap();
+    s.pointer_up();
+    assert!(s.view().world(water + Vec2::new(50.0, 10.0)).distance(w0) < 1e-9);
+    // Following puts the leader key point at the middle; Fit world shows it all again.
+    s.set_follow(true);
+    let mid = s.view().px(s.world().leader_key());
+    let (w, h) = s.size();
+    assert!((mid - Vec2::new(w / 2.0, h / 2.0)).length() < 1e-9);
+    s.fit_world();
+    assert_eq!(s.view().scale, fit);
+    // Hostile numbers change nothing.
+    s.zoom_at(Vec2::new(f64::NAN, 0.0), 2.0);
+    s.zoom_at(px, f64::INFINITY);
+    s.pan(f64::NAN, 1.0);
+    assert_eq!(s.view().scale, fit);
+}

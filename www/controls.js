@@ -41,6 +41,20 @@ function pointerXY(ev) {
   return [ev.clientX - r.left, ev.clientY - r.top];
 }
 
+/** The camera's keys (with Alt): + and − zoom about the middle, arrows pan. Returns whether it was one. */
+function camera(key) {
+  const { pg } = app;
+  const c = $('world').getBoundingClientRect();
+  const pans = { ArrowLeft: [40, 0], ArrowRight: [-40, 0], ArrowUp: [0, 40], ArrowDown: [0, -40] };
+  if (key === '+' || key === '=') pg.zoomAt(c.width / 2, c.height / 2, 1.25);
+  else if (key === '-' || key === '_') pg.zoomAt(c.width / 2, c.height / 2, 0.8);
+  else if (pans[key]) pg.pan(...pans[key]);
+  else return false;
+  $('follow').checked = pg.following();
+  draw(false);
+  return true;
+}
+
 function wireCanvas() {
   const { pg } = app;
   const canvas = $('world');
@@ -56,7 +70,13 @@ function wireCanvas() {
   const up = () => { pg.pointerUp(); writeShared(pg); };
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', up);
+  canvas.addEventListener('wheel', (ev) => {
+    ev.preventDefault();
+    pg.zoomAt(...pointerXY(ev), Math.exp(-ev.deltaY * 0.0015));
+    draw(false);
+  }, { passive: false });
   canvas.addEventListener('keydown', (ev) => {
+    if (ev.altKey && camera(ev.key)) { ev.preventDefault(); return; }
     if (ev.key === 'Tab' && !ev.shiftKey) {
       const before = $('selection').textContent;
       const now = pg.selectNext();
@@ -105,6 +125,11 @@ export function wire() {
   restartOn('seed', 'change', () => pg.setSeed($('seed').value), 'seed');
   restartOn('newseed', 'click', () => pg.setSeed(randomSeed()));
   $('speed').addEventListener('change', () => { clock.speed = Number($('speed').value); });
+  const middle = () => { const c = $('world').getBoundingClientRect(); return [c.width / 2, c.height / 2]; };
+  $('zoom-in').addEventListener('click', () => { pg.zoomAt(...middle(), 1.5); draw(false); });
+  $('zoom-out').addEventListener('click', () => { pg.zoomAt(...middle(), 1 / 1.5); draw(false); });
+  $('fit-world').addEventListener('click', () => { pg.fitWorld(); $('follow').checked = false; draw(false); });
+  $('follow').addEventListener('change', () => { pg.setFollow($('follow').checked); draw(false); });
   // Scrubbing pauses and takes the run back (or forward) to the tick; it goes on from there.
   $('timeline').addEventListener('input', () => {
     setPlaying(false);

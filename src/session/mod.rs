@@ -11,11 +11,13 @@
 //! world: obstacles, goal, parameters), which writes the change back into the scenario a reset
 //! returns to and bumps the field version.
 
+mod camera;
 mod moving;
 mod pointer;
 mod state;
 mod timeline;
 
+pub use camera::{Camera, ZOOM_RANGE};
 pub use timeline::{Timeline, MAX_SNAPSHOTS};
 
 pub use pointer::Pick;
@@ -57,6 +59,10 @@ pub struct Session {
     overlays: Overlays,
     selected: Option<Pick>,
     drag: Option<(Pick, Vec2)>,
+    /// Panning by a drag on open water: the last pointer pixel.
+    panning: Option<Vec2>,
+    /// Where the camera looks (`None`: the world fitted).
+    camera: Option<Camera>,
     /// Key points placed by clicks for a custom shape (world coordinates), while placing.
     placing: Option<Vec<Vec2>>,
     /// Bumped by every change to what the potential field depends on (a cache key).
@@ -88,6 +94,8 @@ impl Session {
             overlays: Overlays::default(),
             selected: None,
             drag: None,
+            panning: None,
+            camera: None,
             placing: None,
             field_version: 0,
             wrecks: 0,
@@ -286,7 +294,7 @@ impl Session {
         }
         // Moving obstacles and new wrecks change what the field caches drew.
         let moving = self.world.obstacles().iter().any(|o| o.mover().is_some());
-        if ran > 0 && (moving || self.world.failed().len() != self.wrecks) {
+        if ran > 0 && (moving || self.following() || self.world.failed().len() != self.wrecks) {
             self.wrecks = self.world.failed().len();
             self.field_version += 1;
         }
@@ -341,7 +349,12 @@ impl Session {
 
     /// World metres ↔ canvas pixels.
     pub fn view(&self) -> View {
-        View::fit(self.world.bounds(), self.width, self.height, VIEW_MARGIN)
+        self.camera_view(View::fit(
+            self.world.bounds(),
+            self.width,
+            self.height,
+            VIEW_MARGIN,
+        ))
     }
 
     /// The view as a scene, every overlay but the heat map (which the canvas caches apart; see

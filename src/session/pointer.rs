@@ -117,6 +117,8 @@ impl Session {
             .selected
             .filter(|p| !matches!(p, Pick::Auv(_)))
             .map(|p| (p, at));
+        // A drag on open water pans the view.
+        self.panning = self.selected.is_none().then_some(px);
         self.describe()
     }
 
@@ -124,6 +126,11 @@ impl Session {
     /// under it. A refused move (an obstacle onto an AUV, the goal into an obstacle) returns the
     /// reason; the object stays where it was and the drag goes on from there.
     pub fn pointer_move(&mut self, px: Vec2) -> Result<(), Error> {
+        if let Some(from) = self.panning {
+            self.pan(px.x - from.x, px.y - from.y);
+            self.panning = Some(px);
+            return Ok(());
+        }
         let at = self.view().world(px);
         if let Some((pick, from)) = self.drag {
             self.move_pick(pick, at - from)?;
@@ -139,6 +146,7 @@ impl Session {
     /// Pointer released: the drag ends.
     pub fn pointer_up(&mut self) {
         self.drag = None;
+        self.panning = None;
     }
 
     fn move_pick(&mut self, pick: Pick, delta: Vec2) -> Result<(), Error> {

@@ -402,6 +402,40 @@ impl Playground {
         canvas::draw(ctx, &self.s.plot_scene(width, height));
     }
 
+    /// Zooms by `factor` about canvas pixel `(x, y)` (1 to 64 times the fitted world).
+    #[wasm_bindgen(js_name = zoomAt)]
+    pub fn zoom_at(&mut self, x: f64, y: f64, factor: f64) {
+        self.s.zoom_at(Vec2::new(x, y), factor);
+    }
+
+    /// Moves the view by `(dx, dy)` pixels.
+    pub fn pan(&mut self, dx: f64, dy: f64) {
+        self.s.pan(dx, dy);
+    }
+
+    /// Follows the formation, or stops.
+    #[wasm_bindgen(js_name = setFollow)]
+    pub fn set_follow(&mut self, on: bool) {
+        self.s.set_follow(on);
+    }
+
+    /// Whether the view follows the formation.
+    pub fn following(&self) -> bool {
+        self.s.following()
+    }
+
+    /// Shows the whole world again.
+    #[wasm_bindgen(js_name = fitWorld)]
+    pub fn fit_world(&mut self) {
+        self.s.fit_world();
+    }
+
+    /// Pixels per metre in the view now.
+    #[wasm_bindgen(js_name = viewScale)]
+    pub fn view_scale(&self) -> f64 {
+        self.s.view().scale
+    }
+
     /// Takes the run to tick `t` (within `timelineSpan`); it goes on from there.
     pub fn scrub(&mut self, t: f64) {
         if t.is_finite() && t >= 0.0 {

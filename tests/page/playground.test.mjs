@@ -525,6 +525,33 @@ test('an accessibility audit (axe-core) finds no violation, at rest and in use',
   assert.ok((await audit()).some((v) => v.startsWith('label:')), 'an unlabelled input passed the audit');
 });
 
+test('after zoom and pan, a drag moves the obstacle under the pointer', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const viewScale = () => page.evaluate(async () => (await import('./engine.js')).app.pg.viewScale());
+  const fit = await viewScale();
+  await page.getByRole('button', { name: 'Zoom in' }).click();
+  await page.getByRole('button', { name: 'Zoom in' }).click();
+  await page.locator('#world').focus();
+  await page.keyboard.press('Alt+ArrowLeft');
+  const before = await sharedScenario();
+  const [cx, cy, scale] = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    return [...app.pg.obstacleCenterPx(1), app.pg.viewScale()];
+  });
+  assert.ok(scale > 2 * fit, `zoomed: ${scale} px/m`);
+  const box = await page.locator('#world').boundingBox();
+  await page.mouse.move(box.x + cx, box.y + cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + cx + 3 * k, box.y + cy);
+  await page.mouse.up();
+  const after = await sharedScenario();
+  const dx = centre(after.obstacles[1])[0] - centre(before.obstacles[1])[0];
+  assert.ok(Math.abs(dx - 30 / scale) < 0.02, `moved ${dx} m, expected ${30 / scale}`);
+  await page.screenshot({ path: `${SHOTS}zoomed.png` });
+  await page.getByRole('button', { name: 'Fit world' }).click();
+  assert.equal(await viewScale(), fit);
+});
+
 test('a phone-sized screen gets a usable layout', async () => {
   const p = await open(URL, { width: 390, height: 844 });
   const box = await p.locator('#world').boundingBox();
