@@ -299,6 +299,15 @@ pub fn fig5(s: &Scenario) -> Result<String, Error> {
     )))
 }
 
+/// What each of [`all`]'s figures shows, in its order (the page's captions).
+pub const CAPTIONS: [&str; 5] = [
+    "Fig. 1 — The desired path: the leader key point's path under the APF from start to goal, with the virtual formation at the start, at the switch and at the goal.",
+    "Fig. 2 — The shape change: the rigid shape becomes a line to pass the gap between the ellipse and the rectangle, and is restored after it.",
+    "Fig. 3 — The real paths of the AUVs tracking the virtual formation with the improved PSO, each phase marked where it began.",
+    "Fig. 4 — SOM forming the rigid shape: one AUV wins two key points and hangs between them; its error never falls below eps.",
+    "Fig. 5 — The improved PSO forming the triangle from random starts: every error goes to zero.",
+];
+
 /// Every figure as `(file name, SVG)`, with `seed` for the runs.
 pub fn all(seed: u64) -> Result<Vec<(&'static str, String)>, Error> {
     let with_seed = |name: &str| -> Result<Scenario, Error> {

@@ -8,6 +8,7 @@ import { resetPanels, updateEvents, updatePanels } from './panels.js';
 import { LINK_CAP, download, link, writeShared } from './share.js';
 import { vetted } from './budget.js';
 import { failSelected, syncMoving, wireMoving } from './moving.js';
+import { wireFigures } from './figures.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -183,6 +184,7 @@ export function wire() {
   $('paper-values').addEventListener('click', () => { attempt(() => pg.paperParams()); refreshParams(); writeShared(pg); });
   wireSharing();
   wireMoving();
+  wireFigures();
   window.addEventListener('resize', layout);
 }
 

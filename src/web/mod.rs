@@ -402,6 +402,22 @@ impl Playground {
         canvas::draw(ctx, &self.s.plot_scene(width, height));
     }
 
+    /// The paper's Figs. 1–5 for `seed`, as `[[file name, caption, SVG], …]` (the CLI's files).
+    pub fn figures(&self, seed: f64) -> Result<JsValue, JsError> {
+        let seed = if seed.is_finite() && seed >= 0.0 {
+            seed as u64
+        } else {
+            1
+        };
+        let all = crate::figures::all(seed).map_err(js)?;
+        let out: Vec<(&str, &str, String)> = all
+            .into_iter()
+            .zip(crate::figures::CAPTIONS)
+            .map(|((name, svg), caption)| (name, caption, svg))
+            .collect();
+        serde_wasm_bindgen::to_value(&out).map_err(|e| JsError::new(&e.to_string()))
+    }
+
     /// Zooms by `factor` about canvas pixel `(x, y)` (1 to 64 times the fitted world).
     #[wasm_bindgen(js_name = zoomAt)]
     pub fn zoom_at(&mut self, x: f64, y: f64, factor: f64) {

@@ -5,6 +5,9 @@ import { test, before, after, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { randomBytes } from 'node:crypto';
 import { chromium } from 'playwright-core';
 
@@ -550,6 +553,22 @@ test('after zoom and pan, a drag moves the obstacle under the pointer', async ()
   await page.screenshot({ path: `${SHOTS}zoomed.png` });
   await page.getByRole('button', { name: 'Fit world' }).click();
   assert.equal(await viewScale(), fit);
+});
+
+test("the paper's figures run in the page, each with its caption, the same SVG as the CLI writes", async () => {
+  await page.getByRole('button', { name: "Run and show the paper's figures" }).click();
+  const figs = page.locator('#figures figure');
+  assert.equal(await figs.count(), 5);
+  const shown = await page.evaluate(() => Array.from(document.querySelectorAll('#figures img'), (i) => [i.dataset.file, decodeURIComponent(i.src.split(',').slice(1).join(','))]));
+  // The CLI's `shoal figures` (built by the native tests before these run), seed 1.
+  const cli = new globalThis.URL('../../target/release/shoal', import.meta.url).pathname;
+  const out = mkdtempSync(`${tmpdir()}/shoal-figs-`);
+  execFileSync(cli, ['figures', '--out', out, '--seed', '1']);
+  for (const [file, svg] of shown) assert.equal(svg, readFileSync(`${out}/${file}`, 'utf8'), file);
+  assert.match(await figs.nth(3).locator('figcaption').textContent(), /^Fig\. 4 — SOM/);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download fig5-pso-errors.svg' }).click()]);
+  assert.equal(dl.suggestedFilename(), 'fig5-pso-errors.svg');
+  await page.locator('#figures').screenshot({ path: `${SHOTS}figures.png` });
 });
 
 test('a phone-sized screen gets a usable layout', async () => {
