@@ -290,16 +290,79 @@ pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: S
             pts.push(view.px(*last));
         }
     }
-    if pts.len() > 1 {
-        scene.push(
-            Layer::Paths,
-            Prim::Path {
-                points: pts,
-                closed: false,
-            },
-            style,
-        );
+    // Clipped to the world: a trail that left it (a route round the edge, a drift) stops at it.
+    let (lo, hi) = (view.px(view.bounds.min), view.px(view.bounds.max));
+    let rect = (Vec2::new(lo.x, hi.y), Vec2::new(hi.x, lo.y));
+    for run in clip_polyline(&pts, rect) {
+        if run.len() > 1 {
+            scene.push(
+                Layer::Paths,
+                Prim::Path {
+                    points: run,
+                    closed: false,
+                },
+                style,
+            );
+        }
     }
+}
+
+/// The parts of a polyline inside the rectangle `(min, max)`, each a polyline of its own
+/// (Liang–Barsky on every segment; a run breaks where the line leaves the rectangle).
+pub fn clip_polyline(points: &[Vec2], rect: (Vec2, Vec2)) -> Vec<Vec<Vec2>> {
+    let (min, max) = rect;
+    let mut runs: Vec<Vec<Vec2>> = Vec::new();
+    let mut run: Vec<Vec2> = Vec::new();
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let d = b - a;
+        let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+        let mut inside = true;
+        for (p, q) in [
+            (-d.x, a.x - min.x),
+            (d.x, max.x - a.x),
+            (-d.y, a.y - min.y),
+            (d.y, max.y - a.y),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    inside = false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        if !inside || t0 > t1 {
+            if run.len() > 1 {
+                runs.push(std::mem::take(&mut run));
+            }
+            run.clear();
+            continue;
+        }
+        // The segment's own ends where it keeps them, so the runs join exactly.
+        let p0 = if t0 == 0.0 { a } else { a + d * t0 };
+        let p1 = if t1 == 1.0 { b } else { a + d * t1 };
+        if run.last() != Some(&p0) {
+            if run.len() > 1 {
+                runs.push(std::mem::take(&mut run));
+            }
+            run.clear();
+            run.push(p0);
+        }
+        run.push(p1);
+        if t1 < 1.0 {
+            runs.push(std::mem::take(&mut run));
+        }
+    }
+    if run.len() > 1 {
+        runs.push(run);
+    }
+    runs
 }
 
 /// Adds each tracked AUV's path from a history.
@@ -418,6 +481,48 @@ mod tests {
             assert!(pts.len() > 100);
             for p in pts {
                 assert!((prep.distance(p) - 8.5).abs() < 1e-6, "{o:?} at {p:?}");
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod clip_tests {
+    use super::*;
+
+    #[test]
+    fn a_polyline_is_cut_where_it_leaves_the_rectangle() {
+        let rect = (Vec2::new(0.0, 0.0), Vec2::new(10.0, 10.0));
+        // Inside: unchanged.
+        let inside = vec![
+            Vec2::new(1.0, 1.0),
+            Vec2::new(5.0, 5.0),
+            Vec2::new(9.0, 2.0),
+        ];
+        assert_eq!(clip_polyline(&inside, rect), vec![inside.clone()]);
+        // Out and back in: two runs, each ending on the edge.
+        let out_and_in = vec![
+            Vec2::new(5.0, 5.0),
+            Vec2::new(15.0, 5.0),
+            Vec2::new(15.0, 8.0),
+            Vec2::new(5.0, 8.0),
+        ];
+        let runs = clip_polyline(&out_and_in, rect);
+        assert_eq!(runs.len(), 2, "{runs:?}");
+        assert_eq!(runs[0], vec![Vec2::new(5.0, 5.0), Vec2::new(10.0, 5.0)]);
+        assert_eq!(runs[1], vec![Vec2::new(10.0, 8.0), Vec2::new(5.0, 8.0)]);
+        // Wholly outside: nothing.
+        assert!(clip_polyline(&[Vec2::new(-5.0, -5.0), Vec2::new(-1.0, -9.0)], rect).is_empty());
+        // Every point of every run lies in the rectangle.
+        let zig: Vec<Vec2> = (0..40)
+            .map(|k| Vec2::new(k as f64 * 0.4 - 3.0, if k % 2 == 0 { -4.0 } else { 14.0 }))
+            .collect();
+        for r in clip_polyline(&zig, rect) {
+            for p in r {
+                assert!(
+                    (0.0..=10.0).contains(&p.x) && (0.0..=10.0).contains(&p.y),
+                    "{p:?}"
+                );
             }
         }
     }
