@@ -1,0 +1,253 @@
+//! Why each event happened, in words: the `Display` of [`Reason`] and [`Stall`], the text the banner,
+//! the phase log and the CLI show (the numbers themselves are in `mod.rs`).
+
+use super::{Progress, Reason, Stall, Trigger};
+use std::fmt;
+
+impl fmt::Display for Stall {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "leader's goal distance {:.2} m did not fall by {} m over {} ticks (from {:.2} m): APF local minimum or oscillation at ({:.1}, {:.1})",
+            self.goal_distance, self.progress, self.window, self.before, self.at.x, self.at.y
+        )
+    }
+}
+
+impl fmt::Display for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Reason::Start {
+                agents,
+                given,
+                tracker,
+                shape,
+            } => write!(
+                f,
+                "{agents} AUVs from {} starts; {tracker} forms the {shape} shape at the start",
+                if *given { "given" } else { "random" }
+            ),
+            Reason::Converged {
+                what,
+                shape,
+                max_error,
+                eps,
+                ticks,
+            } => {
+                write!(
+                    f,
+                    "max error {max_error:.3} m < eps = {eps:.2} m for {ticks} ticks: "
+                )?;
+                match what {
+                    Progress::Formed => write!(f, "the {shape} shape has formed"),
+                    Progress::LineFormed => f.write_str("the line has formed"),
+                    Progress::Restored => write!(f, "the {shape} shape is restored"),
+                }
+            }
+            Reason::Collapse {
+                obstacle,
+                obstacle_kind,
+                distance,
+                q_star,
+                corridor,
+            } => {
+                write!(
+                    f,
+                    "leader {distance:.1} m from obstacle {obstacle} ({obstacle_kind}) ≤ Q* = {q_star} m"
+                )?;
+                if let Some(c) = corridor {
+                    write!(
+                        f,
+                        "; corridor {:.1} m {} formation {:.1} m + margin {} m",
+                        c.width,
+                        if c.too_narrow() { "<" } else { "≥" },
+                        c.formation,
+                        c.margin
+                    )?;
+                }
+                f.write_str(" → line")
+            }
+            Reason::Restore {
+                distance,
+                threshold,
+                ticks,
+                shape,
+            } => {
+                match distance {
+                    Some(d) => write!(f, "leader {d:.1} m from the nearest obstacle")?,
+                    None => f.write_str("leader clear of obstacles")?,
+                }
+                write!(
+                    f,
+                    " > Q* + hysteresis = {threshold} m for {ticks} ticks and every AUV past the obstacles → {shape}"
+                )
+            }
+            Reason::RestoreAtGoal {
+                tolerance,
+                all_past,
+                shape,
+            } => write!(
+                f,
+                "leader at the goal (within {tolerance} m) with the formation in line and {} → {shape}",
+                if *all_past {
+                    "every AUV past the obstacles"
+                } else {
+                    "the line formed behind it"
+                }
+            ),
+            Reason::Arrived {
+                tolerance,
+                eps,
+                ticks,
+            } => write!(
+                f,
+                "leader key point at the goal (within {tolerance} m), every error below eps = {eps:.2} m for {ticks} ticks"
+            ),
+            Reason::Escape {
+                stall,
+                escape,
+                of,
+                sub_goal,
+            } => write!(
+                f,
+                "{stall}; escape {escape}/{of}: virtual sub-goal ({:.1}, {:.1})",
+                sub_goal.x, sub_goal.y
+            ),
+            Reason::NextSubGoal { sub_goal } => write!(
+                f,
+                "sub-goal reached but the goal is still hidden: next sub-goal ({:.1}, {:.1})",
+                sub_goal.x, sub_goal.y
+            ),
+            Reason::SubGoalDone { reached, window } => {
+                if *reached {
+                    f.write_str("sub-goal reached; heading for the goal again")
+                } else {
+                    write!(
+                        f,
+                        "sub-goal not reached in {window} ticks; heading for the goal again"
+                    )
+                }
+            }
+            Reason::Timeout {
+                max_ticks,
+                goal_distance,
+                behind,
+                worst,
+                eps,
+            } => write!(
+                f,
+                "{max_ticks} ticks without arriving: leader key point {goal_distance:.1} m from the goal; {behind} AUVs farther than eps = {eps:.2} m from their key points (the farthest, AUV {}, {:.2} m)",
+                worst.0, worst.1
+            ),
+            Reason::Route {
+                trigger,
+                corners,
+                length,
+                at,
+                path,
+                progress,
+            } => {
+                let why = match trigger {
+                    Trigger::Stall => "the field trapped the leader",
+                    Trigger::Oscillation => "the leader oscillated",
+                    Trigger::Edit => "the world changed",
+                    Trigger::Late => "a corner was not reached in time",
+                };
+                write!(
+                    f,
+                    "{why} at ({:.1}, {:.1}) (path {path:.1} m for {progress:.1} m of progress): a route for the line, {corners} corners, {length:.1} m",
+                    at.x, at.y
+                )
+            }
+            Reason::RouteDone => f.write_str("route followed; heading for the goal"),
+            Reason::Unreachable {
+                need,
+                gap,
+                at,
+                obstacles,
+            } => {
+                let by = if obstacles.0 == obstacles.1 {
+                    format!("at obstacle {}", obstacles.0)
+                } else {
+                    format!("between obstacles {} and {}", obstacles.0, obstacles.1)
+                };
+                write!(
+                    f,
+                    "no route to the goal even in line: the widest way narrows to {gap:.2} m at ({:.1}, {:.1}) {by}, and the line needs {need:.2} m",
+                    at.x, at.y
+                )
+            }
+            Reason::Reopened => f.write_str("the world changed: the run goes on"),
+            Reason::Detour {
+                auv,
+                error,
+                corners,
+            } => write!(
+                f,
+                "AUV {auv} made no progress, {error:.1} m from its key point: a route of its own, {corners} corners"
+            ),
+            Reason::NoDetour { auv, error, hull } => write!(
+                f,
+                "AUV {auv} made no progress, {error:.1} m from its key point, and no way there keeps its hull ({hull:.2} m) clear"
+            ),
+            Reason::LeftBehind { auv, error, tries } => write!(
+                f,
+                "AUV {auv} cannot reach its key point at the goal: {tries} tries in a row brought it no closer ({error:.1} m away)"
+            ),
+            Reason::DetourDone { auv, error } => {
+                write!(f, "AUV {auv} back with the formation ({error:.1} m from its key point)")
+            }
+            Reason::Wait { auv, error, bound } => write!(
+                f,
+                "the formation waits: AUV {auv} is {error:.1} m from its key point (> {bound} m)"
+            ),
+            Reason::WaitOver => f.write_str("every AUV within the bound again: the formation goes on"),
+            Reason::Failed { auv, at, led, left } => write!(
+                f,
+                "AUV {auv} failed at ({:.1}, {:.1}){}: it stops there, an obstacle to the others; the formation re-forms for {left}",
+                at.x,
+                at.y,
+                if *led { ", the leader" } else { "" }
+            ),
+            Reason::NewLeader { from, to, distance } => write!(
+                f,
+                "AUV {to} leads now (AUV {from} failed): the live AUV nearest the leader key point, {distance:.1} m from it"
+            ),
+            Reason::Overpowered {
+                auv,
+                at,
+                speed,
+                v_max,
+            } => write!(
+                f,
+                "the current at AUV {auv} ({:.1}, {:.1}) runs at {speed:.3} m/tick, faster than it can move through the water (v_max = {v_max} m/tick): it cannot hold its place",
+                at.x, at.y
+            ),
+            Reason::RunInto {
+                obstacle,
+                auv,
+                speed,
+                v_max,
+            } => write!(
+                f,
+                "obstacle {obstacle} ran into AUV {auv}: it moves at {speed:.2} m/tick{}",
+                if speed > v_max {
+                    format!(", faster than an AUV can flee (v_max = {v_max} m/tick)")
+                } else {
+                    String::new()
+                }
+            ),
+            Reason::Stalled {
+                stall,
+                escape_on,
+                tried,
+            } => {
+                if *escape_on {
+                    write!(f, "{stall}; {tried} escapes tried, no free sub-goal left")
+                } else {
+                    write!(f, "{stall}; escape is off")
+                }
+            }
+        }
+    }
+}
