@@ -251,19 +251,9 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
     raw: Vec2,
     p: &Params,
 ) -> (Vec2, Vec2, f64) {
-    let cap = p.influence_distance + p.auv_radius;
-    let near = Near::probe(obstacles, x, p);
-    let push = if p.k_rep == 0.0 {
-        Vec2::ZERO
-    } else {
-        (near.repulsion(obstacles, x, p) * p.k_rep).clamp_norm(p.v_max)
-    };
-    let v = (raw + push).clamp_norm(p.v_max);
-    if near.len == 0 && !near.overflow {
-        return (v, push, cap);
-    }
-    let (v, clearance) = guard_near(obstacles, &near, x, v, p, 0.0);
-    (v, push, clearance)
+    commanded_step(obstacles, x, raw, Vec2::ZERO, p, |want| {
+        want.clamp_norm(p.v_max)
+    })
 }
 
 /// The no-penetration guard alone (steps 2 and 3 of [`obstacle_step`]) for a step `v` from `x`
@@ -408,11 +398,13 @@ pub fn swept_over(o: &Prepared, x: Vec2, r: f64) -> bool {
     db < r || da >= r && o.path_touches(a, x, da, db, r)
 }
 
-/// [`obstacle_step`] for an AUV whose command is not its motion: the tracker's raw step plus the
+/// [`obstacle_step`] in general, for an AUV whose command need not be its motion (the plain step is
+/// this with no drift and the command clamped to `v_max`): the tracker's raw step plus the
 /// repulsion is what it wants over ground; `command` turns that into the command through the water
 /// (clamped to `v_max`, minus the current when current-aware, through the vehicle's limits); the
 /// motion is the command plus the current's `drift`, guarded like any step (its reach grown by the
 /// drift). Returns `(motion, repulsion term, clearance after it)`.
+#[inline(always)]
 pub fn commanded_step<O: AsRef<Prepared>>(
     obstacles: &[O],
     x: Vec2,
@@ -428,7 +420,10 @@ pub fn commanded_step<O: AsRef<Prepared>>(
     } else {
         (near.repulsion(obstacles, x, p) * p.k_rep).clamp_norm(p.v_max)
     };
-    let v = command(raw + push) + drift;
+    let mut v = command(raw + push);
+    if drift != Vec2::ZERO {
+        v += drift;
+    }
     if near.len == 0 && !near.overflow {
         return (v, push, p.influence_distance + p.auv_radius);
     }
