@@ -27,7 +27,7 @@ impl World {
             return false;
         }
         let p = &self.setup.params;
-        let key = self.formation.targets[i];
+        let key = self.formation.key_points[self.formation.slot_of[i]];
         let reach = p.auv_radius + p.d_min + p.eps();
         // Wrecks are the last slots (obstacles added later go before them).
         self.slots
