@@ -54,6 +54,30 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// Reads `T` from JSON text; a refusal names the member it stopped at (`params.w`, found by
+/// [`json_path_at`]) with the values a parameter allows, or says `{what} JSON: …` when it is nobody's
+/// (a file cut short, not JSON at all).
+pub fn read_json<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, Error> {
+    serde_json::from_str(text).map_err(|e: serde_json::Error| {
+        // A file cut short is nobody's member.
+        let path = if e.is_eof() {
+            String::new()
+        } else {
+            json_path_at(text, e.line(), e.column())
+        };
+        let allowed = path
+            .trim_start_matches("scenario.")
+            .strip_prefix("params.")
+            .and_then(crate::params::info)
+            .map(|i| i.kind.allowed());
+        let e = json(&path, &e, allowed);
+        match e.field {
+            Some(_) => e,
+            None => Error::input(format!("{what} JSON: {}", e.message)),
+        }
+    })
+}
+
 /// The path of the member a JSON reader stopped at (`params.w`, `obstacles[2].center[1]`; empty at
 /// the top), from the line and column it gives (serde_json's: 1-based lines, columns in bytes).
 /// A small scan of the text up to there, keeping the stack of objects (with the member being

@@ -224,6 +224,7 @@ pub fn error_series(w: &World) -> Vec<Series> {
         label,
         color: palette::auv(i),
         points: ticks().zip(h.errors[i].iter().copied()).collect(),
+        dashed: false,
     };
     if w.agents() <= EACH_UP_TO {
         return (0..h.errors.len())
@@ -256,6 +257,7 @@ pub fn error_series(w: &World) -> Vec<Series> {
             label: "max".into(),
             color: palette::INK,
             points: ticks().zip(h.samples.iter().map(|s| s.max_error)).collect(),
+            dashed: false,
         },
         Series {
             label: "mean".into(),
@@ -263,11 +265,13 @@ pub fn error_series(w: &World) -> Vec<Series> {
             points: ticks()
                 .zip(h.samples.iter().map(|s| s.mean_error))
                 .collect(),
+            dashed: false,
         },
         Series {
             label: of,
             color: palette::FIELD,
             points: median,
+            dashed: false,
         },
     ];
     let i = w.watch();
@@ -275,6 +279,34 @@ pub fn error_series(w: &World) -> Vec<Series> {
         out.push(one(i, format!("AUV {} (watched)", i + 1)));
     }
     out
+}
+
+/// Compare's plot: the largest and the mean tracking error of two runs on one plot, side A solid,
+/// side B dashed, each named by its setting.
+pub fn compare_plot(a: (&World, &str), b: (&World, &str), width: f64, height: f64) -> Scene {
+    let mut series = Vec::with_capacity(4);
+    for ((w, name), dashed) in [(a, false), (b, true)] {
+        let h = w.history();
+        let ticks = || h.samples.iter().map(|s| s.tick as f64);
+        series.push(Series {
+            label: format!("{name}: max"),
+            color: palette::INK,
+            points: ticks().zip(h.samples.iter().map(|s| s.max_error)).collect(),
+            dashed,
+        });
+        series.push(Series {
+            label: format!("{name}: mean"),
+            color: palette::KEY,
+            points: ticks()
+                .zip(h.samples.iter().map(|s| s.mean_error))
+                .collect(),
+            dashed,
+        });
+    }
+    line_plot(
+        &error_spec(a.0, "Tracking error, A and B", width, height),
+        &series,
+    )
 }
 
 /// Fig. 4: SOM on the rigid shape.

@@ -13,6 +13,8 @@ pub struct Series {
     pub color: Color,
     /// `(x, y)` points in data units.
     pub points: Vec<(f64, f64)>,
+    /// Drawn dashed (a second run's curves beside the first's, in Compare).
+    pub dashed: bool,
 }
 
 /// What the plot shows around its curves.
@@ -117,6 +119,14 @@ pub fn frame(spec: &PlotSpec, labels: &[&str]) -> Frame {
         width: (spec.width - left - right).max(1.0),
         height: (spec.height - top - bottom).max(1.0),
         legend,
+    }
+}
+
+fn dash(s: Style, dashed: bool) -> Style {
+    if dashed {
+        s.dashed(6.0, 4.0)
+    } else {
+        s
     }
 }
 
@@ -232,7 +242,7 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
                     points: pts,
                     closed: false,
                 },
-                Style::stroke(se.color, 1.8),
+                dash(Style::stroke(se.color, 1.8), se.dashed),
             );
         }
     }
@@ -255,7 +265,7 @@ pub fn line_plot(spec: &PlotSpec, series: &[Series]) -> Scene {
             Prim::Segments {
                 points: vec![*at, *at + Vec2::new(22.0, 0.0)],
             },
-            Style::stroke(se.color, 2.5),
+            dash(Style::stroke(se.color, 2.5), se.dashed),
         );
         s.text(
             *at + Vec2::new(28.0, 4.0),

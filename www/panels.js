@@ -1,9 +1,9 @@
 // What the page shows of the run: the phase banner and log (every event, each frame), the metrics
 // and the Learn panel (formulas 1–4 and the PSO update with live values).
-import { $, app, state } from './engine.js';
+import { $, app, say, state } from './engine.js';
 
 /** Events shown so far, and the ticks each phase took (from the phase changes). */
-const seen = { events: 0, phaseTicks: [], phaseStart: 0 };
+const seen = { events: 0, phaseTicks: [], phaseStart: 0, refused: '' };
 
 /** Forgets what was shown (after a restart). */
 export function resetPanels() {
@@ -87,7 +87,10 @@ export function updatePanels() {
     ['path lengths', pathSummary(pg.pathLengths())],
     ['ticks per phase', seen.phaseTicks.map(([p, t]) => `${p} ${t}`).join(', ')],
     ['trajectory hash', pg.hashHex()],
+    ['edits recorded', `${pg.recordedEdits()} (the link carries them)`],
   ];
+  const refused = pg.replayRefused();
+  if (refused && refused !== seen.refused) { seen.refused = refused; say(`The link's run: ${refused}`); }
   fill($('metrics'), m, (dl) => {
     dl.append(document.createElement('dt'), document.createElement('dd'));
   }, (dl, k, [name, v]) => { dl.children[2 * k].textContent = name; dl.children[2 * k + 1].textContent = v; });

@@ -1,9 +1,11 @@
-// Sharing: the whole scenario (with its seed) rides in the URL's fragment, so a copied link reopens
-// the same run; and downloads for the exports.
+// Sharing: the whole run rides in the URL's fragment, so a copied link reopens the same run: the
+// scenario (with its seed) and, once anything was edited, every edit with its tick (the engine's
+// recording, `{"scenario", "edits"}`: the run makes the drags again as it passes their ticks).
+// And downloads for the exports.
 //
 // Link formats, each kept opening for good (a course page may hold links for years):
 //   #s=<base64url of the scenario JSON>                    version 1 (until 2026-12), read only
-//   #v2=<base64url of the scenario JSON, deflate-raw>      version 2, written now
+//   #v2=<base64url of the scenario or recording JSON, deflate-raw>   version 2, written now
 // Version 2 is compressed by the browser's own CompressionStream (no library); a link whose
 // fragment would pass LINK_CAP characters is not written: the page says to export JSON instead.
 
@@ -58,12 +60,12 @@ let latest = 0;
 export const link = { fits: true, length: 0 };
 
 /**
- * Puts the running scenario in the URL (without adding a history entry). Compression is
+ * Puts the running scenario and its edits in the URL (without adding a history entry). Compression is
  * asynchronous: of several writes in flight only the last one lands.
  */
 export function writeShared(pg) {
   const mine = ++latest;
-  const json = pg.scenarioCompact();
+  const json = pg.linkJson();
   inflight = encodeLink(json).then((fragment) => {
     if (mine !== latest) return;
     link.length = fragment.length;

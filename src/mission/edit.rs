@@ -1,6 +1,10 @@
 //! Changes a user makes to a running world: obstacles moved, resized, added or removed, the goal
 //! moved, parameters changed. Each is checked first; a refused edit returns the field-naming
 //! [`Error`] and changes nothing, so the run goes on bit for bit as before.
+//!
+//! Every change is also a value, an [`Edit`]: the playground records them with their ticks (so a
+//! scrub or a shared link replays a run with its drags) and replays them in a second world (the
+//! Compare mode), through [`World::apply`].
 
 use super::obstacles::{dry_run, Slot};
 use super::world::{nearest_limit, World};
@@ -12,8 +16,102 @@ use crate::obstacle::{Obstacle, Prepared};
 use crate::params::Params;
 use crate::scenario::{Tracker, MAX_OBSTACLES, VERSION};
 use crate::Vec2;
+use serde::{Deserialize, Serialize};
+
+/// One change to a running world, as data (tagged by `kind` in JSON).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Edit {
+    /// Obstacle `index` replaced (moved, resized, rotated).
+    Obstacle {
+        /// Which.
+        index: usize,
+        /// Its new shape and pose.
+        obstacle: Obstacle,
+    },
+    /// An obstacle added (before the wrecks).
+    Add {
+        /// The new obstacle.
+        obstacle: Obstacle,
+    },
+    /// Obstacle `index` removed.
+    Remove {
+        /// Which.
+        index: usize,
+    },
+    /// Obstacle `index` set moving along `path` from where it is (`None`: stopped).
+    Motion {
+        /// Which.
+        index: usize,
+        /// Its path.
+        path: Option<Path>,
+    },
+    /// The water's current (`None`: still water).
+    Current {
+        /// The new current.
+        current: Option<Current>,
+    },
+    /// The goal moved.
+    Goal {
+        /// Where to.
+        goal: Vec2,
+    },
+    /// One parameter set from text (see [`Params::set`]).
+    Param {
+        /// Its name in the scenario file's `params`.
+        name: String,
+        /// Its value as typed.
+        value: String,
+    },
+    /// Every parameter at once ("Paper values").
+    Params {
+        /// The new values.
+        params: Box<Params>,
+    },
+    /// AUV `auv` fails now.
+    Fail {
+        /// Which.
+        auv: usize,
+    },
+}
+
+impl Edit {
+    /// Whether `self` replaces `other` when both happen at the same tick (a drag's many moves of
+    /// one obstacle, a slider's many values of one parameter): only the last need be kept.
+    pub fn supersedes(&self, other: &Edit) -> bool {
+        use Edit::*;
+        match (self, other) {
+            (Obstacle { index: a, .. }, Obstacle { index: b, .. }) => a == b,
+            (Motion { index: a, .. }, Motion { index: b, .. }) => a == b,
+            (Param { name: a, .. }, Param { name: b, .. }) => a == b,
+            (Current { .. }, Current { .. }) | (Goal { .. }, Goal { .. }) => true,
+            (Params { .. }, Params { .. } | Param { .. }) => true,
+            _ => false,
+        }
+    }
+}
 
 impl World {
+    /// Applies an edit (each kind checked as its method below checks it). Returns the obstacle an
+    /// [`Edit::Add`] put in (its index), `None` for the other kinds.
+    pub fn apply(&mut self, e: &Edit) -> Result<Option<usize>, Error> {
+        match e {
+            Edit::Obstacle { index, obstacle } => self.set_obstacle(*index, obstacle.clone()),
+            Edit::Add { obstacle } => return self.add_obstacle(obstacle.clone()).map(Some),
+            Edit::Remove { index } => self.remove_obstacle(*index),
+            Edit::Motion { index, path } => self.set_motion(*index, path.clone()),
+            Edit::Current { current } => self.set_current(current.clone()),
+            Edit::Goal { goal } => self.set_goal(*goal),
+            Edit::Param { name, value } => {
+                let p = self.params().set(name, value)?;
+                self.set_params(p)
+            }
+            Edit::Params { params } => self.set_params((**params).clone()),
+            Edit::Fail { auv } => self.fail(*auv),
+        }
+        .map(|()| None)
+    }
+
     /// Obstacle `j`, if there is one and it is not a failed AUV's wreck (which stays where it
     /// stopped).
     fn editable(&self, j: usize) -> Result<&Slot, Error> {

@@ -48,6 +48,7 @@ mod step;
 mod transitions;
 mod world;
 
+pub use edit::Edit;
 pub use obstacles::Slot;
 pub use reason::{Corridor, Progress, Reason, Stall, Trigger};
 pub use step::Stepper;

@@ -428,6 +428,25 @@ impl Params {
         }
     }
 
+    /// The guidance [`Params::pure`] switches off, switched on again (at the defaults' values):
+    /// the route, the formation feedback, the trail.
+    pub fn robust(self) -> Params {
+        Params {
+            route: true,
+            wait_bound: Params::default().wait_bound,
+            trail: true,
+            ..self
+        }
+    }
+
+    /// Whether this is the paper's guidance: every switch of [`Params::pure`] off.
+    pub fn is_pure(&self) -> bool {
+        !self.route && self.wait_bound == 0.0 && !self.trail
+    }
+
+    /// The names of the switches [`Params::pure`] and [`Params::robust`] set.
+    pub const GUIDANCE: [&'static str; 3] = ["route", "wait_bound", "trail"];
+
     /// The convergence threshold `eps`, m.
     pub fn eps(&self) -> f64 {
         self.eps_ratio * self.spacing

@@ -150,30 +150,20 @@ impl Scenario {
     /// (separation, route, formation feedback) is off when its switch is absent from the file
     /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        let mut s: Scenario = serde_json::from_str(text).map_err(|e: serde_json::Error| {
-            // A file cut short is nobody's member.
-            let path = if e.is_eof() {
-                String::new()
-            } else {
-                crate::error::json_path_at(text, e.line(), e.column())
-            };
-            let allowed = path
-                .strip_prefix("params.")
-                .and_then(crate::params::info)
-                .map(|i| i.kind.allowed());
-            let e = crate::error::json(&path, &e, allowed);
-            match e.field {
-                Some(_) => e,
-                None => Error::input(format!("scenario JSON: {}", e.message)),
-            }
-        })?;
+        let mut s: Scenario = crate::error::read_json(text, "scenario")?;
         if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
-            let given = v.get("params").and_then(|p| p.as_object());
-            s.params
-                .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
+            s.as_before(v.get("params"));
         }
         s.validate()?;
         Ok(s)
+    }
+
+    /// Switches off the guidance a file's `params` (`given`) did not set, as its day ran without
+    /// it ([`Params::as_before`]).
+    pub fn as_before(&mut self, given: Option<&serde_json::Value>) {
+        let given = given.and_then(|p| p.as_object());
+        self.params
+            .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
     }
 
     /// The formation heading at the start: `start.heading`, or towards the goal (+x when the goal is

@@ -12,12 +12,16 @@
 //! returns to and bumps the field version.
 
 mod camera;
+mod compare;
 mod moving;
 mod pointer;
+mod record;
 mod state;
 mod timeline;
 
 pub use camera::{Camera, ZOOM_RANGE};
+pub use compare::Variant;
+pub use record::{Logged, Recording, MAX_LOGGED};
 pub use timeline::{Timeline, MAX_SNAPSHOTS};
 
 pub use pointer::Pick;
@@ -26,7 +30,7 @@ pub use state::{layout, slot, LAYOUT};
 use crate::error::Error;
 use crate::formation::{Shape, MAX_SHAPE_POINTS};
 use crate::geometry::{Planar, Vec2};
-use crate::mission::{Stepper, World};
+use crate::mission::{Edit, Stepper, World};
 use crate::obstacle::MAX_POLYGON_VERTICES;
 use crate::scenario::{preset, Scenario, Tracker, MAX_AGENTS, MAX_OBSTACLES, MAX_OPTIMAL_AGENTS};
 use crate::scene::{self, Overlays, Scene, View};
@@ -74,6 +78,8 @@ pub struct Session {
     trace: TraceLog,
     /// Snapshots to take the run back to any tick it reached (`timeline.rs`).
     timeline: Timeline,
+    /// The scenario the run started from and every edit with its tick (`record.rs`).
+    record: record::Record,
     /// The obstacles' Q* rings, computed once per field version (drawing is `&self`).
     rings: std::cell::RefCell<scene::RingCache>,
 }
@@ -85,6 +91,7 @@ impl Session {
         let mut session = Session {
             trace: TraceLog::starting(&world),
             timeline: Timeline::starting(&world),
+            record: record::Record::starting(&s),
             rings: Default::default(),
             world,
             stepper: Stepper::new(),
@@ -140,6 +147,7 @@ impl Session {
         self.world = World::new(s.clone())?;
         self.trace = TraceLog::starting(&self.world);
         self.timeline = Timeline::starting(&self.world);
+        self.record_restart(&s);
         self.initial = s;
         self.wrecks = 0;
         self.field_version += 1;
@@ -159,12 +167,21 @@ impl Session {
         self.restart(s)
     }
 
-    /// A change to the running world; on success it is written back into the scenario a reset
-    /// returns to.
-    fn edit<T>(&mut self, f: impl FnOnce(&mut World) -> Result<T, Error>) -> Result<T, Error> {
-        let out = f(&mut self.world)?;
+    /// A change to the running world; on success it is recorded at this tick and written back
+    /// into the scenario a reset returns to. Returns the obstacle an [`Edit::Add`] put in.
+    fn edit(&mut self, e: Edit) -> Result<Option<usize>, Error> {
+        let out = self.world.apply(&e)?;
+        self.record_edit(e);
         self.timeline.edited(&self.world);
         self.trace.truncate_after(self.world.tick());
+        self.fold_edits();
+        self.pack();
+        Ok(out)
+    }
+
+    /// Writes what edits change (obstacles, goal, parameters, the moving world) back into the
+    /// scenario a reset returns to.
+    fn fold_edits(&mut self) {
         let now = self.world.scenario();
         self.initial.obstacles = now.obstacles;
         self.initial.goal = now.goal;
@@ -174,18 +191,11 @@ impl Session {
         self.initial.motions = now.motions;
         self.initial.failures = now.failures;
         self.field_version += 1;
-        self.pack();
-        Ok(out)
     }
 
     /// Loads a preset; on error the running scenario stays.
     pub fn load_preset(&mut self, name: &str) -> Result<(), Error> {
         self.restart(preset(name)?)
-    }
-
-    /// Loads a scenario file (the CLI's format); on error the running scenario stays.
-    pub fn load_json(&mut self, text: &str) -> Result<(), Error> {
-        self.restart(Scenario::from_json(text)?)
     }
 
     /// The scenario (with every edit) as a pretty scenario file.
@@ -267,8 +277,11 @@ impl Session {
     /// Sets one parameter by name from text, live (see [`crate::Params::set`]). On error the
     /// running values stay.
     pub fn set_param(&mut self, name: &str, text: &str) -> Result<(), Error> {
-        let p = self.world.params().set(name, text)?;
-        self.edit(|w| w.set_params(p))
+        self.edit(Edit::Param {
+            name: name.into(),
+            value: text.into(),
+        })?;
+        Ok(())
     }
 
     /// Resets every parameter to the preset's values (the paper's, for the paper's presets), live.
@@ -276,7 +289,10 @@ impl Session {
         let p = preset(&self.initial.name)
             .map(|s| s.params)
             .unwrap_or_default();
-        self.edit(|w| w.set_params(p))
+        self.edit(Edit::Params {
+            params: Box::new(p),
+        })?;
+        Ok(())
     }
 
     /// Runs up to `ticks` ticks (fixed ticks: the frame rate never changes a run). Returns how many
@@ -290,6 +306,7 @@ impl Session {
             self.stepper.step(&mut self.world);
             self.trace.record(&self.world);
             self.timeline.ticked(&self.world);
+            self.make_due_edits();
             ran += 1;
         }
         // Moving obstacles and new wrecks change what the field caches drew.

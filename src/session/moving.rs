@@ -6,6 +6,7 @@ use super::Session;
 use crate::current::Current;
 use crate::error::{check_range, Error};
 use crate::geometry::Vec2;
+use crate::mission::Edit;
 use crate::motion::Path;
 
 impl Session {
@@ -15,7 +16,7 @@ impl Session {
     /// out of range.
     pub fn set_current(&mut self, kind: &str, speed: f64, direction_deg: f64) -> Result<(), Error> {
         if kind == "none" {
-            return self.edit(|w| w.set_current(None));
+            return self.edit(Edit::Current { current: None }).map(drop);
         }
         check_range(
             "current.speed",
@@ -32,7 +33,7 @@ impl Session {
             Some(c) if c.kind() == kind => c.with_flow(speed, dir),
             _ => Current::example(kind, Vec2::new(speed, 0.0), mid)?.with_flow(speed, dir),
         };
-        self.edit(|w| w.set_current(Some(c)))
+        self.edit(Edit::Current { current: Some(c) }).map(drop)
     }
 
     /// The current as the page's controls show it: `{"kind", "speed", "direction_deg"}` (kind
@@ -57,7 +58,12 @@ impl Session {
             return Err(Error::field("motion", "select an obstacle first"));
         };
         if kind == "none" {
-            return self.edit(|w| w.set_motion(j, None));
+            return self
+                .edit(Edit::Motion {
+                    index: j,
+                    path: None,
+                })
+                .map(drop);
         }
         check_range(
             "motion.speed",
@@ -68,7 +74,11 @@ impl Session {
         )?;
         let c = self.pick_point(Pick::Obstacle(j));
         let path = Path::example(kind, c, speed)?;
-        self.edit(|w| w.set_motion(j, Some(path)))
+        self.edit(Edit::Motion {
+            index: j,
+            path: Some(path),
+        })
+        .map(drop)
     }
 
     /// The selected obstacle's motion kind (`none` when it stands still or nothing is selected).
@@ -89,7 +99,7 @@ impl Session {
         let Some(Pick::Auv(i)) = self.selected else {
             return Err(Error::field("auv", "select an AUV first (click it)"));
         };
-        self.edit(|w| w.fail(i))?;
+        self.edit(Edit::Fail { auv: i })?;
         Ok(self
             .world
             .events()

@@ -7,6 +7,7 @@ use super::Session;
 use crate::error::Error;
 use crate::formation::MAX_SHAPE_POINTS;
 use crate::geometry::Vec2;
+use crate::mission::Edit;
 use crate::obstacle::Obstacle;
 
 /// What a pointer or the keyboard has selected.
@@ -153,11 +154,15 @@ impl Session {
         match pick {
             Pick::Obstacle(j) => {
                 let o = self.obstacle(j)?.translated(delta);
-                self.edit(|w| w.set_obstacle(j, o))
+                self.edit(Edit::Obstacle {
+                    index: j,
+                    obstacle: o,
+                })
+                .map(drop)
             }
             Pick::Goal => {
                 let g = self.world.goal() + delta;
-                self.edit(|w| w.set_goal(g))
+                self.edit(Edit::Goal { goal: g }).map(drop)
             }
             Pick::Start => {
                 let sel = self.selected;
@@ -255,13 +260,17 @@ impl Session {
             "r" => o.rotated(turn),
             "R" => o.rotated(-turn),
             "Delete" | "Backspace" => {
-                self.edit(|w| w.remove_obstacle(j))?;
+                self.edit(Edit::Remove { index: j })?;
                 self.selected = None;
                 return Ok(());
             }
             _ => return Ok(()),
         };
-        self.edit(|w| w.set_obstacle(j, changed))
+        self.edit(Edit::Obstacle {
+            index: j,
+            obstacle: changed,
+        })
+        .map(drop)
     }
 
     /// Adds an example obstacle of a kind (`circle`, `ellipse`, `rectangle`, `polygon`) above the
@@ -270,7 +279,7 @@ impl Session {
         let b = self.world.bounds();
         let c = (b.min + b.max) * 0.5 + Vec2::new(0.0, (b.max.y - b.min.y) * 0.3);
         let o = Obstacle::example(kind, c)?;
-        let j = self.edit(|w| w.add_obstacle(o))?;
+        let j = self.edit(Edit::Add { obstacle: o })?.unwrap_or(0);
         self.selected = Some(Pick::Obstacle(j));
         Ok(self.describe())
     }

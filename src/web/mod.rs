@@ -101,7 +101,9 @@ pub fn param_table() -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = scenarioCost)]
 pub fn scenario_cost(json: &str) -> Result<JsValue, JsError> {
     use crate::budget::Cost;
-    let s = crate::scenario::Scenario::from_json(json).map_err(js)?;
+    let s = crate::session::Recording::from_json(json)
+        .map_err(js)?
+        .scenario;
     let cost = Cost::of(&s);
     to_js(&serde_json::json!({
         "cost": cost,
@@ -117,7 +119,10 @@ pub fn scenario_cost(json: &str) -> Result<JsValue, JsError> {
 /// budget prompt offers. Throws the scenario's refusal when it is not one.
 #[wasm_bindgen(js_name = withAgents)]
 pub fn with_agents(json: &str, agents: usize) -> Result<String, JsError> {
-    let mut s = crate::scenario::Scenario::from_json(json).map_err(js)?;
+    // (A recording's edits may name AUVs the reduced form lacks: it opens without them.)
+    let mut s = crate::session::Recording::from_json(json)
+        .map_err(js)?
+        .scenario;
     s.agents = agents;
     if let Some(ps) = &mut s.start.positions {
         ps.truncate(agents);
@@ -159,6 +164,8 @@ pub struct Playground {
     scene: Scene,
     /// The heat map, drawn once into an offscreen canvas and reused until the field changes.
     heat: Option<(HeatKey, HtmlCanvasElement)>,
+    /// As a Compare mode's side B: what it changes.
+    variant: Option<crate::session::Variant>,
 }
 
 /// What the heat map depends on.
@@ -178,7 +185,59 @@ impl Playground {
             s: Session::from_preset(preset_name).map_err(js)?,
             scene: Scene::default(),
             heat: None,
+            variant: None,
         })
+    }
+
+    /// Compare mode's side B: this run's scenario with one thing changed (`kind` `tracker`,
+    /// `param` or `guidance`; `value` a tracker's name, `name=value`, or unused), at tick 0. Throws
+    /// the refusal naming `compare.value` or `compare.kind`.
+    #[wasm_bindgen(js_name = compareSide)]
+    pub fn compare_side(&self, kind: &str, value: &str) -> Result<Playground, JsError> {
+        let v = crate::session::Variant::parse(kind, value).map_err(js)?;
+        Ok(Playground {
+            s: self.s.compare_side(&v).map_err(js)?,
+            scene: Scene::default(),
+            heat: None,
+            variant: Some(v),
+        })
+    }
+
+    /// As side B: makes side A's new edits and takes its view. Returns why B could not follow one
+    /// (empty when it could, or when this is no side B).
+    pub fn follow(&mut self, a: &Playground) -> String {
+        match &self.variant {
+            Some(v) => self
+                .s
+                .follow(&a.s, v)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default(),
+            None => String::new(),
+        }
+    }
+
+    /// As side B: what it changes, in words, given side A (`SOM`, `w = 0.9`).
+    #[wasm_bindgen(js_name = compareLabel)]
+    pub fn compare_label(&self, a: &Playground) -> String {
+        self.variant
+            .as_ref()
+            .map(|v| v.describe(a.s.scenario()))
+            .unwrap_or_default()
+    }
+
+    /// Draws Compare's plot (this run as A, `b` as B) on a context of `width × height` CSS pixels.
+    #[wasm_bindgen(js_name = drawComparePlot)]
+    pub fn draw_compare_plot(
+        &self,
+        b: &Playground,
+        ctx: &CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+    ) {
+        let scene =
+            crate::figures::compare_plot((self.s.world(), "A"), (b.s.world(), "B"), width, height);
+        canvas::draw(ctx, &scene);
     }
 
     /// Loads a preset; on error the running scenario stays.
@@ -199,7 +258,25 @@ impl Playground {
         self.s.scenario_json()
     }
 
-    /// The scenario as compact JSON (for the URL).
+    /// What a link carries: the recording (scenario at tick 0 and every edit) or the scenario.
+    #[wasm_bindgen(js_name = linkJson)]
+    pub fn link_json(&self) -> String {
+        self.s.link_json()
+    }
+
+    /// Why a recorded edit (a link's) could not be made again at its tick; empty when none.
+    #[wasm_bindgen(js_name = replayRefused)]
+    pub fn replay_refused(&self) -> String {
+        self.s.replay_refused().unwrap_or_default().to_string()
+    }
+
+    /// Edits recorded in this run.
+    #[wasm_bindgen(js_name = recordedEdits)]
+    pub fn recorded_edits(&self) -> usize {
+        self.s.recorded_edits()
+    }
+
+    /// The scenario as it is now (with every edit), as compact JSON.
     #[wasm_bindgen(js_name = scenarioCompact)]
     pub fn scenario_compact(&self) -> String {
         self.s.scenario_compact()

@@ -1,74 +1,23 @@
 // Page tests: the served playground in Debian's Chromium, driven by playwright-core as a user would.
 // Run by `cargo xtask test`, which builds and serves the site and sets SHOAL_URL. Screenshots go to
 // target/page-shots/ for a person to look at.
-import { test, before, after, beforeEach, afterEach } from 'node:test';
+import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+import { readFileSync, mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { randomBytes } from 'node:crypto';
-import { chromium } from 'playwright-core';
+import { URL, SHOTS, run, open, sharedScenario as shared, toPage, centre, audit as axeAudit } from './helpers.mjs';
 
-const URL = process.env.SHOAL_URL || 'http://127.0.0.1:8000/';
-const SHOTS = new globalThis.URL('../../target/page-shots/', import.meta.url).pathname;
-mkdirSync(SHOTS, { recursive: true });
-
-let browser;
 let page;
-let problems;
+const sharedScenario = (p = page) => shared(p);
+const audit = (p = page) => axeAudit(p);
 
-before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-});
-after(async () => { await browser?.close(); });
-
-async function open(url = URL, viewport = { width: 1400, height: 1000 }) {
-  const p = await browser.newPage({ viewport });
-  p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
-  p.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  await p.goto(url);
-  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
-  return p;
-}
-
-beforeEach(async () => { problems = []; page = await open(); });
+beforeEach(async () => { run.problems = []; page = await open(); });
 afterEach(async () => {
   await page.close();
-  assert.deepEqual(problems, [], 'the page logged errors');
+  assert.deepEqual(run.problems, [], 'the page logged errors');
 });
-
-/** The running scenario, as the URL carries it. */
-/** The scenario the page's URL carries, once the page's last write has landed. */
-async function sharedScenario(p = page) {
-  return p.evaluate(async () => {
-    const share = await import('./share.js');
-    await share.written();
-    return JSON.parse(await share.readShared());
-  });
-}
-
-/** World metres → page pixels, the engine's View::fit with its 12 px margin. */
-async function toPage(p, scenario, x, y) {
-  const box = await p.locator('#world').boundingBox();
-  const b = scenario.bounds;
-  const [w, h] = [b.max[0] - b.min[0], b.max[1] - b.min[1]];
-  const scale = Math.min((box.width - 24) / w, (box.height - 24) / h);
-  const ox = (box.width - w * scale) / 2;
-  const oy = (box.height - h * scale) / 2;
-  return { x: box.x + ox + (x - b.min[0]) * scale, y: box.y + oy + (b.max[1] - y) * scale, scale };
-}
-
-function centre(o) {
-  if (o.center) return o.center;
-  const n = o.vertices.length;
-  return o.vertices.reduce((a, v) => [a[0] + v[0] / n, a[1] + v[1] / n], [0, 0]);
-}
 
 test('loads the paper scenario and plays it, with no console error', async () => {
   await page.waitForFunction(() => Number(document.querySelector('#metrics dd')?.textContent.split(' ')[0]) > 30);
@@ -335,8 +284,8 @@ test('a link beyond the work budget asks first, and the page answers clicks all 
   const heavy = { ...s, agents: 16384 };
   const link = `s=${Buffer.from(JSON.stringify(heavy)).toString('base64url')}`;
   // (Not `open`: the page asks before it starts, so its banner still says loading.)
-  const p = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
-  p.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  const p = await run.browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  p.on('pageerror', (e) => run.problems.push(`pageerror: ${e.message}`));
   await p.goto(`${URL}#${link}`);
   await p.locator('#budget').waitFor({ state: 'visible' });
   assert.match(await p.locator('#budget-text').textContent(), /16,384 AUVs/);
@@ -503,17 +452,6 @@ test('the timeline scrubs back to a tick: the same run as a fresh one stopped th
   });
   assert.equal(scrubbed[1], fresh);
 });
-
-/** axe-core's audit of the page as it is now: the violations, each with its rule and nodes. */
-async function audit(p = page) {
-  const axe = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-  await p.evaluate(axe);
-  return p.evaluate(async () => {
-    // eslint-disable-next-line no-undef
-    const r = await axe.run(document);
-    return r.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  });
-}
 
 test('an accessibility audit (axe-core) finds no violation, at rest and in use', async () => {
   assert.deepEqual(await audit(), []);
