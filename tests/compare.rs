@@ -114,6 +114,12 @@ fn a_variant_that_changes_nothing_or_is_bad_is_refused_by_name() {
     let s = preset("paper").unwrap();
     let a = Session::new(s.clone()).unwrap();
     let same = Variant::parse("tracker", "pso").unwrap();
+    let w9 = Variant::parse("param", "w=0.9").unwrap();
+    assert_eq!(w9.describe_a(&s), "w = 0.5");
+    assert_eq!(w9.describe(&s), "w = 0.9");
+    let vortex = Variant::parse("param", "vortex=true").unwrap();
+    assert_eq!(vortex.describe_a(&s), "vortex = false");
+    assert_eq!(same.describe_a(&s), "pso");
     let e = a.compare_side(&same).unwrap_err().to_string();
     assert!(
         e.starts_with("compare.value: side B would be side A"),

@@ -9,6 +9,7 @@ import { LINK_CAP, download, link, writeShared } from './share.js';
 import { vetted } from './budget.js';
 import { failSelected, syncMoving, wireMoving } from './moving.js';
 import { wireFigures } from './figures.js';
+import { followA, restartCompare, wireCompare } from './compare.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -23,8 +24,12 @@ function showRunning() {
   for (const f of ['seed', 'agents', 'custom']) $(`${f}-error`).textContent = '';
 }
 
-/** The controls show the running scenario (after a restart of any kind). */
-export function syncControls() {
+/**
+ * The controls show the running scenario (after a restart of any kind); Compare's side B starts
+ * again from it unless `rebuildB` is false (Compare itself restarted side A from side B's start).
+ */
+export function syncControls(rebuildB = true) {
+  if (rebuildB) restartCompare();
   showRunning();
   syncMoving();
   refreshParams();
@@ -121,7 +126,7 @@ export function wire() {
   const { pg } = app;
   wireCanvas();
   $('play').addEventListener('click', () => setPlaying(!clock.playing));
-  $('step').addEventListener('click', () => { setPlaying(false); pg.step(1); });
+  $('step').addEventListener('click', () => { setPlaying(false); followA(); pg.step(1); app.b?.step(1); });
   restartOn('reset', 'click', () => pg.reset());
   restartOn('seed', 'change', () => pg.setSeed($('seed').value), 'seed');
   restartOn('newseed', 'click', () => pg.setSeed(randomSeed()));
@@ -135,6 +140,7 @@ export function wire() {
   $('timeline').addEventListener('input', () => {
     setPlaying(false);
     pg.scrub(Number($('timeline').value));
+    app.b?.scrub(Number($('timeline').value));
     resetPanels();
     updateEvents();
     updatePanels();
@@ -185,6 +191,7 @@ export function wire() {
   wireSharing();
   wireMoving();
   wireFigures();
+  wireCompare(() => syncControls(false));
   window.addEventListener('resize', layout);
 }
 

@@ -5,8 +5,11 @@ import init, { Playground, lastPanic, limits, stateLayout } from './pkg/shoal.js
 
 export const $ = (id) => document.getElementById(id);
 
-/** The running app: the wasm module, the playground handle, the layout and limits. */
-export const app = { wasm: null, pg: null, S: null, PHASES: [], OUTCOMES: [], LIMITS: {} };
+/**
+ * The running app: the wasm module, the playground handle (side A), Compare's side B when it is on
+ * (`compare.js`), the layout and limits.
+ */
+export const app = { wasm: null, pg: null, b: null, S: null, PHASES: [], OUTCOMES: [], LIMITS: {} };
 
 export async function startEngine() {
   app.wasm = await init();
@@ -19,9 +22,9 @@ export async function startEngine() {
   if (app.pg.stateLen() !== layout.len) throw new Error('packed state length differs from its layout');
 }
 
-/** The packed state, through a fresh view every time: a view dies when wasm memory grows. */
-export function state() {
-  return new Float64Array(app.wasm.memory.buffer, app.pg.statePtr(), app.pg.stateLen());
+/** The packed state of `pg`, through a fresh view every time: a view dies when wasm memory grows. */
+export function state(pg = app.pg) {
+  return new Float64Array(app.wasm.memory.buffer, pg.statePtr(), pg.stateLen());
 }
 
 export function say(text) { $('message').textContent = text; }

@@ -2,6 +2,7 @@
 // frame, the plot and text panels a few times a second.
 import { $, app, fatal } from './engine.js';
 import { updateEvents, updatePanels } from './panels.js';
+import { followA, updateCompare } from './compare.js';
 
 const TICKS_PER_SECOND = 60;
 /** Most ticks one frame runs, so a long pause or a top speed never freezes the page. */
@@ -34,23 +35,32 @@ function fitCanvas(canvas, cssW, cssH) {
 }
 
 /** The canvases' contexts and the plot's size in CSS pixels. */
-export const canvases = { world: null, plot: null, plotW: 0, plotH: 0 };
+export const canvases = { world: null, worldB: null, plot: null, plotW: 0, plotH: 0 };
 
 export function layout() {
   const stage = document.querySelector('.stage');
-  const w = Math.max(280, Math.floor(stage.clientWidth));
+  const full = Math.max(280, Math.floor(stage.clientWidth));
+  // Compare: the two sides share the stage's width (8 px apart).
+  const w = app.b ? Math.max(140, Math.floor((full - 8) / 2)) : full;
   const h = Math.round(w * 0.6);
   canvases.world = fitCanvas($('world'), w, h);
   app.pg.resize(w, h);
-  canvases.plotW = w;
-  canvases.plotH = Math.max(200, Math.round(w * 0.32));
+  if (app.b) {
+    canvases.worldB = fitCanvas($('world-b'), w, h);
+    app.b.resize(w, h);
+  }
+  canvases.plotW = full;
+  canvases.plotH = Math.max(200, Math.round(full * 0.32));
   canvases.plot = fitCanvas($('plot'), canvases.plotW, canvases.plotH);
   draw(true);
 }
 
 export function draw(plot) {
   app.pg.draw(canvases.world);
-  if (plot) app.pg.drawPlot(canvases.plot, canvases.plotW, canvases.plotH);
+  if (app.b) app.b.draw(canvases.worldB);
+  if (!plot) return;
+  if (app.b) app.pg.drawComparePlot(app.b, canvases.plot, canvases.plotW, canvases.plotH);
+  else app.pg.drawPlot(canvases.plot, canvases.plotW, canvases.plotH);
 }
 
 function tick(now) {
@@ -58,6 +68,8 @@ function tick(now) {
   try {
     const dt = Math.min(0.1, (now - clock.last) / 1000);
     clock.last = now;
+    // Compare: side B makes side A's new edits before any tick of this frame.
+    followA();
     if (clock.playing) {
       clock.acc += dt * TICKS_PER_SECOND * clock.speed;
       const want = Math.min(MAX_TICKS_PER_FRAME, Math.floor(clock.acc));
@@ -69,7 +81,8 @@ function tick(now) {
       clock.behind = want > n;
       if (n > 0) {
         const t0 = performance.now();
-        const ran = app.pg.step(n);
+        // Compare: side B the same ticks (lockstep); the run stops when both have ended.
+        const ran = Math.max(app.pg.step(n), app.b ? app.b.step(n) : 0);
         const ms = (performance.now() - t0) / Math.max(1, ran);
         clock.msPerTick = clock.msPerTick > 0 ? 0.8 * clock.msPerTick + 0.2 * ms : ms;
         if (ran < n) setPlaying(false);
@@ -85,6 +98,7 @@ function tick(now) {
     // Text panels at 10 Hz: enough to read, and no layout work in most frames.
     if (slow) {
       updatePanels();
+      updateCompare();
       $('speed-note').textContent = clock.behind
         ? `slower than real time: ${(clock.rate / TICKS_PER_SECOND).toFixed(2)}× (the engine needs ${clock.msPerTick.toFixed(1)} ms a tick)`
         : '';

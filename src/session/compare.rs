@@ -113,18 +113,34 @@ impl Variant {
         }
     }
 
-    /// Side B in words, given side A's scenario: `SOM`, `w = 0.9`, `the paper's guidance`.
+    /// Side B in words, given side A's scenario: `som`, `w = 0.9`, `the paper's guidance …`.
     pub fn describe(&self, a: &Scenario) -> String {
         match self {
             Variant::Tracker(t) => t.name().to_string(),
             Variant::Param { name, value } => format!("{name} = {value}"),
-            Variant::Guidance if a.params.is_pure() => {
-                "robust guidance (route, formation feedback, trail)".into()
-            }
-            Variant::Guidance => {
-                "the paper's guidance (no route, no formation feedback, no trail)".into()
-            }
+            Variant::Guidance => guidance(!a.params.is_pure()).into(),
         }
+    }
+
+    /// Side A in words, in the terms of the variant: `pso`, `w = 0.5`, `robust guidance …`.
+    pub fn describe_a(&self, a: &Scenario) -> String {
+        match self {
+            Variant::Tracker(_) => a.tracker.name().to_string(),
+            Variant::Param { name, .. } => {
+                let v = serde_json::to_value(&a.params).ok();
+                let v = v.as_ref().and_then(|p| p.get(name));
+                format!("{name} = {}", v.map_or("?".into(), |x| x.to_string()))
+            }
+            Variant::Guidance => guidance(a.params.is_pure()).into(),
+        }
+    }
+}
+
+fn guidance(pure: bool) -> &'static str {
+    if pure {
+        "the paper's guidance (no route, no formation feedback, no trail)"
+    } else {
+        "robust guidance (route, formation feedback, trail)"
     }
 }
 

@@ -217,13 +217,13 @@ impl Playground {
         }
     }
 
-    /// As side B: what it changes, in words, given side A (`SOM`, `w = 0.9`).
-    #[wasm_bindgen(js_name = compareLabel)]
-    pub fn compare_label(&self, a: &Playground) -> String {
-        self.variant
-            .as_ref()
-            .map(|v| v.describe(a.s.scenario()))
-            .unwrap_or_default()
+    /// As side B: both sides in words, `[A, B]`, in the terms of the variant (`pso`, `som`; `w =
+    /// 0.5`, `w = 0.9`).
+    #[wasm_bindgen(js_name = compareLabels)]
+    pub fn compare_labels(&self, a: &Playground) -> Vec<String> {
+        self.variant.as_ref().map_or_else(Vec::new, |v| {
+            vec![v.describe_a(a.s.scenario()), v.describe(a.s.scenario())]
+        })
     }
 
     /// Draws Compare's plot (this run as A, `b` as B) on a context of `width × height` CSS pixels.

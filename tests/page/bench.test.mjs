@@ -2,7 +2,14 @@
 // Compare mode, Lessons, the obstacle's handles. Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { SHOTS, run, open } from './helpers.mjs';
+import { execFileSync } from 'node:child_process';
+import { SHOTS, run, open, audit } from './helpers.mjs';
+
+/** The CLI's trajectory hash for the paper preset with these flags (built by the native tests). */
+function cliHash(...flags) {
+  const cli = new globalThis.URL('../../target/release/shoal', import.meta.url).pathname;
+  return JSON.parse(execFileSync(cli, ['run', '--preset', 'paper', '--json', ...flags], { encoding: 'utf8' })).hash;
+}
 
 let page;
 beforeEach(async () => { run.problems = []; page = await open(); });
@@ -52,4 +59,45 @@ test('a shared link made after drags in a running world makes the same run again
   assert.equal(end2, end);
   assert.equal(hash2, hash, 'the link made the run again with its drags');
   await again.close();
+});
+
+/** Runs both sides of Compare to their ends; their hashes. */
+async function runBothToEnd(p) {
+  return p.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const { setPlaying } = await import('./loop.js');
+    setPlaying(false);
+    while (app.pg.step(2000) + app.b.step(2000) > 0);
+    return [app.pg.hashHex(), app.b.hashHex()];
+  });
+}
+
+test("Compare runs two settings side by side from one start; each side's hash is the CLI's", async () => {
+  await page.getByLabel('B differs in').selectOption('tracker');
+  await page.getByLabel("B's value").fill('som');
+  await page.getByRole('button', { name: 'Compare' }).click();
+  assert.equal(await page.locator('#view-b').isVisible(), true);
+  assert.match(await page.locator('#caption-b').textContent(), /^B: som$/);
+  assert.match(await page.locator('#caption-a').textContent(), /^A: pso$/);
+  await page.waitForTimeout(500);
+  const [wa, wb] = await Promise.all(['#world', '#world-b'].map((id) => page.locator(id).boundingBox()));
+  assert.ok(Math.abs(wa.width - wb.width) < 1 && wb.x > wa.x + wa.width - 1, 'side by side, the same size');
+  assert.equal(await page.locator('#compare-table tbody tr').count(), 9);
+  await page.screenshot({ path: `${SHOTS}compare.png` });
+  assert.deepEqual(await audit(page), []);
+  assert.deepEqual(await runBothToEnd(page), [cliHash(), cliHash('--tracker', 'som')]);
+  const cells = await page.locator('#compare-table tbody tr').nth(2).locator('td').allTextContents();
+  await page.waitForFunction(() => document.querySelector('#compare-table tbody tr:nth-child(9) td').textContent.length === 16);
+  assert.equal(cells.length, 2);
+  // One parameter: w = 0.9 on side B.
+  await page.getByLabel('B differs in').selectOption('param');
+  assert.equal(await page.getByLabel("B's value").inputValue(), 'w=0.9');
+  assert.deepEqual(await runBothToEnd(page), [cliHash(), cliHash('--param', 'w=0.9')]);
+  // A value that changes nothing is refused beside the field; Compare goes on as it was.
+  await page.getByLabel("B's value").fill('w=0.5');
+  await page.getByLabel("B's value").press('Enter');
+  assert.match(await page.locator('#compare-error').textContent(), /^compare\.value: side B would be side A/);
+  assert.equal(await page.locator('#view-b').isVisible(), true);
+  await page.getByRole('button', { name: 'Stop comparing' }).click();
+  assert.equal(await page.locator('#view-b').isVisible(), false);
 });
