@@ -3,6 +3,7 @@
 import { $, app, fatal } from './engine.js';
 import { updateEvents, updatePanels } from './panels.js';
 import { followA, updateCompare } from './compare.js';
+import { checkLesson } from './lessons.js';
 
 const TICKS_PER_SECOND = 60;
 /** Most ticks one frame runs, so a long pause or a top speed never freezes the page. */
@@ -99,6 +100,7 @@ function tick(now) {
     if (slow) {
       updatePanels();
       updateCompare();
+      checkLesson();
       $('speed-note').textContent = clock.behind
         ? `slower than real time: ${(clock.rate / TICKS_PER_SECOND).toFixed(2)}× (the engine needs ${clock.msPerTick.toFixed(1)} ms a tick)`
         : '';

@@ -9,6 +9,8 @@
 //   share.js    the scenario in the URL; downloads
 //   budget.js   what a link or file costs before it opens
 //   bench.js    timing hooks for benches/page.mjs (with ?bench)
+//   compare.js  Compare: side B beside side A
+//   lessons.js  the Lessons panel (lessons.json, conditions in lesson-check.js)
 import { $, app, fatal, say, startEngine } from './engine.js';
 import { layout, setPlaying, startLoop } from './loop.js';
 import { showAbout, syncControls, wire } from './controls.js';
@@ -16,6 +18,7 @@ import { buildParams } from './params.js';
 import { readShared, writeShared } from './share.js';
 import { vetted } from './budget.js';
 import { installBench } from './bench.js';
+import { startLessons } from './lessons.js';
 import { presetList, shapeList } from './pkg/shoal.js';
 
 async function main() {
@@ -38,6 +41,7 @@ async function main() {
     buildParams($('params'), () => writeShared(pg));
     wire();
     syncControls();
+    await startLessons(() => { showAbout(); syncControls(); });
     layout();
     const bench = new URLSearchParams(location.search).has('bench');
     if (bench) installBench();

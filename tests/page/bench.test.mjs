@@ -101,3 +101,39 @@ test("Compare runs two settings side by side from one start; each side's hash is
   await page.getByRole('button', { name: 'Stop comparing' }).click();
   assert.equal(await page.locator('#view-b').isVisible(), false);
 });
+
+test('a lesson link opens its step; doing what it asks marks it done, and Next goes on', async () => {
+  const p = await open(`${new globalThis.URL(page.url()).origin}/?lesson=paper&step=4`);
+  await p.waitForFunction(() => document.getElementById('lesson-title').textContent.startsWith('Step 4 of 7'));
+  assert.equal(await p.getByLabel('Tracker').inputValue(), 'som');
+  assert.equal(await p.getByLabel('Preset').inputValue(), 'som-failure');
+  await p.waitForTimeout(1000);
+  assert.equal(await p.locator('#lesson-status').getAttribute('data-done'), 'false', 'SOM does not form the shape');
+  await p.getByLabel('Tracker').selectOption('pso');
+  await p.waitForFunction(() => document.getElementById('lesson-status').dataset.done === 'true', null, { timeout: 15000 });
+  assert.match(await p.locator('#lesson-progress').textContent(), /^1 of 7 steps done/);
+  await p.screenshot({ path: `${SHOTS}lesson.png` });
+  assert.deepEqual(await audit(p), []);
+  await p.getByRole('button', { name: 'Next step' }).click();
+  assert.match(await p.locator('#lesson-title').textContent(), /^Step 5 of 7: A local minimum/);
+  assert.equal(new globalThis.URL(p.url()).searchParams.get('step'), '5');
+  assert.equal(await p.getByLabel('Preset').inputValue(), 'local-minimum');
+  // Step 2 asks for the heat map and another Q*: not done until both.
+  await p.getByLabel('Lesson', { exact: true }).selectOption('paper');
+  await p.getByRole('button', { name: 'Next step' }).click();
+  assert.match(await p.locator('#lesson-title').textContent(), /^Step 2 of 7/);
+  await p.getByLabel('Potential-field heat map').check();
+  await p.waitForTimeout(400);
+  assert.equal(await p.locator('#lesson-status').getAttribute('data-done'), 'false');
+  await p.getByRole('textbox', { name: /^Q\* — obstacle-effect/ }).fill('10');
+  await p.getByRole('textbox', { name: /^Q\* — obstacle-effect/ }).press('Enter');
+  await p.waitForFunction(() => document.getElementById('lesson-status').dataset.done === 'true');
+  await p.close();
+});
+
+test('a link to a lesson that does not exist says so and the page runs', async () => {
+  const p = await open(`${new globalThis.URL(page.url()).origin}/?lesson=nope`);
+  await p.waitForFunction(() => document.getElementById('lesson-error').textContent.length > 0);
+  assert.match(await p.locator('#lesson-error').textContent(), /^lesson: no lesson "nope"; the lessons are paper/);
+  await p.close();
+});
