@@ -72,6 +72,8 @@ function wireCanvas() {
   });
   canvas.addEventListener('pointermove', (ev) => {
     try { pg.pointerMove(...pointerXY(ev)); } catch (e) { say(String(e.message || e)); }
+    // What a press here would do: resize, rotate, move a vertex or an object, or pan.
+    if (ev.buttons === 0) canvas.style.cursor = pg.cursorAt(...pointerXY(ev));
   });
   const up = () => { pg.pointerUp(); writeShared(pg); };
   canvas.addEventListener('pointerup', up);

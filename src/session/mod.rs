@@ -13,6 +13,7 @@
 
 mod camera;
 mod compare;
+mod handles;
 mod moving;
 mod pointer;
 mod record;
@@ -21,6 +22,7 @@ mod timeline;
 
 pub use camera::{Camera, ZOOM_RANGE};
 pub use compare::Variant;
+pub use handles::Handle;
 pub use record::{Logged, Recording, MAX_LOGGED};
 pub use timeline::{Timeline, MAX_SNAPSHOTS};
 
@@ -405,6 +407,7 @@ impl Session {
                 if let Some(o) = self.world.obstacle(j) {
                     scene::push_obstacle(scene, &view, o, true);
                 }
+                self.push_handles(scene, j);
             }
         }
         for (k, p) in self.placing.iter().flatten().enumerate() {

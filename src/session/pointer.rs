@@ -3,6 +3,7 @@
 //! positions are canvas pixels (CSS); the tolerances are in pixels, so hitting feels the same at any
 //! scale.
 
+use super::handles::Handle;
 use super::Session;
 use crate::error::Error;
 use crate::formation::MAX_SHAPE_POINTS;
@@ -21,6 +22,8 @@ pub enum Pick {
     Start,
     /// AUV `i` (to fail it; it is not dragged).
     Auv(usize),
+    /// A handle of obstacle `j`, while dragged (the selection stays the obstacle).
+    Handle(usize, Handle),
 }
 
 /// Pick radius around the goal and the start, px; obstacles are hit within half of it.
@@ -92,7 +95,9 @@ impl Session {
     /// Where a pick is, m.
     pub(super) fn pick_point(&self, pick: Pick) -> Vec2 {
         match pick {
-            Pick::Obstacle(j) => self.world.obstacle(j).map_or(Vec2::ZERO, |o| o.center()),
+            Pick::Obstacle(j) | Pick::Handle(j, _) => {
+                self.world.obstacle(j).map_or(Vec2::ZERO, |o| o.center())
+            }
             Pick::Goal => self.world.goal(),
             Pick::Start => self.initial.start.leader,
             Pick::Auv(i) => self.world.positions().get(i).copied().unwrap_or(Vec2::ZERO),
@@ -109,6 +114,12 @@ impl Session {
                 pts.push(at);
             }
             return format!("key point {} placed", pts.len());
+        }
+        // A handle of the selected obstacle first: the selection stays, the handle is dragged.
+        if let Some(h) = self.handle_under(at) {
+            self.drag = Some((h, at));
+            self.panning = None;
+            return self.describe();
         }
         self.selected = self.hit(at);
         if let Some(Pick::Auv(i)) = self.selected {
@@ -134,7 +145,10 @@ impl Session {
         }
         let at = self.view().world(px);
         if let Some((pick, from)) = self.drag {
-            self.move_pick(pick, at - from)?;
+            match pick {
+                Pick::Handle(j, h) => self.drag_handle(j, h, from, at)?,
+                _ => self.move_pick(pick, at - from)?,
+            }
             self.drag = Some((pick, at));
             return Ok(());
         }
@@ -177,7 +191,8 @@ impl Session {
                 self.selected = sel;
                 Ok(())
             }
-            Pick::Auv(_) => Ok(()),
+            // (A handle is dragged from a point: see `pointer_move`.)
+            Pick::Handle(..) | Pick::Auv(_) => Ok(()),
         }
     }
 
@@ -195,6 +210,7 @@ impl Session {
                 .obstacle(j)
                 .map_or_else(String::new, |o| format!("obstacle {j} ({})", o.kind())),
             Some(Pick::Goal) => "goal".into(),
+            Some(Pick::Handle(j, h)) => format!("obstacle {j}'s {} handle", h.name()),
             Some(Pick::Start) => "start".into(),
             Some(Pick::Auv(i)) => {
                 let role = if self.world.leader() == i {
@@ -215,7 +231,7 @@ impl Session {
             None => 0,
             Some(Pick::Obstacle(j)) => j + 1,
             Some(Pick::Goal) => m + 1,
-            Some(Pick::Start) | Some(Pick::Auv(_)) => 0,
+            Some(Pick::Start) | Some(Pick::Auv(_)) | Some(Pick::Handle(..)) => 0,
         };
         self.selected = Some(match k {
             k if k < m => Pick::Obstacle(k),

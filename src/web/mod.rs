@@ -563,6 +563,18 @@ impl Playground {
         self.s.pointer_move(Vec2::new(x, y)).map_err(js)
     }
 
+    /// The cursor for a pointer at `(x, y)` px (`nwse-resize`, `alias`, `crosshair`, `move`, …).
+    #[wasm_bindgen(js_name = cursorAt)]
+    pub fn cursor_at(&self, x: f64, y: f64) -> String {
+        self.s.cursor_at(Vec2::new(x, y)).to_string()
+    }
+
+    /// The selected obstacle's handles in canvas pixels: `[{"handle", "x", "y"}]`.
+    #[wasm_bindgen(js_name = handlesJson)]
+    pub fn handles_json(&self) -> String {
+        self.s.handles_json()
+    }
+
     /// Pointer released.
     #[wasm_bindgen(js_name = pointerUp)]
     pub fn pointer_up(&mut self) {

@@ -3,7 +3,7 @@
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { SHOTS, run, open, audit } from './helpers.mjs';
+import { SHOTS, run, open, audit, sharedScenario } from './helpers.mjs';
 
 /** The CLI's trajectory hash for the paper preset with these flags (built by the native tests). */
 function cliHash(...flags) {
@@ -136,4 +136,37 @@ test('a link to a lesson that does not exist says so and the page runs', async (
   await p.waitForFunction(() => document.getElementById('lesson-error').textContent.length > 0);
   assert.match(await p.locator('#lesson-error').textContent(), /^lesson: no lesson "nope"; the lessons are paper/);
   await p.close();
+});
+
+test("the selected obstacle's handles resize and rotate it with the pointer", async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.locator('#world').scrollIntoViewIfNeeded();
+  const box = await page.locator('#world').boundingBox();
+  const px = (name) => page.evaluate(async (n) => JSON.parse((await import('./engine.js')).app.pg.handlesJson()).find((h) => h.handle === n), name);
+  const [cx, cy] = await page.evaluate(async () => (await import('./engine.js')).app.pg.obstacleCenterPx(1));
+  await page.mouse.click(box.x + cx, box.y + cy);
+  const before = (await sharedScenario(page)).obstacles[1];
+  assert.equal(before.kind, 'rectangle');
+  const r = await px('resize');
+  await page.mouse.move(box.x + r.x, box.y + r.y);
+  assert.equal(await page.locator('#world').evaluate((c) => c.style.cursor), 'nwse-resize');
+  await page.mouse.down();
+  // Twice as far from the centre: twice the size.
+  for (let k = 1; k <= 8; k++) await page.mouse.move(box.x + r.x + (r.x - cx) * k / 8, box.y + r.y + (r.y - cy) * k / 8);
+  await page.mouse.up();
+  const grown = (await sharedScenario(page)).obstacles[1];
+  assert.ok(Math.abs(grown.size[0] / before.size[0] - 2) < 0.01, `${grown.size} from ${before.size}`);
+  await page.screenshot({ path: `${SHOTS}handles.png` });
+  // The rotate handle, a quarter turn about the centre.
+  const t = await px('rotate');
+  const [dx, dy] = [t.x - cx, t.y - cy];
+  await page.mouse.move(box.x + t.x, box.y + t.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) {
+    const a = (-Math.PI / 2) * (k / 8); // counter-clockwise on the screen (y down)
+    await page.mouse.move(box.x + cx + dx * Math.cos(a) - dy * Math.sin(a), box.y + cy + dx * Math.sin(a) + dy * Math.cos(a));
+  }
+  await page.mouse.up();
+  const turned = (await sharedScenario(page)).obstacles[1];
+  assert.ok(Math.abs(turned.angle - (before.angle + Math.PI / 2)) < 0.02, `angle ${turned.angle}`);
 });
