@@ -116,7 +116,7 @@ impl Session {
                 }
                 Handle::Rotate => {
                     // The stem from the box's top edge (a stem's length below the handle).
-                    let toward_c = (v.px(c) - q).normalize_or_zero();
+                    let toward_c = (v.px(c) - q).unit_or_zero();
                     scene.push(
                         Layer::Labels,
                         Prim::Segments {
