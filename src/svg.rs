@@ -59,7 +59,26 @@ pub fn to_svg(scene: &Scene) -> String {
             bg.css()
         );
     }
+    if let Some([a, b]) = scene.clip {
+        let _ = writeln!(
+            out,
+            "<defs><clipPath id=\"world\"><rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\"/></clipPath></defs>",
+            a.x,
+            a.y,
+            b.x - a.x,
+            b.y - a.y
+        );
+    }
+    let mut clipped = false;
     for item in scene.ordered() {
+        if scene.clip.is_some() && item.layer.clipped() != clipped {
+            out.push_str(if clipped {
+                "</g>\n"
+            } else {
+                "<g clip-path=\"url(#world)\">\n"
+            });
+            clipped = !clipped;
+        }
         let st = style_attrs(&item.style);
         match &item.prim {
             Prim::Circle { center, radius } => {
@@ -126,6 +145,9 @@ pub fn to_svg(scene: &Scene) -> String {
             }
         }
     }
+    if clipped {
+        out.push_str("</g>\n");
+    }
     out.push_str("</svg>\n");
     out
 }
@@ -161,5 +183,26 @@ mod tests {
         let svg = to_svg(&s);
         assert!(svg.contains("a &lt; b &amp; c"));
         assert!(svg.find("<circle").unwrap() < svg.find("<text").unwrap());
+    }
+
+    #[test]
+    fn the_world_layers_are_clipped_to_the_world_and_the_labels_are_not() {
+        use crate::scene::world_scene;
+        let w = crate::World::new(crate::preset("paper").unwrap()).unwrap();
+        let svg = to_svg(&world_scene(&w, 800.0, 480.0, Default::default()));
+        let open = svg
+            .find("<g clip-path=\"url(#world)\">")
+            .expect("a clipped group");
+        let close = svg[open..].find("</g>").unwrap() + open;
+        assert!(svg.contains("<clipPath id=\"world\"><rect"));
+        // The obstacles (two polygons) are inside the group, the world's rectangle before it, the
+        // labels after it.
+        assert!(svg[open..close].matches("<polygon").count() >= 2);
+        assert!(svg[..open].contains("<polygon"));
+        let text = svg.rfind("<text").unwrap();
+        assert!(text > close, "labels stay unclipped");
+        // Without a clip, no group.
+        let plain = to_svg(&Scene::new(10.0, 10.0));
+        assert!(!plain.contains("clip-path"));
     }
 }

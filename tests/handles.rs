@@ -143,14 +143,18 @@ fn a_handle_drag_onto_an_auv_is_refused_and_random_drags_stay_valid() {
     let c = before.center();
     let auv = s.world().positions()[0];
     let h = handle(&s, j, Handle::Resize);
-    let Obstacle::Circle { radius, .. } = before else { panic!() };
+    let Obstacle::Circle { radius, .. } = before else {
+        panic!()
+    };
     // (The handle is the box's corner: scaled by k, the radius is k·r.)
     let to = c + (h - c) * ((auv - c).length() * 1.2 / radius);
     let v = s.view();
     s.pointer_down(v.px(h));
     let refused = s.pointer_move(v.px(to));
     s.pointer_up();
-    let why = refused.expect_err("growing over AUV 0 is refused").to_string();
+    let why = refused
+        .expect_err("growing over AUV 0 is refused")
+        .to_string();
     assert!(why.contains("would sit on AUV"), "{why}");
     assert_eq!(obstacle(&s, j), before);
     // Random drags of random handles: every obstacle kept is valid, nothing is NaN.

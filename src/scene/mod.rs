@@ -111,6 +111,14 @@ pub enum Layer {
     Labels,
 }
 
+impl Layer {
+    /// Whether the scene's clip cuts this layer: the world's contents (field, rings, obstacles,
+    /// paths, formation, vehicles, overlays), not the background or the labels and handles.
+    pub fn clipped(self) -> bool {
+        !matches!(self, Layer::Background | Layer::Labels)
+    }
+}
+
 /// Horizontal text anchor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Anchor {
@@ -236,6 +244,9 @@ pub struct Scene {
     pub background: Option<Color>,
     /// The primitives, in insertion order (backends sort by layer, stably).
     pub items: Vec<Item>,
+    /// A rectangle (top-left and bottom-right, px) the world's layers ([`Layer::clipped`]) are cut
+    /// to: the world's, so an obstacle or a trail past its edge is not drawn there.
+    pub clip: Option<[Vec2; 2]>,
 }
 
 impl Scene {
@@ -246,6 +257,7 @@ impl Scene {
             height,
             background: Some(Color::rgb(255, 255, 255)),
             items: Vec::new(),
+            clip: None,
         }
     }
 

@@ -106,6 +106,10 @@ pub fn draw_world(
 ) {
     let p = world.params();
     let b = world.bounds();
+    scene.clip = Some([
+        view.px(Vec2::new(b.min.x, b.max.y)),
+        view.px(Vec2::new(b.max.x, b.min.y)),
+    ]);
     scene.push(
         Layer::Background,
         Prim::Path {

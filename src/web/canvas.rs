@@ -63,7 +63,23 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
     ctx.set_line_cap("round");
     ctx.set_line_join("round");
     let mut cur = Current::default();
+    let mut clipped = false;
     for item in scene.ordered().into_iter().filter(|i| keep(i.layer)) {
+        // Into and out of the clip (layers are in order: one run of clipped layers).
+        if let Some([a, b]) = scene.clip {
+            if item.layer.clipped() != clipped {
+                if clipped {
+                    ctx.restore();
+                } else {
+                    ctx.save();
+                    ctx.begin_path();
+                    ctx.rect(a.x, a.y, b.x - a.x, b.y - a.y);
+                    ctx.clip();
+                }
+                clipped = !clipped;
+                cur = Current::default();
+            }
+        }
         let st = &item.style;
         apply(ctx, st, &mut cur);
         match &item.prim {
@@ -132,6 +148,9 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
                 }
             }
         }
+    }
+    if clipped {
+        ctx.restore();
     }
     let _ = ctx.set_line_dash(&js_sys::Array::new());
 }
