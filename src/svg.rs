@@ -105,6 +105,28 @@ pub fn to_svg(scene: &Scene) -> String {
                     let _ = writeln!(out, "<path d=\"{d}\"{st}/>");
                 }
             }
+            Prim::Raster {
+                min,
+                max,
+                nx,
+                ny,
+                cells,
+            } => {
+                let (w, h) = ((max.x - min.x) / *nx as f64, (max.y - min.y) / *ny as f64);
+                for (k, c) in cells.iter().enumerate().take(nx * ny) {
+                    let (i, j) = (k % nx, k / nx);
+                    let _ = writeln!(
+                        out,
+                        "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"{}\"/>",
+                        min.x + i as f64 * w,
+                        min.y + j as f64 * h,
+                        // A hair of overlap hides the seams between cells.
+                        w + 0.3,
+                        h + 0.3,
+                        c.css()
+                    );
+                }
+            }
             Prim::Arrow { from, to } => {
                 let (left, right) = arrow_head(*from, *to);
                 let _ = writeln!(

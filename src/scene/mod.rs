@@ -86,6 +86,32 @@ pub mod palette {
     pub fn auv(i: usize) -> Color {
         AUV[i % AUV.len()]
     }
+
+    /// Viridis at eleven stops (matplotlib's perceptually uniform map, dark blue to yellow).
+    const VIRIDIS: [(u8, u8, u8); 11] = [
+        (68, 1, 84),
+        (72, 36, 117),
+        (65, 68, 135),
+        (53, 95, 141),
+        (42, 120, 142),
+        (33, 145, 140),
+        (34, 168, 132),
+        (68, 191, 112),
+        (122, 209, 81),
+        (189, 223, 38),
+        (253, 231, 37),
+    ];
+
+    /// The perceptual colour map at `t` in [0, 1] (clamped; NaN is the low end), linear between
+    /// the stops, with alpha `a`.
+    pub fn viridis(t: f64, a: u8) -> Color {
+        let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) } * 10.0;
+        let k = (t.floor() as usize).min(9);
+        let f = t - k as f64;
+        let (p, q) = (VIRIDIS[k], VIRIDIS[k + 1]);
+        let mix = |a: u8, b: u8| (a as f64 + (b as f64 - a as f64) * f).round() as u8;
+        Color(mix(p.0, q.0), mix(p.1, q.1), mix(p.2, q.2), a)
+    }
 }
 
 /// Drawing order, back to front.
@@ -159,6 +185,20 @@ pub enum Prim {
         /// Tip, px.
         to: Vec2,
     },
+    /// A grid of colours over a rectangle (`min` top-left, `max` bottom-right, px), `nx × ny`
+    /// cells, rows from the top: the canvas draws it smoothly interpolated, the SVG as cells.
+    Raster {
+        /// Top-left corner, px.
+        min: Vec2,
+        /// Bottom-right corner, px.
+        max: Vec2,
+        /// Cells across.
+        nx: usize,
+        /// Cells down.
+        ny: usize,
+        /// The cells' colours, row by row from the top.
+        cells: Vec<Color>,
+    },
     /// Text; `vertical` rotates it by −90° (a y-axis label).
     Text {
         /// Anchor point (baseline), px.
@@ -175,7 +215,7 @@ pub enum Prim {
 }
 
 /// Stroke and fill.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Style {
     /// Fill colour.
     pub fill: Option<Color>,

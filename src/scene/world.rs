@@ -219,13 +219,14 @@ pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
     let size = b.size();
     let cell = size.x.max(size.y) / HEAT_CELLS as f64;
     let (nx, ny) = (
-        (size.x / cell).ceil() as usize,
-        (size.y / cell).ceil() as usize,
+        ((size.x / cell).ceil() as usize).max(1),
+        ((size.y / cell).ceil() as usize).max(1),
     );
     let goal = world.current_goal();
     let p = world.params();
+    // Rows from the top (the raster's order): row 0 at the largest y.
     let mut u = Vec::with_capacity(nx * ny);
-    for j in 0..ny {
+    for j in (0..ny).rev() {
         for i in 0..nx {
             let q = b.min + Vec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
             u.push(libm::log1p(
@@ -233,33 +234,103 @@ pub fn push_heat_map(scene: &mut Scene, view: &View, world: &World) {
             ));
         }
     }
-    let (lo, hi) = u
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(*v), b.max(*v))
-        });
+    let (lo, hi) = heat_range(&u);
     let span = (hi - lo).max(1e-12);
-    for j in 0..ny {
-        for i in 0..nx {
-            let t = (u[j * nx + i] - lo) / span;
-            // Half a pixel of overlap hides the anti-aliased seams between cells.
-            let a =
-                view.px(b.min + Vec2::new(i as f64 * cell, j as f64 * cell)) + Vec2::new(-0.5, 0.5);
-            let c = view.px(b.min + Vec2::new((i + 1) as f64 * cell, (j + 1) as f64 * cell))
-                + Vec2::new(0.5, -0.5);
-            // Light blue (low) to deep purple (high).
-            let mix = |lo: f64, hi: f64| (lo + (hi - lo) * t).round() as u8;
-            let color = Color(mix(236.0, 90.0), mix(244.0, 30.0), mix(252.0, 120.0), 255);
-            scene.push(
-                Layer::Field,
-                Prim::Path {
-                    points: vec![a, Vec2::new(c.x, a.y), c, Vec2::new(a.x, c.y)],
-                    closed: true,
-                },
-                Style::fill(color),
-            );
-        }
+    let cells = u
+        .iter()
+        .map(|v| palette::viridis((v - lo) / span, HEAT_ALPHA))
+        .collect();
+    let top = view.px(Vec2::new(b.min.x, b.min.y + ny as f64 * cell));
+    let bottom = view.px(Vec2::new(b.min.x + nx as f64 * cell, b.min.y));
+    scene.push(
+        Layer::Field,
+        Prim::Raster {
+            min: top,
+            max: bottom,
+            nx,
+            ny,
+            cells,
+        },
+        Style::default(),
+    );
+    push_heat_legend(scene, view, world, (libm::expm1(lo), libm::expm1(hi)));
+}
+
+/// The heat map's opacity (the world stays readable through it).
+const HEAT_ALPHA: u8 = 170;
+
+/// The colour scale's ends on `log(1 + U)`: the lowest value, and the 95th percentile (so the
+/// obstacles' steep walls do not flatten the rest of the field into one colour; higher values take
+/// the top colour).
+fn heat_range(u: &[f64]) -> (f64, f64) {
+    let mut v: Vec<f64> = u.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return (0.0, 1.0);
     }
+    v.sort_by(f64::total_cmp);
+    let hi = v[(v.len() - 1) * 95 / 100];
+    (v[0], if hi > v[0] { hi } else { v[v.len() - 1] })
+}
+
+/// The heat map's legend at the world's top right: the colour bar from the lowest potential to
+/// the 95th percentile (and above).
+fn push_heat_legend(scene: &mut Scene, view: &View, world: &World, (lo, hi): (f64, f64)) {
+    let b = world.bounds();
+    let corner = view.px(Vec2::new(b.max.x, b.max.y));
+    let (w, h) = (120.0, 10.0);
+    let at = corner + Vec2::new(-w - 10.0, 22.0);
+    scene.push(
+        Layer::Labels,
+        Prim::Path {
+            points: vec![
+                at + Vec2::new(-6.0, -18.0),
+                at + Vec2::new(w + 6.0, -18.0),
+                at + Vec2::new(w + 6.0, h + 16.0),
+                at + Vec2::new(-6.0, h + 16.0),
+            ],
+            closed: true,
+        },
+        Style::fill(Color(255, 255, 255, 220)).with_stroke(palette::GRID, 1.0),
+    );
+    let n = 24;
+    scene.push(
+        Layer::Labels,
+        Prim::Raster {
+            min: at,
+            max: at + Vec2::new(w, h),
+            nx: n,
+            ny: 1,
+            cells: (0..n)
+                .map(|k| palette::viridis(k as f64 / (n - 1) as f64, 255))
+                .collect(),
+        },
+        Style::default(),
+    );
+    scene.text(
+        at + Vec2::new(0.0, -6.0),
+        "potential U (log scale)",
+        10.0,
+        Anchor::Start,
+    );
+    let short = |v: f64| {
+        if v.abs() >= 100.0 {
+            format!("{v:.0}")
+        } else {
+            crate::error::num((v * 100.0).round() / 100.0)
+        }
+    };
+    scene.text(
+        at + Vec2::new(0.0, h + 11.0),
+        short(lo),
+        10.0,
+        Anchor::Start,
+    );
+    scene.text(
+        at + Vec2::new(w, h + 11.0),
+        format!("≥ {}", short(hi)),
+        10.0,
+        Anchor::End,
+    );
 }
 
 /// Every AUV's last step (scaled to a spacing at `v_max`) and the leader's `F_att` and `F_rep`.
@@ -367,7 +438,35 @@ mod tests {
         let view = View::fit(w.bounds(), 800.0, 500.0, 12.0);
         let mut heat = Scene::new(800.0, 500.0);
         push_heat_map(&mut heat, &view, &w);
-        assert!(heat.items.len() >= 96 * 57, "{} cells", heat.items.len());
+        let Some(Prim::Raster { nx, ny, cells, .. }) = heat.items.first().map(|i| &i.prim) else {
+            panic!("the heat map is a raster first");
+        };
+        assert!(
+            *nx == 96 && *ny >= 57 && cells.len() == nx * ny,
+            "{nx} × {ny}"
+        );
+        // The scale spreads the field over the map, not one flat colour: many distinct colours,
+        // and both ends of the colour map in use.
+        let distinct: std::collections::BTreeSet<_> =
+            cells.iter().map(|c| (c.0, c.1, c.2)).collect();
+        assert!(distinct.len() > 200, "{} colours", distinct.len());
+        let (lo, hi) = (palette::viridis(0.0, 255), palette::viridis(1.0, 255));
+        assert!(cells.iter().any(|c| (c.0, c.1, c.2) == (lo.0, lo.1, lo.2)));
+        assert!(cells.iter().any(|c| (c.0, c.1, c.2) == (hi.0, hi.1, hi.2)));
+        // The legend: its bar and its words.
+        let words: Vec<&str> = heat
+            .items
+            .iter()
+            .filter_map(|i| match &i.prim {
+                Prim::Text { text, .. } => Some(text.as_str()),
+                _ => None,
+            })
+            .collect();
+        assert!(
+            words.iter().any(|t| t.starts_with("potential U")),
+            "{words:?}"
+        );
+        assert!(words.iter().any(|t| t.starts_with("≥ ")), "{words:?}");
         assert!(
             count(Overlays {
                 forces: true,
@@ -381,5 +480,19 @@ mod tests {
                 ..Overlays::default()
             }) >= base + 3
         );
+    }
+
+    #[test]
+    fn the_heat_scale_ends_at_the_95th_percentile_and_ignores_infinities() {
+        let mut u: Vec<f64> = (0..100).map(f64::from).collect();
+        u.push(f64::INFINITY);
+        u.push(f64::NAN);
+        assert_eq!(heat_range(&u), (0.0, 94.0));
+        assert_eq!(heat_range(&[3.0; 5]), (3.0, 3.0));
+        assert_eq!(heat_range(&[]), (0.0, 1.0));
+        // The colour map: its ends, clamped beyond, NaN low.
+        assert_eq!(palette::viridis(-1.0, 255), palette::viridis(0.0, 255));
+        assert_eq!(palette::viridis(2.0, 9), Color(253, 231, 37, 9));
+        assert_eq!(palette::viridis(f64::NAN, 255), Color(68, 1, 84, 255));
     }
 }

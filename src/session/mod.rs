@@ -432,6 +432,8 @@ impl Session {
     pub fn heat_scene(&self) -> Scene {
         let mut s = Scene::new(self.width, self.height);
         s.background = None;
+        let (a, b) = self.world_rect_px();
+        s.clip = Some([a, b]);
         scene::push_heat_map(&mut s, &self.view(), &self.world);
         s
     }

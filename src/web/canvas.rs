@@ -1,6 +1,7 @@
 //! The Canvas 2D backend: draws a [`Scene`] on a `CanvasRenderingContext2d`.
 
-use crate::scene::{Anchor, Prim, Scene, Style};
+use crate::geometry::Vec2;
+use crate::scene::{Anchor, Color, Prim, Scene, Style};
 use crate::svg::arrow_head;
 use wasm_bindgen::JsValue;
 use web_sys::CanvasRenderingContext2d as Ctx;
@@ -47,6 +48,55 @@ fn finish(ctx: &Ctx, st: &Style) {
     if st.stroke.is_some() {
         ctx.stroke();
     }
+}
+
+/// A grid of colours drawn over `min`–`max`, smoothly interpolated by the browser (an image of one
+/// pixel per cell, scaled).
+fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Color]) {
+    use wasm_bindgen::JsCast;
+    if nx == 0 || ny == 0 || cells.len() < nx * ny {
+        return;
+    }
+    let data: Vec<u8> = cells[..nx * ny]
+        .iter()
+        .flat_map(|c| [c.0, c.1, c.2, c.3])
+        .collect();
+    let Ok(img) = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        wasm_bindgen::Clamped(&data),
+        nx as u32,
+        ny as u32,
+    ) else {
+        return;
+    };
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Some(tmp) = doc
+        .create_element("canvas")
+        .ok()
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        return;
+    };
+    tmp.set_width(nx as u32);
+    tmp.set_height(ny as u32);
+    let Some(t) = tmp
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<Ctx>().ok())
+    else {
+        return;
+    };
+    let _ = t.put_image_data(&img, 0.0, 0.0);
+    ctx.set_image_smoothing_enabled(true);
+    let _ = ctx.draw_image_with_html_canvas_element_and_dw_and_dh(
+        &tmp,
+        min.x,
+        min.y,
+        max.x - min.x,
+        max.y - min.y,
+    );
 }
 
 /// Draws `scene` with the context's current transform (the caller scales for the device pixel ratio).
@@ -112,6 +162,13 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
                     ctx.stroke();
                 }
             }
+            Prim::Raster {
+                min,
+                max,
+                nx,
+                ny,
+                cells,
+            } => raster(ctx, *min, *max, (*nx, *ny), cells),
             Prim::Arrow { from, to } => {
                 let (l, r) = arrow_head(*from, *to);
                 ctx.begin_path();

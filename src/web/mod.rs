@@ -162,8 +162,9 @@ fn js(e: crate::Error) -> JsError {
 pub struct Playground {
     s: Session,
     scene: Scene,
-    /// The heat map, drawn once into an offscreen canvas and reused until the field changes.
-    heat: Option<(HeatKey, HtmlCanvasElement)>,
+    /// The heat map, drawn once into an offscreen canvas and reused until the field changes, and
+    /// its legend (drawn over everything).
+    heat: Option<(HeatKey, HtmlCanvasElement, Scene)>,
     /// As a Compare mode's side B: what it changes.
     variant: Option<crate::session::Variant>,
 }
@@ -440,7 +441,8 @@ impl Playground {
         let mut scene = std::mem::take(&mut self.scene);
         self.s.scene_into(&mut scene);
         canvas::draw_layers(ctx, &scene, |l| l == Layer::Background);
-        if self.s.overlays().heat_map {
+        let heat = self.s.overlays().heat_map;
+        if heat {
             if let Some(img) = self.heat_image() {
                 let (w, h) = self.s.size();
                 let _ = ctx.draw_image_with_html_canvas_element_and_dw_and_dh(&img, 0.0, 0.0, w, h);
@@ -448,6 +450,9 @@ impl Playground {
         }
         scene.background = None;
         canvas::draw_layers(ctx, &scene, |l| l != Layer::Background);
+        if let Some((_, _, legend)) = self.heat.as_ref().filter(|_| heat) {
+            canvas::draw(ctx, legend);
+        }
         self.scene = scene;
     }
 
@@ -457,7 +462,7 @@ impl Playground {
             version: self.s.field_version(),
             goal: self.s.world().current_goal(),
         };
-        if let Some((k, img)) = &self.heat {
+        if let Some((k, img, _)) = &self.heat {
             if *k == key {
                 return Some(img.clone());
             }
@@ -468,8 +473,12 @@ impl Playground {
         img.set_width(w.ceil() as u32);
         img.set_height(h.ceil() as u32);
         let ctx: CanvasRenderingContext2d = img.get_context("2d").ok()??.dyn_into().ok()?;
-        canvas::draw(&ctx, &self.s.heat_scene());
-        self.heat = Some((key, img.clone()));
+        let mut heat = self.s.heat_scene();
+        canvas::draw_layers(&ctx, &heat, |l| l != crate::scene::Layer::Labels);
+        heat.items
+            .retain(|i| i.layer == crate::scene::Layer::Labels);
+        heat.background = None;
+        self.heat = Some((key, img.clone(), heat));
         Some(img)
     }
 
