@@ -331,6 +331,11 @@ fn apply(s: &mut Session, op: &Op) -> Result<(), shoal::Error> {
             let Some(c) = s.obstacle_center_px(*j) else {
                 return Ok(());
             };
+            // The same selection in both twins first: a selected obstacle's handles are hit
+            // before anything under them.
+            while s.selected() != Some(Pick::Obstacle(*j)) {
+                s.select_next();
+            }
             s.pointer_down(c);
             let r = s.pointer_move(c + Vec2::new(*dx, *dy));
             s.pointer_up();
@@ -338,6 +343,9 @@ fn apply(s: &mut Session, op: &Op) -> Result<(), shoal::Error> {
         }
         Op::DragGoal(dx, dy) => {
             let g = s.view().px(s.world().goal());
+            while s.selected() != Some(Pick::Goal) {
+                s.select_next();
+            }
             s.pointer_down(g);
             let r = s.pointer_move(g + Vec2::new(*dx, *dy));
             s.pointer_up();
