@@ -170,3 +170,40 @@ test("the selected obstacle's handles resize and rotate it with the pointer", as
   const turned = (await sharedScenario(page)).obstacles[1];
   assert.ok(Math.abs(turned.angle - (before.angle + Math.PI / 2)) < 0.02, `angle ${turned.angle}`);
 });
+
+test('dark mode follows the system, passes the audit, and the panels fold', async () => {
+  const p = await run.browser.newPage({ viewport: { width: 1400, height: 1000 }, colorScheme: 'dark' });
+  p.on('pageerror', (e) => run.problems.push(`pageerror: ${e.message}`));
+  await p.goto(page.url());
+  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
+  const bg = await p.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+  assert.equal(bg, 'rgb(20, 22, 26)', 'the dark background');
+  await p.getByLabel('Potential-field heat map').check();
+  await p.waitForTimeout(300);
+  await p.evaluate(() => window.scrollTo(0, 0));
+  await p.screenshot({ path: `${SHOTS}dark.png` });
+  assert.deepEqual(await audit(p), []);
+  // A panel folds by its heading and opens again.
+  const params = p.locator('#params');
+  await params.locator('summary').click();
+  assert.equal(await params.evaluate((d) => d.open), false);
+  assert.equal(await p.getByRole('button', { name: 'Paper values' }).isVisible(), false);
+  await params.locator('summary').click();
+  assert.equal(await p.getByRole('button', { name: 'Paper values' }).isVisible(), true);
+  await p.close();
+});
+
+test('screenshots of the modes not shot elsewhere: heat map, moving world, wide swarm', async () => {
+  await page.getByLabel('Potential-field heat map').check();
+  await page.waitForTimeout(300);
+  await page.locator('#world').screenshot({ path: `${SHOTS}heat.png` });
+  await page.getByLabel('Preset').selectOption('moving-obstacles');
+  await page.waitForTimeout(600);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: `${SHOTS}moving-obstacles.png` });
+  await page.getByLabel('AUVs', { exact: true }).fill('64');
+  await page.getByLabel('AUVs', { exact: true }).press('Enter');
+  await page.waitForTimeout(800);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: `${SHOTS}swarm-64.png` });
+});
