@@ -143,6 +143,11 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
 
 /// Fig. 3: the real paths through the obstacle area.
 pub fn fig3(s: &Scenario) -> Result<String, Error> {
+    Ok(to_svg(&fig3_scene(s)?))
+}
+
+/// Fig. 3 as a scene.
+pub fn fig3_scene(s: &Scenario) -> Result<Scene, Error> {
     let w = run(s.clone())?;
     let p = &s.params;
     let mut sc = Scene::new(W, H);
@@ -157,27 +162,35 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
         scene::push_obstacle(&mut sc, &view, o, false);
     }
     scene::push_paths(&mut sc, &view, w.history(), usize::MAX);
-    for (k, e) in w.phase_changes().enumerate() {
+    let mut labels = Vec::new();
+    for e in w.phase_changes() {
         scene::push_formation(&mut sc, &view, &e.shape, &e.key_points);
         scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);
         if let Some(lead) = e.positions.first() {
-            // Labels alternate above and below the formation so neighbours do not overlap.
-            let (lo, hi) = e
-                .positions
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
-                    (lo.min(x.y), hi.max(x.y))
-                });
-            let (y, dy) = if k % 2 == 0 { (hi, -12.0) } else { (lo, 20.0) };
-            sc.text(
-                view.px(Vec2::new(lead.x, y)) + Vec2::new(0.0, dy),
-                format!("{} (t={})", e.phase.name(), e.tick),
-                10.0,
-                Anchor::Middle,
-            );
+            labels.push((view.px(*lead), format!("{} (t={})", e.phase.name(), e.tick)));
         }
     }
     scene::push_goal(&mut sc, &view, s.goal);
+    // The phase labels clear of every path, formation, AUV and outline, and of each other.
+    let mut placer = scene::Labeller::reaching(30);
+    placer.block_items(&sc.items);
+    for (anchor, text) in labels {
+        if let Some(at) = placer.place(anchor, 8.0, &text, 10.0) {
+            // A label pushed away from its AUV gets a thin leader line back to it.
+            let [a, b] = scene::text_box(at, &text, 10.0);
+            let near = anchor.clamp(a, b);
+            if near.distance(anchor) > 16.0 {
+                sc.push(
+                    Layer::Labels,
+                    Prim::Segments {
+                        points: vec![anchor, near],
+                    },
+                    Style::stroke(palette::RING, 0.8),
+                );
+            }
+            sc.text(at, text, 10.0, Anchor::Start);
+        }
+    }
     caption(
         &mut sc,
         &format!(
@@ -190,7 +203,7 @@ pub fn fig3(s: &Scenario) -> Result<String, Error> {
             p.influence_distance
         ),
     );
-    Ok(to_svg(&sc))
+    Ok(sc)
 }
 
 /// Tracking error per AUV against iteration, from a run (finished or not), `width × height` px.

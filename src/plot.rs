@@ -2,7 +2,7 @@
 //! ticks, units in the labels, a legend, optional reference lines.
 
 use crate::geometry::Vec2;
-use crate::scene::{palette, Anchor, Color, Layer, Prim, Scene, Style};
+use crate::scene::{palette, text_width, Anchor, Color, Layer, Prim, Scene, Style};
 
 /// One curve.
 #[derive(Clone, Debug, PartialEq)]
@@ -90,9 +90,6 @@ const MARGIN: (f64, f64, f64) = (56.0, 12.0, 40.0);
 const ROW: f64 = 16.0;
 
 /// An estimate of a label's width at 11 px (the legend's size), px.
-fn text_width(s: &str, size: f64) -> f64 {
-    s.chars().count() as f64 * size * 0.58
-}
 
 /// The layout of a plot: the title left on the top row, the legend after it in rows as wide as the
 /// plot, the plotting area below (so the legend never covers a curve and costs a row, not a band

@@ -8,10 +8,12 @@
 //! virtual formation, vehicles, paths, axes, the goal); `world.rs` puts a whole world together with
 //! its overlays (the heat map, forces, PSO terms).
 
+mod labels;
 mod moving;
 mod parts;
 mod world;
 
+pub use labels::{text_box, text_width, Labeller};
 pub use moving::*;
 pub use parts::*;
 pub use world::*;

@@ -1,7 +1,7 @@
 //! The pieces of a world as scene primitives: obstacles and their Q* rings, the virtual formation,
 //! vehicles, thinned paths, axes in metres, the goal.
 
-use super::{palette, Anchor, Color, Layer, Prim, Scene, Style, View};
+use super::{palette, Anchor, Color, Labeller, Layer, Prim, Scene, Style, View};
 use crate::formation::Shape;
 use crate::geometry::{Planar, Vec2};
 use crate::metrics::History;
@@ -226,6 +226,13 @@ pub fn push_vehicles(
     labels: bool,
 ) {
     let r = view.len(radius).max(2.5);
+    // The numbers never overlap one another or an AUV (a number with no room is left out).
+    let mut numbers = Labeller::new();
+    if labels && positions.len() <= 64 {
+        for x in positions {
+            numbers.block_disc(view.px(*x), r);
+        }
+    }
     for (i, x) in positions.iter().enumerate() {
         let c = view.px(*x);
         scene.push(
@@ -249,12 +256,10 @@ pub fn push_vehicles(
             }
         }
         if labels && positions.len() <= 64 {
-            scene.text(
-                c + Vec2::new(r + 2.0, -r - 1.0),
-                format!("{}", i + 1),
-                11.0,
-                Anchor::Start,
-            );
+            let n = format!("{}", i + 1);
+            if let Some(at) = numbers.place(c, r + 1.0, &n, 11.0) {
+                scene.text(at, n, 11.0, Anchor::Start);
+            }
         }
     }
 }
