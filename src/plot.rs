@@ -89,8 +89,6 @@ const MARGIN: (f64, f64, f64) = (56.0, 12.0, 40.0);
 /// A legend or title row, px.
 const ROW: f64 = 16.0;
 
-/// An estimate of a label's width at 11 px (the legend's size), px.
-
 /// The layout of a plot: the title left on the top row, the legend after it in rows as wide as the
 /// plot, the plotting area below (so the legend never covers a curve and costs a row, not a band
 /// per four curves).
