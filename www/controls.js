@@ -61,21 +61,52 @@ function camera(key) {
   return true;
 }
 
+/**
+ * Two fingers on the canvas pinch-zoom about their midpoint and pan with it; a second finger ends
+ * whatever the first was dragging.
+ */
+const touches = new Map();
+let pinch = null;
+
+function pinchState() {
+  const [a, b] = [...touches.values()];
+  return { mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], d: Math.hypot(a[0] - b[0], a[1] - b[1]) };
+}
+
 function wireCanvas() {
   const { pg } = app;
   const canvas = $('world');
   canvas.addEventListener('pointerdown', (ev) => {
-    canvas.setPointerCapture(ev.pointerId);
+    try { canvas.setPointerCapture(ev.pointerId); } catch { /* a pointer the page cannot capture */ }
     canvas.focus();
+    if (ev.pointerType === 'touch') {
+      touches.set(ev.pointerId, pointerXY(ev));
+      if (touches.size === 2) { pg.pointerUp(); pinch = pinchState(); return; }
+      if (touches.size > 2) return;
+    }
     $('selection').textContent = pg.pointerDown(...pointerXY(ev));
     $('motion-kind').value = pg.motionKind();
   });
   canvas.addEventListener('pointermove', (ev) => {
+    if (touches.has(ev.pointerId)) touches.set(ev.pointerId, pointerXY(ev));
+    if (pinch && touches.size === 2) {
+      const now = pinchState();
+      if (pinch.d > 0 && now.d > 0) pg.zoomAt(...now.mid, now.d / pinch.d);
+      pg.pan(now.mid[0] - pinch.mid[0], now.mid[1] - pinch.mid[1]);
+      pinch = now;
+      draw(false);
+      return;
+    }
     try { pg.pointerMove(...pointerXY(ev)); } catch (e) { say(String(e.message || e)); }
     // What a press here would do: resize, rotate, move a vertex or an object, or pan.
     if (ev.buttons === 0) canvas.style.cursor = pg.cursorAt(...pointerXY(ev));
   });
-  const up = () => { pg.pointerUp(); writeShared(pg); };
+  const up = (ev) => {
+    touches.delete(ev.pointerId);
+    if (pinch) { if (touches.size < 2) pinch = null; return; }
+    pg.pointerUp();
+    writeShared(pg);
+  };
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', up);
   canvas.addEventListener('wheel', (ev) => {

@@ -207,3 +207,23 @@ test('screenshots of the modes not shot elsewhere: heat map, moving world, wide 
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: `${SHOTS}swarm-64.png` });
 });
+
+test('two fingers pinch-zoom about their midpoint', async () => {
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.locator('#world').scrollIntoViewIfNeeded();
+  const box = await page.locator('#world').boundingBox();
+  const scale = () => page.evaluate(async () => (await import('./engine.js')).app.pg.viewScale());
+  const fit = await scale();
+  // Trusted touches through the DevTools protocol (the browser makes them pointer events).
+  const cdp = await page.context().newCDPSession(page);
+  const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+  const at = (d) => [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(40) });
+  for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(40 + 10 * k) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const zoomed = await scale();
+  assert.ok(Math.abs(zoomed / fit - 3) < 0.15, `pinched from 80 to 240 px apart: ×${zoomed / fit}`);
+  // Nothing was dragged by the first finger.
+  const edits = await page.evaluate(async () => (await import('./engine.js')).app.pg.recordedEdits());
+  assert.equal(edits, 0);
+});
