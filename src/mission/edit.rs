@@ -18,9 +18,9 @@ use crate::scenario::{Tracker, MAX_OBSTACLES, VERSION};
 use crate::Vec2;
 use serde::{Deserialize, Serialize};
 
-/// One change to a running world, as data (tagged by `kind` in JSON).
+/// One change to a running world, as data (tagged by `kind` in JSON, read flat: `tagged.rs`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "snake_case", try_from = "EditFile")]
 pub enum Edit {
     /// Obstacle `index` replaced (moved, resized, rotated).
     Obstacle {
@@ -73,6 +73,91 @@ pub enum Edit {
         /// Which.
         auv: usize,
     },
+}
+
+/// An edit as a file holds it, read flat (`tagged.rs`): a missing `path` or `current` is `null`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EditFile {
+    kind: String,
+    index: Option<usize>,
+    obstacle: Option<Obstacle>,
+    path: Option<Path>,
+    current: Option<Current>,
+    goal: Option<Vec2>,
+    name: Option<String>,
+    value: Option<String>,
+    params: Option<Box<Params>>,
+    auv: Option<usize>,
+}
+
+impl Edit {
+    /// The kinds, as files name them.
+    pub const KINDS: [&'static str; 9] = [
+        "obstacle", "add", "remove", "motion", "current", "goal", "param", "params", "fail",
+    ];
+}
+
+impl TryFrom<EditFile> for Edit {
+    type Error = String;
+    fn try_from(f: EditFile) -> Result<Edit, String> {
+        use crate::tagged::{need, only, unknown};
+        let k = f.kind.as_str();
+        let what = "edit";
+        let present = [
+            ("index", f.index.is_some()),
+            ("obstacle", f.obstacle.is_some()),
+            ("path", f.path.is_some()),
+            ("current", f.current.is_some()),
+            ("goal", f.goal.is_some()),
+            ("name", f.name.is_some()),
+            ("value", f.value.is_some()),
+            ("params", f.params.is_some()),
+            ("auv", f.auv.is_some()),
+        ];
+        let allowed: &[&str] = match k {
+            "obstacle" => &["index", "obstacle"],
+            "add" => &["obstacle"],
+            "remove" => &["index"],
+            "motion" => &["index", "path"],
+            "current" => &["current"],
+            "goal" => &["goal"],
+            "param" => &["name", "value"],
+            "params" => &["params"],
+            "fail" => &["auv"],
+            _ => return Err(unknown(what, k, &Edit::KINDS)),
+        };
+        only(what, k, &present, allowed)?;
+        let index = || need(f.index, k, what, "index");
+        Ok(match k {
+            "obstacle" => Edit::Obstacle {
+                index: index()?,
+                obstacle: need(f.obstacle, k, what, "obstacle")?,
+            },
+            "add" => Edit::Add {
+                obstacle: need(f.obstacle, k, what, "obstacle")?,
+            },
+            "remove" => Edit::Remove { index: index()? },
+            "motion" => Edit::Motion {
+                index: index()?,
+                path: f.path,
+            },
+            "current" => Edit::Current { current: f.current },
+            "goal" => Edit::Goal {
+                goal: need(f.goal, k, what, "goal")?,
+            },
+            "param" => Edit::Param {
+                name: need(f.name, k, what, "name")?,
+                value: need(f.value, k, what, "value")?,
+            },
+            "params" => Edit::Params {
+                params: need(f.params, k, what, "params")?,
+            },
+            _ => Edit::Fail {
+                auv: need(f.auv, k, what, "auv")?,
+            },
+        })
+    }
 }
 
 impl Edit {

@@ -292,20 +292,25 @@ fn push_heat_legend(scene: &mut Scene, view: &View, world: &World, (lo, hi): (f6
         },
         Style::fill(Color(255, 255, 255, 220)).with_stroke(palette::GRID, 1.0),
     );
+    // The bar as a row of cells (drawn every frame over everything: plain rectangles, cheap).
     let n = 24;
-    scene.push(
-        Layer::Labels,
-        Prim::Raster {
-            min: at,
-            max: at + Vec2::new(w, h),
-            nx: n,
-            ny: 1,
-            cells: (0..n)
-                .map(|k| palette::viridis(k as f64 / (n - 1) as f64, 255))
-                .collect(),
-        },
-        Style::default(),
-    );
+    let cw = w / n as f64;
+    for k in 0..n {
+        let x = at.x + k as f64 * cw;
+        scene.push(
+            Layer::Labels,
+            Prim::Path {
+                points: vec![
+                    Vec2::new(x, at.y),
+                    Vec2::new(x + cw + 0.3, at.y),
+                    Vec2::new(x + cw + 0.3, at.y + h),
+                    Vec2::new(x, at.y + h),
+                ],
+                closed: true,
+            },
+            Style::fill(palette::viridis(k as f64 / (n - 1) as f64, 255)),
+        );
+    }
     scene.text(
         at + Vec2::new(0.0, -6.0),
         "potential U (log scale)",
