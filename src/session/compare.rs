@@ -127,10 +127,7 @@ impl Variant {
         match self {
             Variant::Tracker(_) => a.tracker.name().to_string(),
             Variant::Param { name, .. } => {
-                // (Through the text the page reads too: no second serializer in the browser build.)
-                let v: Option<serde_json::Value> = serde_json::to_string(&a.params)
-                    .ok()
-                    .and_then(|t| serde_json::from_str(&t).ok());
+                let v = serde_json::to_value(&a.params).ok();
                 let v = v.as_ref().and_then(|p| p.get(name));
                 format!("{name} = {}", v.map_or("?".into(), |x| x.to_string()))
             }
