@@ -43,7 +43,10 @@ export function layout() {
   const full = Math.max(280, Math.floor(stage.clientWidth));
   // Compare: the two sides share the stage's width (8 px apart).
   const w = app.b ? Math.max(140, Math.floor((full - 8) / 2)) : full;
-  const h = Math.round(w * 0.6);
+  // As large as the screen allows: the stage's width, and no taller than the window below the
+  // header (the world is fitted inside, so a wide screen shows it whole without scrolling).
+  const room = window.innerHeight - (stage.getBoundingClientRect().top + window.scrollY) - 16;
+  const h = Math.max(200, Math.min(Math.round(w * 0.6), Math.floor(room)));
   canvases.world = fitCanvas($('world'), w, h);
   app.pg.resize(w, h);
   if (app.b) {

@@ -157,6 +157,7 @@ test("the selected obstacle's handles resize and rotate it with the pointer", as
   const grown = (await sharedScenario(page)).obstacles[1];
   assert.ok(Math.abs(grown.size[0] / before.size[0] - 2) < 0.01, `${grown.size} from ${before.size}`);
   await page.screenshot({ path: `${SHOTS}handles.png` });
+  assert.deepEqual(await audit(page), [], 'with an obstacle selected and resized');
   // The rotate handle, a quarter turn about the centre.
   const t = await px('rotate');
   const [dx, dy] = [t.x - cx, t.y - cy];

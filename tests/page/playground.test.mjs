@@ -507,6 +507,7 @@ test("the paper's figures run in the page, each with its caption, the same SVG a
   const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download fig5-pso-errors.svg' }).click()]);
   assert.equal(dl.suggestedFilename(), 'fig5-pso-errors.svg');
   await page.locator('#figures').screenshot({ path: `${SHOTS}figures.png` });
+  assert.deepEqual(await audit(), [], 'the figures view passes the audit');
 });
 
 test('a phone-sized screen gets a usable layout', async () => {
