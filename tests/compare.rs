@@ -148,3 +148,30 @@ fn a_variant_that_changes_nothing_or_is_bad_is_refused_by_name() {
         .unwrap_err();
     assert!(e.to_string().contains("current"), "{e}");
 }
+
+#[test]
+fn side_b_of_an_opened_recording_makes_its_edits_too() {
+    // A recording with drags at ticks 0 and 150, opened; Compare builds B from it.
+    let mut rec = Session::from_preset("paper").unwrap();
+    let c = rec.obstacle_center_px(0).unwrap();
+    rec.pointer_down(c);
+    rec.pointer_move(c + Vec2::new(0.0, -6.0)).unwrap();
+    rec.pointer_up();
+    rec.step(150);
+    rec.set_param("c1", "0.8").unwrap();
+    let link = rec.link_json();
+    let mut a = Session::from_preset("sandbox").unwrap();
+    a.load_json(&link).unwrap();
+    let v = Variant::parse("tracker", "som").unwrap();
+    let mut b = a.compare_side(&v).unwrap();
+    assert_eq!(
+        b.world().obstacle(0),
+        a.world().obstacle(0),
+        "the tick-0 drag"
+    );
+    for _ in 0..4 {
+        lockstep(&mut a, &mut b, &v, 100);
+    }
+    assert_eq!(b.world().params().c1, 0.8, "the edit at tick 150");
+    assert_eq!(b.recorded_edits(), 2);
+}

@@ -58,8 +58,10 @@ function show(on) {
 /** Turns Compare on (both sides from tick 0: side A restarts) or off. Returns whether A restarted. */
 export function setCompare(on) {
   if (on) {
+    // (Side A starts again from its world as edited, and side B from that: both at tick 0.)
     if (!build()) return false;
     app.pg.reset();
+    build();
   } else {
     app.b?.free();
     app.b = null;

@@ -145,11 +145,18 @@ fn guidance(pure: bool) -> &'static str {
 }
 
 impl Session {
-    /// Side B of a comparison: this session's scenario (every edit folded in, as a reset starts it)
-    /// with the variant, at tick 0, in this session's view. (The page resets side A with it, so
-    /// both start together.)
+    /// Side B of a comparison, at tick 0 in this session's view: the scenario this run started
+    /// from with the variant, and this run's recorded edits (adapted) to make at their ticks. (The
+    /// page builds it when side A starts again, so both start together.)
     pub fn compare_side(&self, v: &Variant) -> Result<Session, Error> {
-        let mut b = Session::new(v.scenario(&self.initial)?)?;
+        let mut b = Session::new(v.scenario(self.record.origin())?)?;
+        b.record.replay(
+            self.record
+                .log()
+                .iter()
+                .filter_map(|l| v.adapt(&l.edit).map(|e| (l.tick, e))),
+        );
+        b.make_due_edits();
         b.width = self.width;
         b.height = self.height;
         b.overlays = self.overlays;

@@ -159,6 +159,24 @@ impl Record {
             .map(|l| &l.edit)
     }
 
+    /// The scenario the run started from.
+    pub(super) fn origin(&self) -> &Scenario {
+        &self.origin
+    }
+
+    /// Edits to make at their ticks (a recording opened, a Compare side following another's).
+    pub(super) fn replay(&mut self, edits: impl IntoIterator<Item = (u64, Edit)>) {
+        self.log = edits
+            .into_iter()
+            .map(|(tick, edit)| Logged {
+                tick,
+                edit,
+                serial: 0,
+            })
+            .collect();
+        self.cursor = 0;
+    }
+
     /// The serial of the last edit recorded.
     pub(super) fn last_serial(&self) -> u64 {
         self.serial
@@ -212,7 +230,8 @@ impl Session {
     pub fn load_json(&mut self, text: &str) -> Result<(), Error> {
         let r = Recording::from_json(text)?;
         self.restart(r.scenario)?;
-        self.record.log = r.edits;
+        self.record
+            .replay(r.edits.into_iter().map(|l| (l.tick, l.edit)));
         self.make_due_edits();
         Ok(())
     }
