@@ -42,6 +42,7 @@ pub mod route;
 pub mod scenario;
 pub mod separation;
 pub mod session;
+pub mod shard;
 pub mod som;
 pub mod vehicle;
 

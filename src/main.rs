@@ -96,6 +96,24 @@ mod cli {
             /// both.
             #[arg(long, conflicts_with = "vehicle")]
             compare_vehicles: bool,
+            /// Run only the K-th of N slices of the seeds (or worlds), e.g. `--shard 3/8`: one
+            /// process of a batch spread over machines (`shoal merge` joins them; `deploy/`).
+            #[arg(long, value_name = "K/N")]
+            shard: Option<String>,
+            /// What to print: `text` (the statistics), `json` (the same as one JSON object, as
+            /// `--json`), or `jsonl` (a header line, then one JSON line per run, for `shoal merge`).
+            #[arg(long, value_parser = ["text", "json", "jsonl"], conflicts_with_all = ["json", "compare_vehicles"])]
+            format: Option<String>,
+        },
+        /// Join the JSON-lines files of a batch's shards (`trials --shard K/N --format jsonl`)
+        /// and print the batch's statistics: the same, bit for bit, as the batch run in one piece.
+        Merge {
+            /// The shard files, in any order.
+            #[arg(required = true)]
+            files: Vec<std::path::PathBuf>,
+            /// Print one JSON object instead of text.
+            #[arg(long)]
+            json: bool,
         },
         /// Measure the engine's step cost in ns per AUV-step.
         Bench {
@@ -310,6 +328,31 @@ mod cli {
                     w(&mut out, &format!("wrote {}\n", path.display()));
                 }
             }
+            Command::Merge { files, json } => {
+                let mut texts = Vec::with_capacity(files.len());
+                for f in &files {
+                    let text = std::fs::read_to_string(f).map_err(|e| {
+                        Error::input(format!("cannot read shard file {}: {e}", f.display()))
+                    })?;
+                    texts.push((f.display().to_string(), text));
+                }
+                let (batch, trials) = shoal::shard::merge(&texts)?;
+                let stats = Stats::of(&trials);
+                if json {
+                    // (Through a JSON value, as `trials --json` prints it: keys in order.)
+                    let v = serde_json::to_value(&stats).unwrap_or_default();
+                    w(
+                        &mut out,
+                        &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
+                    );
+                } else {
+                    w(
+                        &mut out,
+                        &format!("{} merged from {} shards\n", batch.title, batch.of),
+                    );
+                    w(&mut out, &stats.to_text());
+                }
+            }
             Command::Trials {
                 pick,
                 seeds,
@@ -318,20 +361,32 @@ mod cli {
                 worlds,
                 count,
                 compare_vehicles,
+                shard,
+                format,
             } => {
+                let json = json || format.as_deref() == Some("json");
+                let jsonl = format.as_deref() == Some("jsonl");
                 if worlds.is_some() {
                     shoal::trials::check_batch(pick.seed.unwrap_or(1), count, "--seed", "--count")?;
                 } else {
                     shoal::trials::check_batch(first, seeds, "--first", "--seeds")?;
                 }
+                // The batch, and the slice of it this process runs.
+                let batch = if worlds.is_some() {
+                    (pick.seed.unwrap_or(1), count)
+                } else {
+                    (first, seeds)
+                };
+                let shard = shard
+                    .as_deref()
+                    .map(shoal::shard::Shard::parse)
+                    .transpose()?;
+                let (run_first, run_count) = shard.map_or(batch, |s| s.slice(batch.0, batch.1));
                 let tty = std::io::stderr().is_terminal();
                 let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
                 let t0 = Instant::now();
-                let (total, what) = if worlds.is_some() {
-                    (count, "worlds")
-                } else {
-                    (seeds, "seeds")
-                };
+                let total = run_count;
+                let what = if worlds.is_some() { "worlds" } else { "seeds" };
                 let mut printed = 0;
                 let mut progress = |done: u64| {
                     if tty {
@@ -357,6 +412,7 @@ mod cli {
                         vehicle: vehicle.map(str::to_string).or(pick.vehicle.clone()),
                         ..pick.clone()
                     };
+                    // (A shard of more shards than runs may have none to run.)
                     let (trials, title) = if worlds.is_some() {
                         let first = pick.seed.unwrap_or(1);
                         let make = |seed: u64| {
@@ -368,12 +424,25 @@ mod cli {
                             .apply(&mut s)
                             .map(|()| s)
                         };
-                        let trials =
-                            shoal::trials::run_many(first, count, threads, &mut progress, make)?;
+                        let trials = if run_count == 0 {
+                            Vec::new()
+                        } else {
+                            shoal::trials::run_many(
+                                run_first,
+                                run_count,
+                                threads,
+                                &mut progress,
+                                make,
+                            )?
+                        };
                         (trials, format!("random worlds {first}..{}", first + count))
                     } else {
                         let s = pick.load()?;
-                        let trials = run_batch(&s, first, seeds, threads, &mut progress)?;
+                        let trials = if run_count == 0 {
+                            Vec::new()
+                        } else {
+                            run_batch(&s, run_first, run_count, threads, &mut progress)?
+                        };
                         let title = format!(
                             "{} ({} seeds from {}, {}, {} shape, {} AUVs)",
                             s.name,
@@ -384,6 +453,32 @@ mod cli {
                             s.agents
                         );
                         (trials, title)
+                    };
+                    if jsonl {
+                        let (k, n) = shard.map_or((1, 1), |s| (s.k, s.n));
+                        let header = shoal::shard::Header {
+                            title: title.clone(),
+                            first: batch.0,
+                            count: batch.1,
+                            shard: k,
+                            of: n,
+                        };
+                        let mut text = shoal::shard::header_line(&header) + "\n";
+                        for t in &trials {
+                            text += &shoal::shard::trial_line(t);
+                            text.push('\n');
+                        }
+                        w(&mut out, &text);
+                        continue;
+                    }
+                    let title = match shard {
+                        Some(s) => format!(
+                            "{title}, shard {}/{} (runs {run_first}..{})",
+                            s.k,
+                            s.n,
+                            run_first + run_count
+                        ),
+                        None => title,
                     };
                     let stats = Stats::of(&trials);
                     if json {

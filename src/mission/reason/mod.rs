@@ -305,6 +305,35 @@ pub enum Reason {
 }
 
 impl Reason {
+    /// Every kind, as [`Reason::kind`] names them (a test checks each reason's kind is here).
+    pub const KINDS: [&'static str; 25] = [
+        "start",
+        "converged",
+        "collapse",
+        "restore",
+        "restore_at_goal",
+        "arrived",
+        "escape",
+        "next_sub_goal",
+        "sub_goal_done",
+        "timeout",
+        "route",
+        "route_done",
+        "unreachable",
+        "reopened",
+        "detour",
+        "no_detour",
+        "left_behind",
+        "detour_done",
+        "wait",
+        "wait_over",
+        "failed",
+        "new_leader",
+        "overpowered",
+        "run_into",
+        "stalled",
+    ];
+
     /// The reason's kind, as in its JSON (`"collapse"`, `"stalled"`, …).
     pub fn kind(&self) -> &'static str {
         match self {
@@ -496,9 +525,23 @@ mod tests {
                 eps: 0.2,
             },
         ];
+        let mut kinds = std::collections::BTreeSet::new();
         for r in all {
             assert_eq!(r.to_json()["kind"], r.kind(), "{r}");
             assert!(!r.to_string().is_empty());
+            assert!(
+                Reason::KINDS.contains(&r.kind()),
+                "{} is not in KINDS",
+                r.kind()
+            );
+            kinds.insert(r.kind());
         }
+        // (Collapse is checked above.)
+        kinds.insert("collapse");
+        assert_eq!(
+            kinds.len(),
+            Reason::KINDS.len(),
+            "every kind is listed once"
+        );
     }
 }
