@@ -351,6 +351,7 @@ mod cli {
                         &format!("{} merged from {} shards\n", batch.title, batch.of),
                     );
                     w(&mut out, &stats.to_text());
+                    w(&mut out, &results_hash(&trials));
                 }
             }
             Command::Trials {
@@ -435,7 +436,7 @@ mod cli {
                                 make,
                             )?
                         };
-                        (trials, format!("random worlds {first}..{}", first + count))
+                        (trials, shoal::trials::title_of_worlds(first, count))
                     } else {
                         let s = pick.load()?;
                         let trials = if run_count == 0 {
@@ -443,15 +444,7 @@ mod cli {
                         } else {
                             run_batch(&s, run_first, run_count, threads, &mut progress)?
                         };
-                        let title = format!(
-                            "{} ({} seeds from {}, {}, {} shape, {} AUVs)",
-                            s.name,
-                            seeds,
-                            first,
-                            s.tracker.name(),
-                            s.shape.name(),
-                            s.agents
-                        );
+                        let title = shoal::trials::title_of_seeds(&s, first, seeds);
                         (trials, title)
                     };
                     if jsonl {
@@ -498,6 +491,7 @@ mod cli {
                         );
                         w(&mut out, &line);
                         w(&mut out, &stats.to_text());
+                        w(&mut out, &results_hash(&trials));
                     }
                 }
                 if json && compare_vehicles {
@@ -544,6 +538,15 @@ mod cli {
             }
         }
         Ok(())
+    }
+
+    /// The batch's results hash as `trials` and `merge` print it (the page's Trials panel shows
+    /// the same).
+    fn results_hash(trials: &[shoal::trials::Trial]) -> String {
+        format!(
+            "results hash: {:016x} (FNV-1a of the runs' JSON lines)\n",
+            shoal::shard::results_hash(trials)
+        )
     }
 
     pub fn main() -> std::process::ExitCode {

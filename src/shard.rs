@@ -156,6 +156,18 @@ fn trial(l: Line, at: &str) -> Result<Trial, Error> {
     })
 }
 
+/// The results hash of a batch: FNV-1a (64 bits) over its runs' JSON lines, each with its newline,
+/// in seed order (the page's Trials panel and `shoal trials` print it, so the two can be compared).
+pub fn results_hash(trials: &[Trial]) -> u64 {
+    let mut h = crate::mission::FNV_OFFSET;
+    for t in trials {
+        for b in trial_line(t).bytes().chain([b'\n']) {
+            h = crate::mission::fnv(h, u64::from(b));
+        }
+    }
+    h
+}
+
 /// Reads shard files (`(name, text)`) back into the batch: its header (as shard 1 of it says) and
 /// every run in seed order. Refused, naming the file and line, when a file is not a shard, the
 /// files are of different batches, a shard is missing or given twice, or a seed is missing,

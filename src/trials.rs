@@ -69,6 +69,23 @@ pub fn run_scenario(s: Scenario, stepper: &mut Stepper) -> Result<Trial, Error> 
     })
 }
 
+/// A batch of a scenario's seeds in words, as `shoal trials` heads its output (and a shard its
+/// header): `paper (1000 seeds from 1, pso, rigid shape, 4 AUVs)`.
+pub fn title_of_seeds(s: &Scenario, first: u64, count: u64) -> String {
+    format!(
+        "{} ({count} seeds from {first}, {}, {} shape, {} AUVs)",
+        s.name,
+        s.tracker.name(),
+        s.shape.name(),
+        s.agents
+    )
+}
+
+/// A batch of random worlds in words: `random worlds 1..101`.
+pub fn title_of_worlds(first: u64, count: u64) -> String {
+    format!("random worlds {first}..{}", first.saturating_add(count))
+}
+
 /// Most runs in one batch (a batch keeps one small record per run).
 pub const MAX_RUNS: u64 = 1_000_000;
 

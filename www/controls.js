@@ -10,6 +10,7 @@ import { vetted } from './budget.js';
 import { failSelected, syncMoving, wireMoving } from './moving.js';
 import { wireFigures } from './figures.js';
 import { followA, restartCompare, wireCompare } from './compare.js';
+import { wireTrials } from './trials.js';
 import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
@@ -225,6 +226,7 @@ export function wire() {
   wireMoving();
   wireFigures();
   wireCompare(() => syncControls(false));
+  wireTrials();
   window.addEventListener('resize', layout);
 }
 

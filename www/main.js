@@ -11,6 +11,7 @@
 //   bench.js    timing hooks for benches/page.mjs (with ?bench)
 //   compare.js  Compare: side B beside side A
 //   lessons.js  the Lessons panel (lessons.json, conditions in lesson-check.js)
+//   trials.js   the Trials panel (a batch in a Web Worker, trials-worker.js)
 import { $, app, fatal, say, startEngine } from './engine.js';
 import { layout, setPlaying, startLoop } from './loop.js';
 import { showAbout, syncControls, wire } from './controls.js';

@@ -51,7 +51,9 @@ mod world;
 pub use edit::Edit;
 pub use obstacles::Slot;
 pub use reason::{Corridor, Progress, Reason, Stall, Trigger};
+pub(crate) use step::fnv;
 pub use step::Stepper;
+pub(crate) use world::FNV_OFFSET;
 pub use world::{Event, LeaderChange, World, MAX_EVENTS};
 
 /// The phases of Algorithm 2, in the vocabulary used everywhere (engine, CLI, page, tests).

@@ -38,8 +38,9 @@ pub struct Stepper {
 
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
 
+/// One step of FNV-1a: `word` mixed into `h` (a byte at a time, it is FNV-1a of bytes).
 #[inline]
-fn fnv(h: u64, word: u64) -> u64 {
+pub(crate) fn fnv(h: u64, word: u64) -> u64 {
     (h ^ word).wrapping_mul(FNV_PRIME)
 }
 

@@ -161,7 +161,7 @@ pub struct World {
     pub(super) rng: SimRng,
 }
 
-pub(super) const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+pub(crate) const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 impl World {
     /// A world at tick 0 for a scenario (validated here).

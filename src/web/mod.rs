@@ -9,6 +9,7 @@
 //! `float_roundtrip`); the tables the page reads at start cross as JS values by serde-wasm-bindgen.
 
 mod canvas;
+mod trials;
 
 use crate::scene::Scene;
 use crate::session::{self, Session};

@@ -228,3 +228,40 @@ test('two fingers pinch-zoom about their midpoint', async () => {
   const edits = await page.evaluate(async () => (await import('./engine.js')).app.pg.recordedEdits());
   assert.equal(edits, 0);
 });
+
+test("Trials run in a worker, give the CLI's runs and results hash, and cancel", async () => {
+  await page.getByLabel('Runs', { exact: true }).fill('25');
+  await page.getByRole('button', { name: 'Run trials' }).click();
+  await page.waitForFunction(() => document.getElementById('trials-status').textContent.startsWith('done'), null, { timeout: 60000 });
+  const [header, lines, hash] = await page.evaluate(async () => {
+    const { results } = await import('./trials.js');
+    return [results.header, results.lines, results.hash];
+  });
+  const cli = new globalThis.URL('../../target/release/shoal', import.meta.url).pathname;
+  const jsonl = execFileSync(cli, ['trials', '--preset', 'paper', '--seeds', '25', '--format', 'jsonl'], { encoding: 'utf8' });
+  assert.equal([header, ...lines].join('\n') + '\n', jsonl, 'the same runs, line for line');
+  const text = execFileSync(cli, ['trials', '--preset', 'paper', '--seeds', '25'], { encoding: 'utf8' });
+  assert.ok(text.includes(`results hash: ${hash}`), `${hash} in the CLI's ${text}`);
+  assert.match(await page.locator('#trials-text').textContent(), /runs 25: arrived 25/);
+  await page.locator('#trials-set').scrollIntoViewIfNeeded();
+  await page.locator('#trials-set').screenshot({ path: `${SHOTS}trials.png` });
+  assert.deepEqual(await audit(page), []);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export CSV' }).click()]);
+  assert.equal(dl.suggestedFilename(), 'shoal-trials.csv');
+  // A large batch, cancelled: it stops where it was and says so; the live run went on meanwhile.
+  const tick0 = await page.evaluate(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK]; });
+  await page.getByLabel('Runs', { exact: true }).fill('5000');
+  await page.getByRole('button', { name: 'Run trials' }).click();
+  await page.waitForFunction(() => document.getElementById('trials-progress').value > 0, null, { timeout: 30000 });
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  const status = await page.locator('#trials-status').textContent();
+  assert.match(status, /^cancelled after \d+ of 5000 runs/);
+  await page.waitForTimeout(400);
+  assert.equal(await page.locator('#trials-status').textContent(), status, 'nothing more came');
+  const tick1 = await page.evaluate(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK]; });
+  assert.ok(tick1 > tick0, 'the live run kept running');
+  // A bad count is refused beside the field.
+  await page.getByLabel('Runs', { exact: true }).fill('lots');
+  await page.getByRole('button', { name: 'Run trials' }).click();
+  assert.match(await page.locator('#trials-error').textContent(), /^trials\.count: /);
+});
