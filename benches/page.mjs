@@ -1,4 +1,4 @@
-// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale and with 256 AUVs, the
+// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs, the
 // wasm step cost, and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
 //   node benches/page.mjs [http://127.0.0.1:8000/]
 import { chromium } from 'playwright-core';
@@ -21,6 +21,9 @@ const r = await page.evaluate(async () => ({
   frame256: await globalThis.shoalBench.frame(256, 120),
   step4: globalThis.shoalBench.step(4, 700),
   step256: globalThis.shoalBench.step(256, 2000),
+  // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
+  frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
 }));
 await browser.close();
 const gz = (f) => gzipSync(readFileSync(new URL(`../www/pkg/${f}`, import.meta.url)), { level: 9 }).length;
@@ -28,5 +31,7 @@ console.log(`first frame (load to banner): ${firstFrameMs} ms`);
 const parts = (f) => Object.entries(f.parts).map(([k, v]) => `${k} ${v.toFixed(2)}`).join(', ');
 console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.total.toFixed(2)} ms (${parts(r.frame4)})`);
 console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (${parts(r.frame256)})`);
+console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.toFixed(2)} ms (${parts(r.frame1k)})`);
+console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
 console.log(`wasm step, paper preset: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
 console.log(`gzipped: wasm ${(gz('shoal_bg.wasm') / 1024).toFixed(1)} KiB + glue ${(gz('shoal.js') / 1024).toFixed(1)} KiB`);

@@ -88,6 +88,15 @@ pub fn to_svg(scene: &Scene) -> String {
                     center.x, center.y, radius
                 );
             }
+            Prim::Discs { centers, radius } => {
+                for c in centers {
+                    let _ = writeln!(
+                        out,
+                        "<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"{:.2}\"{st}/>",
+                        c.x, c.y, radius
+                    );
+                }
+            }
             Prim::Path { points, closed } => {
                 let tag = if *closed { "polygon" } else { "polyline" };
                 let _ = writeln!(out, "<{tag} points=\"{}\"{st}/>", pts(points));

@@ -113,6 +113,11 @@ impl Labeller {
                     }
                 }
                 Prim::Circle { center, radius } => self.block_disc(*center, *radius),
+                Prim::Discs { centers, radius } => {
+                    for c in centers {
+                        self.block_disc(*c, *radius);
+                    }
+                }
                 Prim::Arrow { from, to } => self.block_polyline(&[*from, *to], false),
                 Prim::Raster { .. } | Prim::Text { .. } => {}
             }

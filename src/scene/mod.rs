@@ -168,6 +168,13 @@ pub enum Prim {
         /// Radius, px.
         radius: f64,
     },
+    /// Many circles of one radius in one style (a swarm's AUVs of one colour: one fill, one stroke).
+    Discs {
+        /// Centres, px.
+        centers: Vec<Vec2>,
+        /// Radius, px.
+        radius: f64,
+    },
     /// An open or closed polyline (a polygon when closed and filled).
     Path {
         /// Vertices, px.

@@ -233,26 +233,31 @@ pub fn push_vehicles(
             numbers.block_disc(view.px(*x), r);
         }
     }
-    for (i, x) in positions.iter().enumerate() {
-        let c = view.px(*x);
+    // The discs by colour: one item per colour however large the swarm (one fill and one stroke
+    // each in the canvas).
+    let colours = palette::AUV.len();
+    for k in 0..colours.min(positions.len()) {
         scene.push(
             Layer::Vehicles,
-            Prim::Circle {
-                center: c,
+            Prim::Discs {
+                centers: positions
+                    .iter()
+                    .skip(k)
+                    .step_by(colours)
+                    .map(|x| view.px(*x))
+                    .collect(),
                 radius: r,
             },
-            Style::fill(palette::auv(i)).with_stroke(Color::rgb(255, 255, 255), 1.0),
+            Style::fill(palette::auv(k)).with_stroke(Color::rgb(255, 255, 255), 1.0),
         );
+    }
+    let mut heads = Vec::new();
+    for (i, x) in positions.iter().enumerate() {
+        let c = view.px(*x);
         if let Some(v) = velocities {
             let d = Vec2::new(v[i].x, -v[i].y).unit_or_zero();
             if d != Vec2::ZERO {
-                scene.push(
-                    Layer::Vehicles,
-                    Prim::Segments {
-                        points: vec![c, c + d * (r * 1.8)],
-                    },
-                    Style::stroke(palette::INK, 1.5),
-                );
+                heads.extend([c, c + d * (r * 1.8)]);
             }
         }
         if labels && positions.len() <= 64 {
@@ -261,6 +266,13 @@ pub fn push_vehicles(
                 scene.text(at, n, 11.0, Anchor::Start);
             }
         }
+    }
+    if !heads.is_empty() {
+        scene.push(
+            Layer::Vehicles,
+            Prim::Segments { points: heads },
+            Style::stroke(palette::INK, 1.5),
+        );
     }
 }
 

@@ -133,6 +133,14 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
         let st = &item.style;
         apply(ctx, st, &mut cur);
         match &item.prim {
+            Prim::Discs { centers, radius } => {
+                ctx.begin_path();
+                for c in centers {
+                    ctx.move_to(c.x + radius, c.y);
+                    let _ = ctx.arc(c.x, c.y, *radius, 0.0, std::f64::consts::TAU);
+                }
+                finish(ctx, st);
+            }
             Prim::Circle { center, radius } => {
                 ctx.begin_path();
                 let _ = ctx.arc(center.x, center.y, *radius, 0.0, std::f64::consts::TAU);

@@ -52,7 +52,11 @@ impl TrialRunner {
     /// file's header line (one shard of one). Refused when the batch is not one `trials` takes.
     pub fn header(&self, first: &str, count: f64) -> Result<String, JsError> {
         let first = seed(first)?;
-        let count = if count.is_finite() && count >= 0.0 { count as u64 } else { 0 };
+        let count = if count.is_finite() && count >= 0.0 {
+            count as u64
+        } else {
+            0
+        };
         check_batch(first, count, "trials.first", "trials.count").map_err(js)?;
         let title = match &self.scenario {
             Some(s) => title_of_seeds(s, first, count),
@@ -71,10 +75,7 @@ impl TrialRunner {
     pub fn run(&mut self, seed_text: &str) -> Result<String, JsError> {
         let seed = seed(seed_text)?;
         let s = match &self.scenario {
-            Some(s) => Scenario {
-                seed,
-                ..s.clone()
-            },
+            Some(s) => Scenario { seed, ..s.clone() },
             None => crate::worlds::random_world(seed),
         };
         let t = run_scenario(s, &mut self.stepper).map_err(js)?;
