@@ -235,12 +235,14 @@ function wireSharing() {
   $('copy-link').addEventListener('click', async () => {
     await writeShared(pg);
     if (!link.fits) {
-      say(`This scenario is too large for a link (${Math.ceil(link.length / 1024)} KB compressed, at most ${LINK_CAP / 1024} KB): use Export JSON and share the file instead.`);
+      say(`This run is too large for a link (${Math.ceil(link.length / 1024)} KB compressed, at most ${LINK_CAP / 1024} KB): use Export run with edits (or Export JSON for the world as edited) and share the file instead.`);
       return;
     }
     try { await navigator.clipboard.writeText(location.href); say('Link copied.'); } catch { say(`Link: ${location.href}`); }
   });
   $('export-json').addEventListener('click', () => download('shoal-scenario.json', pg.scenarioJson(), 'application/json'));
+  // The run as a link carries it (the scenario at tick 0 and every edit): Import JSON opens it.
+  $('export-run').addEventListener('click', () => download('shoal-run.json', pg.linkJson(), 'application/json'));
   $('export-svg').addEventListener('click', () => download('shoal-view.svg', pg.exportSvg(), 'image/svg+xml'));
   $('export-csv').addEventListener('click', () => download('shoal-metrics.csv', pg.metricsCsv(), 'text/csv'));
   $('export-trace').addEventListener('click', () => download('shoal-trajectories.csv', pg.trajectoryCsv(), 'text/csv'));

@@ -53,11 +53,20 @@ test('a shared link made after drags in a running world makes the same run again
   await page.waitForFunction(() => document.getElementById('message').textContent.startsWith('Link'));
   const url = page.url();
   assert.match(url, /#v2=/);
+  // The same run as a file: Export run with edits.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export run with edits' }).click()]);
+  const file = await dl.path();
   const [end, hash] = await runToEnd(page);
   const again = await open(url);
   const [end2, hash2] = await runToEnd(again);
   assert.equal(end2, end);
   assert.equal(hash2, hash, 'the link made the run again with its drags');
+  // Imported in another fresh page, the file makes it again too.
+  await again.locator('#import-json').setInputFiles(file);
+  await again.waitForFunction(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK] < 5; });
+  const [end3, hash3] = await runToEnd(again);
+  assert.equal(end3, end);
+  assert.equal(hash3, hash, 'the exported run made the run again with its drags');
   await again.close();
 });
 
