@@ -164,6 +164,43 @@ mod cli {
     }
 
     impl Pick {
+        /// A recording (a run with its edits, the page's Export run or a link's JSON) given as
+        /// `--scenario`, run to its end as recorded; `None` for a plain scenario file. A recording
+        /// takes no override and no trace (it is the run as it was made).
+        fn recording(&self, traced: bool) -> Result<Option<World>, Error> {
+            let Some(path) = &self.scenario else {
+                return Ok(None);
+            };
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Error::input(format!("cannot read scenario file {}: {e}", path.display()))
+            })?;
+            let is_recording = serde_json::from_str::<serde_json::Value>(&text)
+                .is_ok_and(|v| v.get("edits").is_some());
+            if !is_recording {
+                return Ok(None);
+            }
+            let overridden = self.seed.is_some()
+                || self.tracker.is_some()
+                || self.shape.is_some()
+                || self.agents.is_some()
+                || self.vehicle.is_some()
+                || !self.params.is_empty()
+                || traced;
+            if overridden {
+                return Err(Error::field(
+                    "--scenario",
+                    format!("{} is a recording (a run with its edits): it runs as recorded, without overrides or --trace", path.display()),
+                ));
+            }
+            let mut s = shoal::Session::open(&text)
+                .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+            while s.step(10_000) > 0 {}
+            if let Some(why) = s.replay_refused() {
+                eprintln!("shoal: {}: {why}", path.display());
+            }
+            Ok(Some(s.world().clone()))
+        }
+
         fn load(&self) -> Result<Scenario, Error> {
             let mut s = match (&self.preset, &self.scenario) {
                 (_, Some(path)) => {
@@ -261,6 +298,18 @@ mod cli {
                 trace,
                 every,
             } => {
+                if let Some(world) = pick.recording(trace.is_some())? {
+                    let sum = Summary::of(&world);
+                    w(
+                        &mut out,
+                        &if json {
+                            sum.to_json() + "\n"
+                        } else {
+                            sum.to_text()
+                        },
+                    );
+                    return Ok(());
+                }
                 let s = pick.load()?;
                 let mut world = World::new(s)?;
                 match trace {

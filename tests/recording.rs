@@ -214,3 +214,30 @@ fn hostile_recordings_are_refused_by_name_and_a_stale_edit_is_dropped() {
     assert_eq!(t.recorded_edits(), 0);
     assert!(t.world().positions().iter().all(|p| p.is_finite()));
 }
+
+#[test]
+fn the_cli_runs_a_recording_as_recorded() {
+    let mut rng = SimRng::new(21);
+    let mut s = Session::new(random_world(77)).unwrap();
+    edit_at_random(&mut s, &mut rng, 400);
+    assert!(s.recorded_edits() > 0);
+    let link = s.link_json();
+    while s.step(5_000) > 0 {}
+    let path = std::env::temp_dir().join(format!("shoal-recording-{}.json", std::process::id()));
+    std::fs::write(&path, &link).unwrap();
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_shoal"))
+            .args(["run", "--json", "--scenario", path.to_str().unwrap()])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let o = run(&[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["hash"], s.hash_hex());
+    assert_eq!(v["steps"], s.world().tick());
+    let refused = run(&["--seed", "3"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("is a recording"));
+}

@@ -225,6 +225,16 @@ impl Session {
         self.record.cursor = cursor;
     }
 
+    /// A session on a recording or a scenario file (the CLI runs a recording through this).
+    pub fn open(text: &str) -> Result<Session, Error> {
+        let r = Recording::from_json(text)?;
+        let mut s = Session::new(r.scenario)?;
+        s.record
+            .replay(r.edits.into_iter().map(|l| (l.tick, l.edit)));
+        s.make_due_edits();
+        Ok(s)
+    }
+
     /// Opens a recording or a scenario file (see [`Recording::from_json`]); on error the running
     /// scenario stays. The edits at tick 0 are made at once, the others as the run reaches them.
     pub fn load_json(&mut self, text: &str) -> Result<(), Error> {
