@@ -3,6 +3,9 @@
 //! makes the later edits again; an edit after a scrub starts a branch; a hostile recording is
 //! refused naming its field, and an edit that no longer fits is dropped with its reason.
 
+#[path = "common/fuzz.rs"]
+mod fuzz;
+
 use shoal::rng::SimRng;
 use shoal::session::{Pick, Recording, MAX_LOGGED};
 use shoal::worlds::random_world;
@@ -240,4 +243,61 @@ fn the_cli_runs_a_recording_as_recorded() {
     let refused = run(&["--seed", "3"]);
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("is a recording"));
+}
+
+#[test]
+fn fuzzed_recordings_never_panic_never_give_nan_and_every_refusal_names_a_field() {
+    // Recordings with edits of many kinds, from presets and random worlds.
+    let mut rng = SimRng::new(33);
+    let mut bases = Vec::new();
+    for k in 0..6u64 {
+        let mut s = Session::new(if k < 2 {
+            preset(["paper", "moving-obstacles"][k as usize]).unwrap()
+        } else {
+            random_world(900 + k)
+        })
+        .unwrap();
+        edit_at_random(&mut s, &mut rng, 300);
+        let v: serde_json::Value = serde_json::from_str(&s.link_json()).unwrap();
+        if v.get("edits").is_some() {
+            bases.push(v);
+        }
+    }
+    assert!(bases.len() >= 4);
+    let (mut refused, mut ran, mut dropped) = (0, 0, 0);
+    for case in 0..1500u64 {
+        let mut rng = SimRng::new(case);
+        let base = fuzz::pick(&mut rng, &bases).clone();
+        let (text, what) = fuzz::mutate(&base, &mut rng);
+        let mut s = Session::from_preset("sandbox").unwrap();
+        let before = s.hash_hex();
+        match s.load_json(&text) {
+            Err(e) => {
+                refused += 1;
+                assert!(
+                    e.field.is_some(),
+                    "case {case} ({what}): names no field: {e}"
+                );
+                assert_eq!(
+                    s.hash_hex(),
+                    before,
+                    "case {case}: the running scenario stays"
+                );
+            }
+            Ok(()) => {
+                ran += 1;
+                let ticks = if s.world().agents() > 256 { 0 } else { 400 };
+                s.step(ticks);
+                dropped += usize::from(s.replay_refused().is_some());
+                assert!(
+                    s.world().positions().iter().all(|p| p.is_finite()),
+                    "case {case} ({what}): not finite"
+                );
+            }
+        }
+    }
+    eprintln!(
+        "recording fuzz: refused {refused}, ran {ran} ({dropped} with an edit dropped at its tick)"
+    );
+    assert!(refused > 200 && ran > 200, "refused {refused}, ran {ran}");
 }
