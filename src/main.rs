@@ -150,7 +150,7 @@ mod cli {
         /// Override the shape: rigid, triangle, line, wedge, diamond, square, echelon, ring.
         #[arg(long)]
         shape: Option<String>,
-        /// Override the number of AUVs.
+        /// Override the number of AUVs (the start box grows to hold them, 3·r_auv apart).
         #[arg(long)]
         agents: Option<usize>,
         /// Override a parameter, e.g. `--param w=0.7298 --param vortex=true` (repeatable; names as
@@ -229,8 +229,7 @@ mod cli {
                 s.shape = Shape::from_name(name)?;
             }
             if let Some(n) = self.agents {
-                s.agents = n;
-                s.start.positions = None;
+                s.set_agents(n);
             }
             if let Some(v) = &self.vehicle {
                 s.vehicle = shoal::vehicle::Vehicle::from_name(v)?;
@@ -561,8 +560,7 @@ mod cli {
                 let s = match name {
                     Some(name) => {
                         let mut s = preset(&name)?;
-                        s.agents = agents;
-                        s.start.positions = None;
+                        s.set_agents(agents);
                         s.validate()?;
                         s
                     }

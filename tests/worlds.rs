@@ -198,3 +198,53 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
     assert!((key.distance(w.positions()[auv]) - error).abs() < 1e-9);
     assert!(error > 0.5 * w.params().spacing);
 }
+
+#[test]
+fn a_larger_swarm_gets_a_start_box_that_holds_it() {
+    use shoal::scenario::START_CELL_RADII;
+    let paper = shoal::preset("paper").unwrap();
+    let cell = START_CELL_RADII * paper.params.auv_radius;
+    for n in [1, 4, 64] {
+        let mut s = paper.clone();
+        s.set_agents(n);
+        assert_eq!(
+            s.start.area_half, paper.start.area_half,
+            "{n} AUVs fit the paper's box"
+        );
+    }
+    for n in [65, 300, 1000, 2600, 10_000, 16_384] {
+        let mut s = paper.clone();
+        s.set_agents(n);
+        let h = s.start.area_half;
+        let (lo, hi) = (s.start.area_center - h, s.start.area_center + h);
+        assert!(
+            lo.x >= s.bounds.min.x && lo.y >= s.bounds.min.y,
+            "{n}: inside the world"
+        );
+        assert!(
+            hi.x <= s.bounds.max.x && hi.y <= s.bounds.max.y,
+            "{n}: inside the world"
+        );
+        let holds = 4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12);
+        let whole_world = h == (s.bounds.max - s.bounds.min) * 0.5
+            || h.x >= (s.bounds.max.x - s.bounds.min.x) * 0.5
+            || h.y >= (s.bounds.max.y - s.bounds.min.y) * 0.5;
+        assert!(
+            holds || whole_world,
+            "{n}: the box holds them, or is as large as the world allows"
+        );
+        s.validate().unwrap();
+        World::new(s).unwrap();
+    }
+    // Random worlds and sizes: the grown box is always a valid start.
+    for seed in 0..40 {
+        let mut s = shoal::worlds::random_world(seed);
+        s.set_agents([80, 500, 3000][seed as usize % 3]);
+        s.validate().unwrap_or_else(|e| panic!("world {seed}: {e}"));
+    }
+    // A point start is the file's choice: it stays.
+    let mut s = paper.clone();
+    s.start.area_half = Vec2::ZERO;
+    s.set_agents(500);
+    assert_eq!(s.start.area_half, Vec2::ZERO);
+}

@@ -88,6 +88,10 @@ pub struct Start {
     pub positions: Option<Vec<Vec2>>,
 }
 
+/// The side of the square each AUV has to itself in a start box that [`Scenario::set_agents`]
+/// grows, in AUV radii (3: a 12 × 12 m box holds 64 AUVs of the paper's 0.5 m).
+pub const START_CELL_RADII: f64 = 3.0;
+
 /// A whole run, as a file holds it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -164,6 +168,29 @@ impl Scenario {
         let given = given.and_then(|p| p.as_object());
         self.params
             .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
+    }
+
+    /// `n` AUVs from random starts in the start box, the box grown (about its centre, within the
+    /// world) when it is too small to hold them: each AUV has at least a square of side
+    /// [`START_CELL_RADII`]·r_auv to itself, so a large swarm does not start piled on itself. A box
+    /// that holds them stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a
+    /// point or a line of starts) is the file's choice and stays too.
+    pub fn set_agents(&mut self, n: usize) {
+        self.agents = n;
+        self.start.positions = None;
+        let cell = START_CELL_RADII * self.params.auv_radius;
+        let h = self.start.area_half;
+        let have = 4.0 * h.x * h.y;
+        let need = n as f64 * cell * cell;
+        if !(have > 0.0 && need > have) {
+            return;
+        }
+        let world = (self.bounds.max - self.bounds.min) * 0.5;
+        let h = (h * libm::sqrt(need / have)).min(world);
+        let lo = self.bounds.min + h;
+        let hi = self.bounds.max - h;
+        self.start.area_half = h;
+        self.start.area_center = self.start.area_center.max(lo).min(hi);
     }
 
     /// The formation heading at the start: `start.heading`, or towards the goal (+x when the goal is

@@ -256,7 +256,8 @@ impl Session {
         })
     }
 
-    /// Sets the number of AUVs from text (1 to the core's limit) and restarts with random starts.
+    /// Sets the number of AUVs from text (1 to the core's limit) and restarts with random starts (the
+    /// start box grown to hold them, [`Scenario::set_agents`]).
     pub fn set_agents(&mut self, text: &str) -> Result<(), Error> {
         let t = text.trim();
         let n = t
@@ -270,8 +271,7 @@ impl Session {
                 )
             })?;
         self.restart_with(|s| {
-            s.agents = n;
-            s.start.positions = None;
+            s.set_agents(n);
             Ok(())
         })
     }
