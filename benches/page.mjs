@@ -21,6 +21,8 @@ const r = await page.evaluate(async () => ({
   frame256: await globalThis.shoalBench.frame(256, 120),
   step4: globalThis.shoalBench.step(4, 700),
   step256: globalThis.shoalBench.step(256, 2000),
+  engine4: globalThis.shoalBench.engine(4, 700),
+  engine256: globalThis.shoalBench.engine(256, 2000),
   // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
@@ -33,5 +35,6 @@ console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.total.toFixed
 console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (${parts(r.frame256)})`);
 console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.toFixed(2)} ms (${parts(r.frame1k)})`);
 console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
-console.log(`wasm step, paper preset: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
+console.log(`wasm step, paper preset, the session's: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
+console.log(`wasm step, paper preset, the engine alone (as shoal bench natively): 4 AUVs ${r.engine4.toFixed(1)} ns, 256 AUVs ${r.engine256.toFixed(1)} ns per AUV-step`);
 console.log(`gzipped: wasm ${(gz('shoal_bg.wasm') / 1024).toFixed(1)} KiB + glue ${(gz('shoal.js') / 1024).toFixed(1)} KiB`);

@@ -1,5 +1,6 @@
 // `?bench` exposes timing hooks for benches/page.mjs (frame cost, step cost); nothing else uses them.
 import { app } from './engine.js';
+import { BenchWorld } from './pkg/shoal.js';
 import { canvases } from './loop.js';
 import { updateEvents, updatePanels } from './panels.js';
 
@@ -35,7 +36,19 @@ export function installBench() {
       for (const key of Object.keys(parts)) parts[key] /= frames;
       return { total: total / frames, parts };
     },
-    // ns per AUV-step of the engine alone in wasm, after a 10-tick warm-up.
+    // ns per AUV-step of the engine alone in wasm (a world and its stepper, no session: what
+    // `shoal bench --preset paper --agents N` times natively), after a 10-tick warm-up.
+    engine(agents, steps) {
+      const w = new BenchWorld('paper', agents);
+      w.step(10);
+      const t0 = performance.now();
+      const ran = w.step(steps);
+      const ns = ((performance.now() - t0) * 1e6) / (ran * agents);
+      w.free();
+      return ns;
+    },
+    // ns per AUV-step of the playground's step in wasm (the session's: with its trajectory log,
+    // timeline and packed state), after a 10-tick warm-up.
     step(agents, steps) {
       pg.setAgents(String(agents));
       pg.step(10);

@@ -8,6 +8,7 @@
 //! message the page shows. Scenarios cross as JSON text (the CLI's file format, parsed with
 //! `float_roundtrip`); the tables the page reads at start cross as JS values by serde-wasm-bindgen.
 
+mod bench;
 mod canvas;
 mod compare;
 mod trials;

@@ -1,0 +1,38 @@
+//! The engine alone in the browser, for `benches/page.mjs`: a world and its stepper with nothing of
+//! the session around them (no trajectory log, timeline or packed state), the same work
+//! `shoal bench --preset P --agents N` times natively, so the two figures compare like with like.
+
+use super::js;
+use crate::mission::{Stepper, World};
+use wasm_bindgen::prelude::*;
+
+/// A preset's world with `agents` AUVs and its stepper.
+#[wasm_bindgen]
+pub struct BenchWorld {
+    world: World,
+    stepper: Stepper,
+}
+
+#[wasm_bindgen]
+impl BenchWorld {
+    /// Preset `name` with `agents` AUVs (its start box grown to hold them, as the CLI's).
+    #[wasm_bindgen(constructor)]
+    pub fn new(name: &str, agents: usize) -> Result<BenchWorld, JsError> {
+        let mut s = crate::scenario::preset(name).map_err(js)?;
+        s.set_agents(agents);
+        Ok(BenchWorld {
+            world: World::new(s).map_err(js)?,
+            stepper: Stepper::new(),
+        })
+    }
+
+    /// Runs `ticks` ticks (fewer once the run has ended); how many ran.
+    pub fn step(&mut self, ticks: u32) -> u32 {
+        let mut ran = 0;
+        while ran < ticks && !self.world.is_done() {
+            self.stepper.step(&mut self.world);
+            ran += 1;
+        }
+        ran
+    }
+}
