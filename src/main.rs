@@ -297,24 +297,17 @@ mod cli {
                 trace,
                 every,
             } => {
-                if let Some(world) = pick.recording(trace.is_some())? {
-                    let sum = Summary::of(&world);
-                    w(
-                        &mut out,
-                        &if json {
-                            sum.to_json() + "\n"
-                        } else {
-                            sum.to_text()
-                        },
-                    );
-                    return Ok(());
-                }
-                let s = pick.load()?;
-                let mut world = World::new(s)?;
-                match trace {
-                    Some(path) => run_traced(&mut world, &path, every)?,
-                    None => Stepper::new().run_to_end(&mut world),
-                }
+                let world = match pick.recording(trace.is_some())? {
+                    Some(world) => world,
+                    None => {
+                        let mut world = World::new(pick.load()?)?;
+                        match trace {
+                            Some(path) => run_traced(&mut world, &path, every)?,
+                            None => Stepper::new().run_to_end(&mut world),
+                        }
+                        world
+                    }
+                };
                 let sum = Summary::of(&world);
                 w(
                     &mut out,

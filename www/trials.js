@@ -32,12 +32,13 @@ function histogram(ctx, [x, y, w, h], values, title, unit) {
   ctx.font = '11px system-ui, sans-serif';
   ctx.fillText(title, x, y + 10);
   if (values.length === 0) { ctx.fillText('(none)', x, y + 30); return; }
-  const lo = Math.min(...values);
-  const hi = Math.max(...values);
+  // (Loops, not Math.min(...values): a batch may hold a million runs, past any argument list.)
+  let [lo, hi] = [Infinity, -Infinity];
+  for (const v of values) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
   const bins = 16;
   const counts = new Array(bins).fill(0);
   for (const v of values) counts[Math.min(bins - 1, Math.floor(((v - lo) / (hi - lo || 1)) * bins))]++;
-  const top = Math.max(...counts);
+  const top = counts.reduce((a, b) => Math.max(a, b), 0);
   const [px, py, pw, ph] = [x, y + 16, w, h - 32];
   ctx.fillStyle = '#1f5fd6';
   counts.forEach((c, i) => {

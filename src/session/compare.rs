@@ -174,12 +174,12 @@ impl Session {
         self.overlays = a.overlays;
         self.camera = a.camera;
         let mut first = Ok(());
+        // Serials rise along the log (a branch drops its tail, a new edit goes last), so the
+        // new ones are its tail.
         let seen = self.record.follower_seen;
-        let new: Vec<Edit> = a
-            .record
-            .log()
+        let log = a.record.log();
+        let new: Vec<Edit> = log[log.partition_point(|l| l.serial <= seen)..]
             .iter()
-            .filter(|l| l.serial > seen)
             .filter_map(|l| v.adapt(&l.edit))
             .collect();
         self.record.follower_seen = a.record.last_serial();
