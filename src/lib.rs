@@ -35,6 +35,7 @@ pub mod mission;
 pub mod motion;
 pub mod nearest;
 pub mod obstacle;
+pub mod pairs;
 pub mod params;
 pub mod pso;
 pub mod rng;

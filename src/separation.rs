@@ -24,105 +24,49 @@
 //!    the same direction stays clear of convex obstacles (the obstacle guard's bound holds along the
 //!    whole step), so this pass never pushes an AUV into one.
 //!
-//! Pairs come from a uniform grid of cells at least one cut-off wide, filled by a counting sort, so the
-//! work is O(N) for any layout and the order (hence every sum) is fixed.
+//! Pairs come from one uniform grid a tick (`pairs.rs`), at the larger of the two cut-offs: the work is
+//! O(N) for any spread-out layout and the order (hence every sum) is fixed.
 
 use crate::geometry::{Planar, Vec2};
 use crate::obstacle::Prepared;
+use crate::pairs::{Pair, PairGrid};
 use crate::params::Params;
 
-/// Reusable buffers: the grid and the per-AUV results.
+/// Reusable buffers: the close pairs and the per-AUV results.
 #[derive(Clone, Debug, Default)]
 pub struct Separation {
-    cell_of: Vec<u32>,
-    start: Vec<u32>,
-    order: Vec<u32>,
+    /// The pairs close at the start of the tick (found by [`Separation::compute`]).
+    grid: PairGrid,
     /// The separation velocity of each AUV this tick.
     pub push: Vec<Vec2>,
     scale: Vec<f64>,
     /// The candidate pairs of the last guard (close at the start of the tick).
     pairs: Vec<(u32, u32)>,
     closing: Vec<(u32, u32)>,
-    fill: Vec<u32>,
     /// Whether `pairs` holds the last guard's candidates (for [`Separation::contacts`]).
     fresh: bool,
 }
 
-/// The grid over `positions` with cells at least `cut` wide: cell of each AUV, and the AUVs sorted by
-/// cell (counting sort). Returns the number of columns and rows.
-fn build(g: &mut Separation, positions: &[Vec2], cut: f64) -> (usize, usize, Vec2, f64) {
-    let n = positions.len();
-    let (mut lo, mut hi) = (positions[0], positions[0]);
-    for p in positions {
-        lo = lo.min(*p);
-        hi = hi.max(*p);
-    }
-    let ext = hi - lo;
-    // At most about 4N cells: wider cells when the swarm is spread thin (still correct: a cell is
-    // never narrower than the cut-off).
-    let mut cell = cut.max(1e-9);
-    let limit = (4 * n).max(16) as f64;
-    while (ext.x / cell + 1.0) * (ext.y / cell + 1.0) > limit {
-        cell *= 2.0;
-    }
-    let cols = (ext.x / cell) as usize + 1;
-    let rows = (ext.y / cell) as usize + 1;
-    g.cell_of.clear();
-    g.start.clear();
-    g.start.resize(cols * rows + 1, 0);
-    for p in positions {
-        let c = (((p.x - lo.x) / cell) as usize).min(cols - 1);
-        let r = (((p.y - lo.y) / cell) as usize).min(rows - 1);
-        let k = r * cols + c;
-        g.cell_of.push(k as u32);
-        g.start[k + 1] += 1;
-    }
-    for k in 0..cols * rows {
-        g.start[k + 1] += g.start[k];
-    }
-    g.order.clear();
-    g.order.resize(n, 0);
-    g.fill.clone_from(&g.start);
-    for (i, &k) in g.cell_of.iter().enumerate() {
-        g.order[g.fill[k as usize] as usize] = i as u32;
-        g.fill[k as usize] += 1;
-    }
-    (cols, rows, lo, cell)
+/// The centre distance below which a pair is close enough to matter this tick: to the separation
+/// velocity (`2·r_auv + R_sep`) or to the pair guard (`2·r_auv + e_min + 2·v_max`: no two AUVs
+/// farther apart can come within `e_min` in one step). Zero when both are off.
+fn pair_cut(p: &Params) -> f64 {
+    let two_r = 2.0 * p.auv_radius;
+    let sep = if p.k_sep > 0.0 {
+        two_r + p.sep_range
+    } else {
+        0.0
+    };
+    let guard = if p.separation_guard {
+        guard_cut(p)
+    } else {
+        0.0
+    };
+    sep.max(guard)
 }
 
-/// Calls `f(i, j)` for every pair `i < j` within `cut` of each other (centre to centre), in a fixed
-/// order.
-fn for_pairs(
-    g: &mut Separation,
-    positions: &[Vec2],
-    cut: f64,
-    mut f: impl FnMut(usize, usize, f64),
-) {
-    let n = positions.len();
-    if n < 2 {
-        return;
-    }
-    let (cols, rows, _, _) = build(g, positions, cut);
-    let cut2 = cut * cut;
-    for i in 0..n {
-        let k = g.cell_of[i] as usize;
-        let (c, r) = (k % cols, k / cols);
-        for rr in r.saturating_sub(1)..(r + 2).min(rows) {
-            for cc in c.saturating_sub(1)..(c + 2).min(cols) {
-                let cell = rr * cols + cc;
-                for &j in &g.order[g.start[cell] as usize..g.start[cell + 1] as usize] {
-                    let j = j as usize;
-                    if j <= i {
-                        continue;
-                    }
-                    let d2 = positions[i].distance_squared(positions[j]);
-                    if d2 < cut2 {
-                        f(i, j, d2);
-                    }
-                }
-            }
-        }
-    }
+fn guard_cut(p: &Params) -> f64 {
+    2.0 * p.auv_radius + p.sep_min_gap + 2.0 * p.v_max
 }
 
 impl Separation {
@@ -131,18 +75,25 @@ impl Separation {
         Separation::default()
     }
 
-    /// Computes [`Separation::push`] from the positions at the start of the tick.
+    /// Finds the pairs close at the start of the tick, at `positions`, and computes
+    /// [`Separation::push`] from them. [`Separation::guard`] then works on these pairs: call this
+    /// first, with the positions the guard gets as `before`.
     pub fn compute(&mut self, positions: &[Vec2], p: &Params) {
         let n = positions.len();
         self.push.clear();
         self.push.resize(n, Vec2::ZERO);
+        self.grid.find(positions, pair_cut(p));
         if p.k_sep == 0.0 || n < 2 {
             return;
         }
         let two_r = 2.0 * p.auv_radius;
         let cut = two_r + p.sep_range;
-        let mut push = std::mem::take(&mut self.push);
-        for_pairs(self, positions, cut, |i, j, d2| {
+        let cut2 = cut * cut;
+        for &Pair { i, j, d2 } in &self.grid.pairs {
+            if d2 >= cut2 {
+                continue;
+            }
+            let (i, j) = (i as usize, j as usize);
             let d = d2.sqrt();
             let e = (d - two_r).max(p.sep_min_gap);
             let mag = p.k_sep * (1.0 / e - 1.0 / p.sep_range);
@@ -153,14 +104,13 @@ impl Separation {
                 } else {
                     Vec2::X
                 };
-                push[i] += dir * mag;
-                push[j] -= dir * mag;
+                self.push[i] += dir * mag;
+                self.push[j] -= dir * mag;
             }
-        });
-        for v in &mut push {
+        }
+        for v in &mut self.push {
             *v = v.clamp_norm(p.v_max);
         }
-        self.push = push;
     }
 
     /// The pair guard (see the module docs). `before` are the positions at the start of the tick;
@@ -190,9 +140,19 @@ impl Separation {
         //    the gap below e_min, half from each (pairs in a fixed order, each once).
         let mut pairs = std::mem::take(&mut self.pairs);
         pairs.clear();
-        for_pairs(self, before, limit + 2.0 * p.v_max, |i, j, _| {
-            pairs.push((i as u32, j as u32));
-        });
+        let cut2 = guard_cut(p) * guard_cut(p);
+        debug_assert_eq!(
+            self.push.len(),
+            n,
+            "Separation::compute(before) comes first"
+        );
+        pairs.extend(
+            self.grid
+                .pairs
+                .iter()
+                .filter(|q| q.d2 < cut2)
+                .map(|q| (q.i, q.j)),
+        );
         for &(i, j) in &pairs {
             let (i, j) = (i as usize, j as usize);
             let d = before[i].distance(before[j]);
@@ -327,10 +287,11 @@ impl Separation {
                 }
             }
         } else {
-            for_pairs(self, positions, two_r, |i, j, _| {
-                hit[i] = 1.0;
-                hit[j] = 1.0;
-            });
+            self.grid.find(positions, two_r);
+            for q in &self.grid.pairs {
+                hit[q.i as usize] = 1.0;
+                hit[q.j as usize] = 1.0;
+            }
         }
         let n = hit.iter().filter(|h| **h > 0.0).count() as u32;
         hit.clear();
@@ -349,27 +310,6 @@ mod tests {
             separation_guard: true,
             ..Params::default()
         }
-    }
-
-    #[test]
-    fn pairs_are_found_in_any_layout() {
-        let mut g = Separation::new();
-        // A line, a dense cluster, and two far apart: every close pair, no far one.
-        let mut pts: Vec<Vec2> = (0..20).map(|k| Vec2::new(k as f64 * 0.9, 0.0)).collect();
-        pts.extend((0..30).map(|k| Vec2::new(500.0 + (k % 6) as f64 * 0.3, (k / 6) as f64 * 0.3)));
-        pts.push(Vec2::new(1e5, 1e5));
-        let mut found = Vec::new();
-        for_pairs(&mut g, &pts, 1.0, |i, j, _| found.push((i, j)));
-        let mut want = Vec::new();
-        for i in 0..pts.len() {
-            for j in i + 1..pts.len() {
-                if pts[i].distance(pts[j]) < 1.0 {
-                    want.push((i, j));
-                }
-            }
-        }
-        found.sort_unstable();
-        assert_eq!(found, want);
     }
 
     #[test]
@@ -396,6 +336,7 @@ mod tests {
         let before = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
         let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
         let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
+        g.compute(&before, &p);
         g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
         let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
         assert!(gap >= p.sep_min_gap, "gap {gap}");
@@ -409,6 +350,7 @@ mod tests {
         // Moving apart is never shortened.
         let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
         let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
+        g.compute(&before, &p);
         g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
     }

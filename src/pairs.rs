@@ -1,0 +1,200 @@
+//! The close pairs of a swarm (ours): every pair of AUVs whose centres are within a cut-off of each
+//! other, found once a tick on a uniform grid and shared by the separation velocity, the pair guard
+//! and the contact count (`separation.rs`).
+//!
+//! Cells are at least the cut-off wide, so a close pair sits in one cell or two touching ones. The AUVs
+//! are sorted by cell (a counting sort, stable, so the order is fixed by the positions alone) into
+//! coordinate arrays, and each cell is paired with itself and four of its eight neighbours: the rest
+//! of its own row to the right and the three cells below it. In row-major order those are two
+//! contiguous runs of the sorted arrays, so the inner loop is a plain scan of `x` and `y` values; every
+//! pair is met exactly once. The work is O(N) for any spread-out layout; the grid has at most about 4N
+//! cells (wider cells, still correct, when the swarm is spread thin), and a pile of AUVs on one spot
+//! is all one cell (every pair in it is close, so the list is as long as the answer).
+//!
+//! Small swarms skip the grid: all `i < j` in index order.
+
+use crate::geometry::Vec2;
+
+/// One close pair: AUVs `i < j` and their squared centre distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pair {
+    /// The smaller index.
+    pub i: u32,
+    /// The larger index.
+    pub j: u32,
+    /// `|x_i − x_j|²`.
+    pub d2: f64,
+}
+
+/// Up to this many AUVs the pairs are checked directly.
+const DIRECT_MAX: usize = 32;
+
+/// Reusable buffers of the grid and the pairs it found.
+#[derive(Clone, Debug, Default)]
+pub struct PairGrid {
+    start: Vec<u32>,
+    fill: Vec<u32>,
+    cell_of: Vec<u32>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    ids: Vec<u32>,
+    /// The pairs closer than the cut-off of the last [`PairGrid::find`], in a fixed order.
+    pub pairs: Vec<Pair>,
+}
+
+impl PairGrid {
+    /// Finds every pair of `positions` closer than `cut` (strictly), into [`PairGrid::pairs`].
+    pub fn find(&mut self, positions: &[Vec2], cut: f64) {
+        self.pairs.clear();
+        let n = positions.len();
+        if n < 2 {
+            return;
+        }
+        let cut2 = cut * cut;
+        if n <= DIRECT_MAX {
+            for i in 0..n {
+                for j in i + 1..n {
+                    let d2 = positions[i].distance_squared(positions[j]);
+                    if d2 < cut2 {
+                        self.pairs.push(pair(i as u32, j as u32, d2));
+                    }
+                }
+            }
+            return;
+        }
+        let (cols, rows) = self.build(positions, cut);
+        let (xs, ys, ids, start) = (&self.xs, &self.ys, &self.ids, &self.start);
+        let pairs = &mut self.pairs;
+        let mut scan = |a: usize, from: usize, to: usize| {
+            let (xa, ya, ia) = (xs[a], ys[a], ids[a]);
+            for ((&xb, &yb), &ib) in xs[from..to].iter().zip(&ys[from..to]).zip(&ids[from..to]) {
+                let (dx, dy) = (xa - xb, ya - yb);
+                let d2 = dx * dx + dy * dy;
+                if d2 < cut2 {
+                    pairs.push(if ia < ib {
+                        pair(ia, ib, d2)
+                    } else {
+                        pair(ib, ia, d2)
+                    });
+                }
+            }
+        };
+        for r in 0..rows {
+            for c in 0..cols {
+                let k = r * cols + c;
+                let (a0, a1) = (start[k] as usize, start[k + 1] as usize);
+                if a0 == a1 {
+                    continue;
+                }
+                // The rest of this cell and the next one in the row: one run.
+                let row_end = start[k + 1 + usize::from(c + 1 < cols)] as usize;
+                // The three cells below (fewer at the edges): one run.
+                let below = (r + 1 < rows).then(|| {
+                    let k0 = (r + 1) * cols + c.saturating_sub(1);
+                    let k1 = (r + 1) * cols + (c + 1).min(cols - 1);
+                    (start[k0] as usize, start[k1 + 1] as usize)
+                });
+                for a in a0..a1 {
+                    scan(a, a + 1, row_end);
+                    if let Some((b0, b1)) = below {
+                        scan(a, b0, b1);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Sorts `positions` into cells at least `cut` wide; returns the columns and rows.
+    fn build(&mut self, positions: &[Vec2], cut: f64) -> (usize, usize) {
+        let n = positions.len();
+        let (mut lo, mut hi) = (positions[0], positions[0]);
+        for p in positions {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+        let ext = hi - lo;
+        let mut cell = cut.max(1e-9);
+        let limit = (4 * n).max(16) as f64;
+        while (ext.x / cell + 1.0) * (ext.y / cell + 1.0) > limit {
+            cell *= 2.0;
+        }
+        let cols = (ext.x / cell) as usize + 1;
+        let rows = (ext.y / cell) as usize + 1;
+        self.cell_of.clear();
+        self.start.clear();
+        self.start.resize(cols * rows + 1, 0);
+        for p in positions {
+            let c = (((p.x - lo.x) / cell) as usize).min(cols - 1);
+            let r = (((p.y - lo.y) / cell) as usize).min(rows - 1);
+            let k = r * cols + c;
+            self.cell_of.push(k as u32);
+            self.start[k + 1] += 1;
+        }
+        for k in 0..cols * rows {
+            self.start[k + 1] += self.start[k];
+        }
+        self.fill.clone_from(&self.start);
+        for v in [&mut self.xs, &mut self.ys] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        self.ids.clear();
+        self.ids.resize(n, 0);
+        for (i, &k) in self.cell_of.iter().enumerate() {
+            let slot = self.fill[k as usize] as usize;
+            self.fill[k as usize] += 1;
+            self.xs[slot] = positions[i].x;
+            self.ys[slot] = positions[i].y;
+            self.ids[slot] = i as u32;
+        }
+        (cols, rows)
+    }
+}
+
+fn pair(i: u32, j: u32, d2: f64) -> Pair {
+    Pair { i, j, d2 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SimRng;
+
+    /// Every close pair once, no far one, in layouts from a pile to a line to far outliers.
+    #[test]
+    fn finds_exactly_the_close_pairs_in_any_layout() {
+        let mut rng = SimRng::new(7);
+        let mut g = PairGrid::default();
+        for case in 0..60 {
+            let n = [2usize, 5, 31, 33, 100, 400][case % 6];
+            let spread = [0.0, 0.5, 3.0, 40.0, 1e4][case % 5];
+            let mut pts: Vec<Vec2> = (0..n)
+                .map(|_| {
+                    Vec2::new(
+                        rng.range(0.0, spread + 1e-12),
+                        rng.range(0.0, spread * 0.2 + 1e-12),
+                    )
+                })
+                .collect();
+            if case % 7 == 0 {
+                pts.push(Vec2::new(1e5, -1e5));
+                pts.push(pts[0]);
+            }
+            let cut = [0.5, 1.0, 2.0][case % 3];
+            g.find(&pts, cut);
+            let mut found: Vec<(u32, u32, f64)> =
+                g.pairs.iter().map(|p| (p.i, p.j, p.d2)).collect();
+            found.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+            let mut want = Vec::new();
+            for i in 0..pts.len() {
+                for j in i + 1..pts.len() {
+                    let d2 = pts[i].distance_squared(pts[j]);
+                    if d2 < cut * cut {
+                        want.push((i as u32, j as u32, d2));
+                    }
+                }
+            }
+            assert_eq!(found, want, "case {case}: n={n} spread={spread} cut={cut}");
+        }
+    }
+}
