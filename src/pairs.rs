@@ -184,7 +184,7 @@ mod tests {
             g.find(&pts, cut);
             let mut found: Vec<(u32, u32, f64)> =
                 g.pairs.iter().map(|p| (p.i, p.j, p.d2)).collect();
-            found.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+            found.sort_by_key(|a| (a.0, a.1));
             let mut want = Vec::new();
             for i in 0..pts.len() {
                 for j in i + 1..pts.len() {
