@@ -368,11 +368,23 @@ fn guard_near<O: AsRef<Prepared>>(
         }
         v *= 0.5;
     }
-    let clearance = obstacles
-        .iter()
-        .map(|o| o.as_ref().distance(x))
-        .fold(cap, f64::min);
-    (Vec2::ZERO, clearance)
+    (Vec2::ZERO, clearance(obstacles, x, p))
+}
+
+/// The clearance of an AUV at `x` (centre to the nearest surface), capped at `Q* + r_auv` as every
+/// clearance is: the obstacles whose bounds put them beyond the cap are skipped without a distance.
+pub fn clearance<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> f64 {
+    let cap = p.influence_distance + p.auv_radius;
+    let mut c = cap;
+    for o in obstacles.iter().map(AsRef::as_ref) {
+        // Both bounds hold outside the obstacle (the box's is 0 inside it): cull only while the
+        // clearance so far is positive.
+        let beyond = c > 0.0 && (!o.within(x, c) || o.box_lower_bound(x) >= c);
+        if !beyond {
+            c = c.min(o.distance(x));
+        }
+    }
+    c
 }
 
 /// Whether the hull (radius `r`, at hull distance `now` from `o` before its step `v`, centre

@@ -172,15 +172,10 @@ impl Stepper {
             p,
             &self.pressed,
         );
-        let cap = p.influence_distance + p.auv_radius;
         for i in self.separation.shortened() {
             let x = s.positions[i];
             s.errors[i] = x.distance(w.formation.targets[i]);
-            s.clearance[i] = w
-                .slots
-                .iter()
-                .map(|o| o.body().distance(x))
-                .fold(cap, f64::min);
+            s.clearance[i] = apf::clearance(&w.slots, x, p);
         }
         if p.route {
             w.detour_errors();

@@ -224,15 +224,10 @@ impl World {
         w.update_key_points(&mut st);
         let p = &w.setup.params;
         w.nearest = apf::nearest(&w.slots, w.formation.leader_key, p, nearest_limit(p));
-        let cap = p.influence_distance + p.auv_radius;
         let s = &mut w.swarm;
         for i in 0..n {
             s.errors[i] = s.positions[i].distance(w.formation.targets[i]);
-            s.clearance[i] = w
-                .slots
-                .iter()
-                .map(|o| o.body().distance(s.positions[i]))
-                .fold(cap, f64::min);
+            s.clearance[i] = apf::clearance(&w.slots, s.positions[i], p);
         }
         w.record.sample.min_separation = p.spacing;
         w.measure(&mut st);
