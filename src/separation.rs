@@ -37,6 +37,8 @@ use crate::params::Params;
 pub struct Separation {
     /// The pairs close at the start of the tick (found by [`Separation::compute`]).
     grid: PairGrid,
+    /// The cut-off `grid` found its pairs at (0 once they no longer describe the tick's start).
+    cut: f64,
     /// The separation velocity of each AUV this tick.
     pub push: Vec<Vec2>,
     scale: Vec<f64>,
@@ -82,7 +84,8 @@ impl Separation {
         let n = positions.len();
         self.push.clear();
         self.push.resize(n, Vec2::ZERO);
-        self.grid.find(positions, pair_cut(p));
+        self.cut = pair_cut(p);
+        self.grid.find(positions, self.cut);
         if p.k_sep == 0.0 || n < 2 {
             return;
         }
@@ -271,6 +274,31 @@ impl Separation {
             .map(|(i, _)| i)
     }
 
+    /// The smallest distance between two AUVs at `positions`, when this tick's close pairs settle it:
+    /// no pair moves closer by more than twice the longest step (`before`, the positions
+    /// [`Separation::compute`] had, to `positions`), so a pair that ends closer than the cut-off less
+    /// that began within the cut-off and is listed. `None` when no listed pair ends that close (the
+    /// caller searches all pairs then).
+    pub fn min_separation(&self, before: &[Vec2], positions: &[Vec2]) -> Option<f64> {
+        if self.cut <= 0.0 || before.len() != positions.len() || self.push.len() != positions.len()
+        {
+            return None;
+        }
+        let step2 = before
+            .iter()
+            .zip(positions)
+            .map(|(a, b)| a.distance_squared(*b))
+            .fold(0.0, f64::max);
+        let sure = self.cut - 2.0 * step2.sqrt();
+        let best2 = self
+            .grid
+            .pairs
+            .iter()
+            .map(|q| positions[q.i as usize].distance_squared(positions[q.j as usize]))
+            .fold(f64::INFINITY, f64::min);
+        (sure > 0.0 && best2 < sure * sure).then(|| best2.sqrt())
+    }
+
     /// How many AUVs overlap another (hulls closer than `2·r_auv`) at `positions`.
     pub fn contacts(&mut self, positions: &[Vec2], p: &Params) -> u32 {
         let mut hit = std::mem::take(&mut self.scale);
@@ -287,6 +315,7 @@ impl Separation {
                 }
             }
         } else {
+            self.cut = 0.0;
             self.grid.find(positions, two_r);
             for q in &self.grid.pairs {
                 hit[q.i as usize] = 1.0;
@@ -353,5 +382,39 @@ mod tests {
         g.compute(&before, &p);
         g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
+    }
+
+    /// The closest pair from this tick's list is the closest of all whenever it answers, for random
+    /// crowds and random steps up to v_max (and beyond, with a current's drift).
+    #[test]
+    fn the_listed_pairs_settle_the_min_separation_exactly() {
+        let p = on();
+        let mut rng = crate::rng::SimRng::new(3);
+        let mut g = Separation::new();
+        let mut answered = 0;
+        for case in 0..200 {
+            let n = [3usize, 40, 300][case % 3];
+            let side = [2.0, 10.0, 40.0][case % 3];
+            let before: Vec<Vec2> = (0..n)
+                .map(|_| Vec2::new(rng.range(0.0, side), rng.range(0.0, side)))
+                .collect();
+            let reach = [0.0, p.v_max, 3.0 * p.v_max][case % 3];
+            let after: Vec<Vec2> = before
+                .iter()
+                .map(|x| *x + Vec2::new(rng.range(-reach, reach), rng.range(-reach, reach)))
+                .collect();
+            g.compute(&before, &p);
+            let mut best = f64::INFINITY;
+            for i in 0..n {
+                for j in i + 1..n {
+                    best = best.min(after[i].distance(after[j]));
+                }
+            }
+            if let Some(d) = g.min_separation(&before, &after) {
+                assert_eq!(d, best, "case {case}");
+                answered += 1;
+            }
+        }
+        assert!(answered > 50, "the list answered {answered} of 200");
     }
 }

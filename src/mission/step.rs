@@ -326,7 +326,10 @@ impl World {
         let n = self.formation.live;
         let r = &mut self.record;
         let hint = r.sample.min_separation + 2.0 * p.v_max;
-        let sep = st.grid.min_separation(&s.positions, p.spacing, hint);
+        let sep = match st.separation.min_separation(&st.previous, &s.positions) {
+            Some(d) => d.min(p.spacing),
+            None => st.grid.min_separation(&s.positions, p.spacing, hint),
+        };
         let unmatched = if som {
             som::unmatched(&s.positions, key_points, p.eps(), &mut st.som) as u32
         } else {
