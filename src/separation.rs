@@ -42,6 +42,8 @@ pub struct Separation {
     /// The separation velocity of each AUV this tick.
     pub push: Vec<Vec2>,
     scale: Vec<f64>,
+    /// `moved_in[k]`: 1 + the last round of the exact pass that set AUV k's step.
+    moved_in: Vec<u32>,
     /// The candidate pairs of the last guard (close at the start of the tick).
     pairs: Vec<(u32, u32)>,
     closing: Vec<(u32, u32)>,
@@ -209,12 +211,21 @@ impl Separation {
         //    work is bounded: at most nine passes over the pairs.
         //    Only pairs close at the start can end close (no AUV moves more than v_max): the
         //    candidates found in pass 1 are all the exact pass looks at.
+        //    A pair neither of whose AUVs the last round moved is as it was then: not closing (had it
+        //    been, the round would have moved one of them), so later rounds look only at the pairs
+        //    of the AUVs the round before moved.
         let limit2 = limit * limit;
-        for round in 0..9 {
+        self.moved_in.clear();
+        self.moved_in.resize(n, 0);
+        for round in 0..9u32 {
             let mut pairs = std::mem::take(&mut self.closing);
             pairs.clear();
+            let moved_in = &self.moved_in;
             pairs.extend(self.pairs.iter().copied().filter(|&(i, j)| {
                 let (i, j) = (i as usize, j as usize);
+                if round > 0 && moved_in[i] != round && moved_in[j] != round {
+                    return false;
+                }
                 let d2 = positions[i].distance_squared(positions[j]);
                 let b2 = before[i].distance_squared(before[j]);
                 d2 < limit2 && d2 < b2
@@ -237,6 +248,7 @@ impl Separation {
                     positions[k] = before[k] + v;
                     velocities[k] = v;
                     self.scale[k] = 0.0;
+                    self.moved_in[k] = round + 1;
                 }
             }
             self.closing = pairs;
@@ -257,10 +269,13 @@ fn crossed(before: &[Vec2], after: &[Vec2], i: usize, j: usize, two_r: f64) -> b
     let d0 = before[i] - before[j];
     let dv = (after[i] - before[i]) - (after[j] - before[j]);
     let vv = dv.dot(dv);
-    if vv == 0.0 {
+    let toward = -d0.dot(dv);
+    // Moving apart (or not at all): the gap is smallest at the start, which the caller knows is
+    // clear. Without the division, with the same answer as `t* = 0`.
+    if vv == 0.0 || toward <= 0.0 {
         return false;
     }
-    let t = (-d0.dot(dv) / vv).clamp(0.0, 1.0);
+    let t = if toward >= vv { 1.0 } else { toward / vv };
     (d0 + dv * t).length_squared() < two_r * two_r
 }
 
