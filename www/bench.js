@@ -36,10 +36,12 @@ export function installBench() {
       for (const key of Object.keys(parts)) parts[key] /= frames;
       return { total: total / frames, parts };
     },
-    // ns per AUV-step of the engine alone in wasm (a world and its stepper, no session: what
-    // `shoal bench --preset paper --agents N` times natively), after a 10-tick warm-up.
-    engine(agents, steps) {
-      const w = new BenchWorld('paper', agents);
+    // ns per AUV-step of the engine alone in wasm (a world and its stepper, no session): in the
+    // benchmark world with `obstacles` obstacles (`shoal bench --agents N --obstacles M` natively),
+    // or in the paper's world with `obstacles` null (`shoal bench --preset paper --agents N`), after
+    // a 10-tick warm-up.
+    engine(agents, steps, obstacles = null) {
+      const w = obstacles === null ? new BenchWorld('paper', agents) : BenchWorld.benchmark(agents, obstacles);
       w.step(10);
       const t0 = performance.now();
       const ran = w.step(steps);

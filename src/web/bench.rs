@@ -1,6 +1,7 @@
 //! The engine alone in the browser, for `benches/page.mjs`: a world and its stepper with nothing of
 //! the session around them (no trajectory log, timeline or packed state), the same work
-//! `shoal bench --preset P --agents N` times natively, so the two figures compare like with like.
+//! `shoal bench --agents N --obstacles M` (or `--preset P`) times natively, so the two figures compare
+//! like with like.
 
 use super::js;
 use crate::mission::{Stepper, World};
@@ -20,6 +21,16 @@ impl BenchWorld {
     pub fn new(name: &str, agents: usize) -> Result<BenchWorld, JsError> {
         let mut s = crate::scenario::preset(name).map_err(js)?;
         s.set_agents(agents);
+        Ok(BenchWorld {
+            world: World::new(s).map_err(js)?,
+            stepper: Stepper::new(),
+        })
+    }
+
+    /// The benchmark world (`shoal bench`'s): the paper's world with `agents` AUVs and `obstacles`
+    /// obstacles and a goal so far away that the run never ends.
+    pub fn benchmark(agents: usize, obstacles: usize) -> Result<BenchWorld, JsError> {
+        let s = crate::scenario::bench_scenario(agents, obstacles).map_err(js)?;
         Ok(BenchWorld {
             world: World::new(s).map_err(js)?,
             stepper: Stepper::new(),
