@@ -130,6 +130,11 @@ mod cli {
             /// with the browser build.
             #[arg(long)]
             preset: Option<String>,
+            /// Print the world's start as JSON instead of timing: the scenario, every AUV's
+            /// position and its key point's offset in the leader's frame (what the JavaScript step
+            /// in `benches/js-step.mjs` starts from, so both time the same world).
+            #[arg(long)]
+            start: bool,
         },
     }
 
@@ -548,6 +553,7 @@ mod cli {
                 obstacles,
                 steps,
                 preset: name,
+                start,
             } => {
                 shoal::error::check_count("--steps", steps, 1, max_ticks())?;
                 let s = match name {
@@ -561,6 +567,10 @@ mod cli {
                 };
                 let obstacles = s.obstacles.len();
                 let mut world = World::new(s)?;
+                if start {
+                    w(&mut out, &(bench_start(&world) + "\n"));
+                    return Ok(());
+                }
                 let mut stepper = Stepper::new();
                 // Warm up the scratch buffers, then time.
                 for _ in 0..10 {
@@ -578,6 +588,24 @@ mod cli {
             }
         }
         Ok(())
+    }
+
+    /// The start of `world` as `shoal bench --start` prints it.
+    fn bench_start(world: &World) -> String {
+        use shoal::geometry::Planar;
+        let xy = |v: shoal::geometry::Vec2| serde_json::json!([v.x, v.y]);
+        let (q, h) = (world.leader_key(), world.heading());
+        let (c, s) = (libm::cos(h), libm::sin(h));
+        let scenario: serde_json::Value =
+            serde_json::from_str(&world.scenario().to_json()).unwrap_or_default();
+        serde_json::json!({
+            "scenario": scenario,
+            "positions": world.positions().iter().map(|x| xy(*x)).collect::<Vec<_>>(),
+            "offsets": world.targets().iter().map(|t| xy((*t - q).rotate_cs(c, -s))).collect::<Vec<_>>(),
+            "leader_key": xy(q),
+            "heading": h,
+        })
+        .to_string()
     }
 
     /// The batch's results hash as `trials` and `merge` print it (the page's Trials panel shows

@@ -259,6 +259,36 @@ fn bench_prints_ns_per_auv_step() {
     assert!(stdout(&o).contains("ns per AUV-step"));
 }
 
+/// `bench --start` gives the JavaScript step (`benches/js-step.mjs`) the world the benchmark times:
+/// its scenario, every AUV where it starts, and key-point offsets that put each target where the
+/// engine puts it.
+#[test]
+fn bench_start_is_the_benchmark_world() {
+    let o = shoal(&["bench", "--agents", "9", "--obstacles", "5", "--start"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let s = shoal::scenario::bench_scenario(9, 5).unwrap();
+    let w = shoal::mission::World::new(s.clone()).unwrap();
+    assert_eq!(v["scenario"]["obstacles"].as_array().unwrap().len(), 5);
+    assert_eq!(v["scenario"]["goal"][0].as_f64(), Some(s.goal.x));
+    let xy = |a: &serde_json::Value| (a[0].as_f64().unwrap(), a[1].as_f64().unwrap());
+    let pos: Vec<_> = v["positions"].as_array().unwrap().iter().map(xy).collect();
+    assert_eq!(
+        pos,
+        w.positions().iter().map(|p| (p.x, p.y)).collect::<Vec<_>>()
+    );
+    let (q, h) = (w.leader_key(), v["heading"].as_f64().unwrap());
+    for (o, t) in v["offsets"].as_array().unwrap().iter().zip(w.targets()) {
+        let (x, y) = xy(o);
+        let (c, s) = (h.cos(), h.sin());
+        let back = (q.x + x * c - y * s, q.y + x * s + y * c);
+        assert!(
+            (back.0 - t.x).abs() < 1e-9 && (back.1 - t.y).abs() < 1e-9,
+            "{back:?} vs {t:?}"
+        );
+    }
+}
+
 #[test]
 fn params_lists_every_parameter_of_the_table() {
     let o = shoal(&["params"]);
