@@ -280,7 +280,7 @@ fn bench_start_is_the_benchmark_world() {
     let (q, h) = (w.leader_key(), v["heading"].as_f64().unwrap());
     for (o, t) in v["offsets"].as_array().unwrap().iter().zip(w.targets()) {
         let (x, y) = xy(o);
-        let (c, s) = (h.cos(), h.sin());
+        let (c, s) = (libm::cos(h), libm::sin(h));
         let back = (q.x + x * c - y * s, q.y + x * s + y * c);
         assert!(
             (back.0 - t.x).abs() < 1e-9 && (back.1 - t.y).abs() < 1e-9,
