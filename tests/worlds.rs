@@ -225,22 +225,38 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
             hi.x <= s.bounds.max.x && hi.y <= s.bounds.max.y,
             "{n}: inside the world"
         );
-        let holds = 4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12);
-        let whole_world = h == (s.bounds.max - s.bounds.min) * 0.5
-            || h.x >= (s.bounds.max.x - s.bounds.min.x) * 0.5
-            || h.y >= (s.bounds.max.y - s.bounds.min.y) * 0.5;
         assert!(
-            holds || whole_world,
-            "{n}: the box holds them, or is as large as the world allows"
+            4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12),
+            "{n}: the box holds them"
         );
+        // The world grew only as much as the box needs, and kept all it had.
+        let grew = s.bounds.max - s.bounds.min != paper.bounds.max - paper.bounds.min;
+        assert_eq!(grew, 2.0 * h.x > 100.0 || 2.0 * h.y > 60.0, "{n}");
+        assert!(s.bounds.min.x <= paper.bounds.min.x && s.bounds.max.x >= paper.bounds.max.x);
+        assert!(s.bounds.min.y <= paper.bounds.min.y && s.bounds.max.y >= paper.bounds.max.y);
+        assert_eq!(s.goal, paper.goal);
+        assert_eq!(s.obstacles, paper.obstacles);
         s.validate().unwrap();
         World::new(s).unwrap();
     }
-    // Random worlds and sizes: the grown box is always a valid start.
+    // Random worlds and sizes: the grown box is always a valid start that holds its swarm.
     for seed in 0..40 {
         let mut s = shoal::worlds::random_world(seed);
-        s.set_agents([80, 500, 3000][seed as usize % 3]);
+        let n = [80, 500, 3000, 12_000][seed as usize % 4];
+        let before = s.start.area_half;
+        s.set_agents(n);
+        if s.start.area_half == before {
+            continue; // it held them: the file's box, as it was
+        }
         s.validate().unwrap_or_else(|e| panic!("world {seed}: {e}"));
+        let h = s.start.area_half;
+        let (lo, hi) = (s.start.area_center - h, s.start.area_center + h);
+        let slack = Vec2::splat(1e-9);
+        assert!(
+            s.bounds.contains(lo + slack) && s.bounds.contains(hi - slack),
+            "world {seed}: {lo} {hi} in {:?}",
+            s.bounds
+        );
     }
     // A point start is the file's choice: it stays.
     let mut s = paper.clone();

@@ -170,11 +170,14 @@ impl Scenario {
             .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
     }
 
-    /// `n` AUVs from random starts in the start box, the box grown (about its centre, within the
-    /// world) when it is too small to hold them: each AUV has at least a square of side
-    /// [`START_CELL_RADII`]·r_auv to itself, so a large swarm does not start piled on itself. A box
-    /// that holds them stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a
-    /// point or a line of starts) is the file's choice and stays too.
+    /// `n` AUVs from random starts in the start box, the box grown (about its centre) when it is too
+    /// small to hold them: each AUV has at least a square of side [`START_CELL_RADII`]·r_auv to
+    /// itself, so a large swarm does not start piled on itself. A world too small for that box grows
+    /// to hold it (the obstacles and the goal stay where they are): 10,000 AUVs need 22,500 m², more
+    /// than the paper's 100 × 60 m, and crammed into less they would overlap from the first tick and
+    /// never move. The box is then moved inside the world if it sticks out. A box that holds them
+    /// stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a point or a line of
+    /// starts) is the file's choice and stays too.
     pub fn set_agents(&mut self, n: usize) {
         self.agents = n;
         self.start.positions = None;
@@ -185,8 +188,13 @@ impl Scenario {
         if !(have > 0.0 && need > have) {
             return;
         }
+        let h = h * libm::sqrt(need / have);
         let world = (self.bounds.max - self.bounds.min) * 0.5;
-        let h = (h * libm::sqrt(need / have)).min(world);
+        if h.x > world.x || h.y > world.y {
+            let c = self.start.area_center;
+            self.bounds.min = self.bounds.min.min(c - h);
+            self.bounds.max = self.bounds.max.max(c + h);
+        }
         let lo = self.bounds.min + h;
         let hi = self.bounds.max - h;
         self.start.area_half = h;
