@@ -241,16 +241,23 @@ impl Shape {
                 }
             }
             Shape::Square => {
-                // Grid neighbours: the pairs exactly one spacing apart.
-                let mut o = Vec::new();
-                self.offsets_into(n, 1.0, &mut o);
-                for i in 0..n {
-                    for j in i + 1..n {
-                        if (o[i].distance(o[j]) - 1.0).abs() < 1e-9 {
-                            e.push((i, j));
-                        }
+                // Grid neighbours (one spacing apart): each cell's right and lower neighbour, through
+                // the swap that put the leader in slot 0 (see `offsets_into`).
+                let c = ceil_sqrt(n);
+                let lead = ((c - 1) / 2).min(n.saturating_sub(1));
+                let slot = |k: usize| match k {
+                    0 => lead,
+                    k if k == lead => 0,
+                    k => k,
+                };
+                for k in 0..n {
+                    let right = (k % c + 1 < c).then_some(k + 1);
+                    for m in right.into_iter().chain([k + c]).filter(|m| *m < n) {
+                        let (a, b) = (slot(k), slot(m));
+                        e.push((a.min(b), a.max(b)));
                     }
                 }
+                e.sort_unstable();
             }
             Shape::Ring | Shape::Triangle | Shape::Diamond => {
                 // The outline in perimeter order.
@@ -363,6 +370,23 @@ mod tests {
         let mut v = Vec::new();
         shape.offsets_into(n, 4.0, &mut v);
         v
+    }
+
+    /// The square's edges are exactly its pairs one spacing apart, in order, for any N.
+    #[test]
+    fn the_square_joins_exactly_its_grid_neighbours() {
+        for n in 1..=150 {
+            let o = offs(&Shape::Square, n);
+            let mut want = Vec::new();
+            for i in 0..n {
+                for j in i + 1..n {
+                    if (o[i].distance(o[j]) - 4.0).abs() < 1e-9 {
+                        want.push((i, j));
+                    }
+                }
+            }
+            assert_eq!(Shape::Square.edges(n), want, "{n} key points");
+        }
     }
 
     #[test]

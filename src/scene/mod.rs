@@ -299,6 +299,17 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// The part of the canvas anything drawn can be seen in (top-left, bottom-right, px): the canvas,
+    /// cut to [`Scene::clip`] when there is one. What lies wholly outside may be left out.
+    pub fn visible(&self) -> [Vec2; 2] {
+        let (mut lo, mut hi) = (Vec2::ZERO, Vec2::new(self.width, self.height));
+        if let Some([a, b]) = self.clip {
+            lo = lo.max(a.min(b));
+            hi = hi.min(a.max(b));
+        }
+        [lo, hi]
+    }
+
     /// An empty scene.
     pub fn new(width: f64, height: f64) -> Scene {
         Scene {

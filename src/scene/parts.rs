@@ -194,26 +194,38 @@ pub fn push_ring(scene: &mut Scene, view: &View, ring: &[Vec2]) {
 /// Adds a virtual formation: its dashed edges between `key_points` and the key points themselves.
 pub fn push_formation(scene: &mut Scene, view: &View, shape: &Shape, key_points: &[Vec2]) {
     let n = key_points.len();
+    // What lies wholly outside the visible part is left out (a swarm's formation can reach far
+    // beyond the world: 10,000 AUVs in the rigid shape make a column kilometres long).
+    let [lo, hi] = scene.visible();
+    let (lo, hi) = (lo - Vec2::splat(3.0), hi + Vec2::splat(3.0));
     let mut seg = Vec::new();
     for (a, b) in shape.edges(n) {
-        seg.push(view.px(key_points[a]));
-        seg.push(view.px(key_points[b]));
+        let (pa, pb) = (view.px(key_points[a]), view.px(key_points[b]));
+        let (smin, smax) = (pa.min(pb), pa.max(pb));
+        if smax.x >= lo.x && smax.y >= lo.y && smin.x <= hi.x && smin.y <= hi.y {
+            seg.extend([pa, pb]);
+        }
     }
+    // Dashes cost the rasteriser per dash: a swarm's mesh of edges is drawn solid and fainter
+    // (10,000 key points: 5–7 ms a frame dashed in headless Chromium).
+    let style = if n > BATCH_TRAILS_ABOVE {
+        Style::stroke(palette::KEY.alpha(110), 1.0)
+    } else {
+        Style::stroke(palette::KEY, 1.3).dashed(6.0, 4.0)
+    };
+    scene.push(Layer::Formation, Prim::Segments { points: seg }, style);
     scene.push(
         Layer::Formation,
-        Prim::Segments { points: seg },
-        Style::stroke(palette::KEY, 1.3).dashed(6.0, 4.0),
+        Prim::Discs {
+            centers: key_points
+                .iter()
+                .map(|k| view.px(*k))
+                .filter(|c| c.x >= lo.x && c.y >= lo.y && c.x <= hi.x && c.y <= hi.y)
+                .collect(),
+            radius: 2.5,
+        },
+        Style::fill(palette::KEY),
     );
-    for k in key_points {
-        scene.push(
-            Layer::Formation,
-            Prim::Circle {
-                center: view.px(*k),
-                radius: 2.5,
-            },
-            Style::fill(palette::KEY),
-        );
-    }
 }
 
 /// Adds AUVs as discs of their true radius with their index.
@@ -297,10 +309,34 @@ pub fn push_open_path(
 /// Most points drawn per path (longer histories are thinned evenly, keeping the last point).
 pub const MAX_PATH_POINTS: usize = 512;
 
+/// Most trail points a frame draws in all: a swarm's trails are thinned so that 10,000 of them cost
+/// what a few hundred do (each keeps at least [`MIN_TRAIL_POINTS`]).
+pub const MAX_TRAIL_POINTS: usize = 40_000;
+/// Fewest points a trail is thinned to.
+pub const MIN_TRAIL_POINTS: usize = 8;
+/// Above this many AUVs a swarm is drawn for its size: the trails of one colour are one item
+/// (segments, one stroke), not a polyline each, and the formation's edges are solid, not dashed.
+const BATCH_TRAILS_ABOVE: usize = 64;
+
 /// Adds a world-coordinate path as a polyline, thinned evenly to at most [`MAX_PATH_POINTS`] (the
 /// last point kept).
 pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: Style) {
-    let stride = path.len().div_ceil(MAX_PATH_POINTS).max(1);
+    for run in thinned_runs(view, path, MAX_PATH_POINTS) {
+        scene.push(
+            Layer::Paths,
+            Prim::Path {
+                points: run,
+                closed: false,
+            },
+            style,
+        );
+    }
+}
+
+/// `path` thinned evenly to at most `max` points (the last kept), in pixels, clipped to the world:
+/// the runs inside it.
+fn thinned_runs(view: &View, path: &[Vec2], max: usize) -> Vec<Vec<Vec2>> {
+    let stride = path.len().div_ceil(max.max(2)).max(1);
     let mut pts: Vec<Vec2> = path.iter().step_by(stride).map(|p| view.px(*p)).collect();
     if let Some(last) = path.last() {
         if (path.len() - 1) % stride != 0 {
@@ -310,18 +346,9 @@ pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: S
     // Clipped to the world: a trail that left it (a route round the edge, a drift) stops at it.
     let (lo, hi) = (view.px(view.bounds.min), view.px(view.bounds.max));
     let rect = (Vec2::new(lo.x, hi.y), Vec2::new(hi.x, lo.y));
-    for run in clip_polyline(&pts, rect) {
-        if run.len() > 1 {
-            scene.push(
-                Layer::Paths,
-                Prim::Path {
-                    points: run,
-                    closed: false,
-                },
-                style,
-            );
-        }
-    }
+    let mut runs = clip_polyline(&pts, rect);
+    runs.retain(|r| r.len() > 1);
+    runs
 }
 
 /// The parts of a polyline inside the rectangle `(min, max)`, each a polyline of its own
@@ -384,14 +411,40 @@ pub fn clip_polyline(points: &[Vec2], rect: (Vec2, Vec2)) -> Vec<Vec<Vec2>> {
 
 /// Adds each tracked AUV's path from a history.
 pub fn push_paths(scene: &mut Scene, view: &View, history: &History, upto: usize) {
+    let n = history.paths.len();
+    let max = (MAX_TRAIL_POINTS / n.max(1)).clamp(MIN_TRAIL_POINTS, MAX_PATH_POINTS);
+    let style = |i: usize| Style::stroke(palette::auv(i).alpha(200), 1.4);
+    if n <= BATCH_TRAILS_ABOVE {
+        for (i, path) in history.paths.iter().enumerate() {
+            let path = &path[..path.len().min(upto)];
+            for run in thinned_runs(view, path, max) {
+                scene.push(
+                    Layer::Paths,
+                    Prim::Path {
+                        points: run,
+                        closed: false,
+                    },
+                    style(i),
+                );
+            }
+        }
+        return;
+    }
+    // A swarm: one item of segments per colour.
+    let colours = palette::AUV.len();
+    let mut segments = vec![Vec::new(); colours];
     for (i, path) in history.paths.iter().enumerate() {
         let path = &path[..path.len().min(upto)];
-        push_thinned_path(
-            scene,
-            view,
-            path,
-            Style::stroke(palette::auv(i).alpha(200), 1.4),
-        );
+        for run in thinned_runs(view, path, max) {
+            for w in run.windows(2) {
+                segments[i % colours].extend([w[0], w[1]]);
+            }
+        }
+    }
+    for (k, points) in segments.into_iter().enumerate() {
+        if !points.is_empty() {
+            scene.push(Layer::Paths, Prim::Segments { points }, style(k));
+        }
     }
 }
 
