@@ -2,21 +2,23 @@
 //! page that opens one must know whether a tick fits a frame before it blocks on it.
 //!
 //! The estimate is a model fitted to measurements (native release build, 2-core AMD EPYC 2.0 GHz,
-//! `shoal bench`, 2026-12-15), times the page's measured wasm factor:
+//! `shoal bench`, 2026-12-15, after issue 11's pair grid; it errs high where it errs):
 //!
-//! - an AUV-step costs about 300 ns plus 22 ns for every other AUV within the pair guard's reach
-//!   (2·r_auv + R_sep + 2·v_max): the neighbour count is what crowds cost (the paper preset with
-//!   256 / 1,024 / 4,096 AUVs in its 12 × 12 m start box measured 1.26 / 3.54 / 13.4 µs per
-//!   AUV-step, the benchmark world's spread swarm of 4,096 0.31 µs);
-//! - plus 5 ns per obstacle (1,024 AUVs among 200 obstacles: 0.77 µs);
+//! - a tick costs about 1 µs of its own (4 AUVs: 150–250 ns per AUV-step), and an AUV-step 60 ns
+//!   plus 35 ns for every other AUV within the pair guard's reach (2·r_auv + R_sep + 2·v_max): the
+//!   neighbour count is what crowds cost (the paper preset with 10,000 AUVs in its grown start box,
+//!   8.7 neighbours each, measured 368 ns per AUV-step; the benchmark world's spread swarm of 1,024,
+//!   2.2 neighbours, 91–101);
+//! - plus 5 ns per obstacle (1,024 AUVs among 200 obstacles: 0.77 µs before the pair grid);
 //! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`: the paper preset with 1,024 and
 //!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
-//! - the page's wasm step measured 1.6 times the native one;
-//! - drawing and rasterising a frame in headless Chromium (no GPU): about 25 µs per AUV with its
-//!   trail, 0.15 ms per obstacle with its Q* ring and 1.4 µs more per polygon vertex (frames of
-//!   about 50 ms with 256 circles, 133 ms with 256 polygons of 256 vertices, a few AUVs). The draw calls alone took 15 ms at 1,774 AUVs, but input waited up to 62 ms at 1,115
-//!   AUVs (frame gaps of 50 ms) and at most 36 ms at 512 (`tests/page`'s probe of queued tasks).
+//! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken);
+//! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 0.4 µs per
+//!   AUV (a swarm's AUVs, trails and key points are one item per colour: 10,000 AUVs with trails and
+//!   the virtual formation drew in 5.4 ms, 1,000 in 2.5), 0.15 ms per obstacle with its Q* ring and
+//!   1.4 µs more per polygon vertex (frames of about 50 ms with 256 circles, 133 ms with 256
+//!   polygons of 256 vertices, a few AUVs).
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
 //! set-up: the random starts (each tested against at most 256 placed ones and every obstacle), the
@@ -28,7 +30,7 @@ use crate::obstacle::Obstacle;
 use crate::scenario::{Scenario, Tracker};
 
 /// The wasm step over the native one, measured in headless Chromium (README, "Performance").
-const WASM_FACTOR: f64 = 1.6;
+const WASM_FACTOR: f64 = 2.0;
 /// What the page allows a frame's tick and drawing (ms) without asking: a frame at 60 Hz.
 pub const TICK_BUDGET_MS: f64 = 16.0;
 /// What the page allows the set-up (ms) without asking.
@@ -79,7 +81,7 @@ impl Cost {
         } else {
             1.4 * nf
         };
-        let per_auv_ns = 300.0 + 22.0 * neighbours + 5.0 * m + som;
+        let per_auv_ns = 60.0 + 35.0 * neighbours + 5.0 * m + som;
         let v: usize = s.obstacles.iter().map(vertices).sum();
         let polygon_vertices: usize = s
             .obstacles
@@ -95,8 +97,8 @@ impl Cost {
         let route_ns = if p.route { 9000.0 * v as f64 } else { 0.0 };
         let setup_ns = starts_ns + 30.0 * v as f64 + route_ns;
         Cost {
-            tick_ms: WASM_FACTOR * nf * per_auv_ns * 1e-6,
-            draw_ms: nf * 25e-3 + 0.15 * m + 1.4e-3 * polygon_vertices as f64,
+            tick_ms: WASM_FACTOR * (1000.0 + nf * per_auv_ns) * 1e-6,
+            draw_ms: 1.5 + nf * 0.4e-3 + 0.15 * m + 1.4e-3 * polygon_vertices as f64,
             setup_ms: WASM_FACTOR * setup_ns * 1e-6,
             agents: n,
             obstacles: s.obstacles.len(),
@@ -151,17 +153,20 @@ mod tests {
         assert!(Cost::of(&s).fits());
         s.agents = k + 1;
         assert!(!Cost::of(&s).fits());
-        // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 step within a
-        // frame but their drawing does not (today's canvas drawing), nor is it bearable.
+        // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 fit a frame
+        // under PSO, and with 256 obstacles they are bearable no more.
         let mut b = crate::scenario::bench_scenario(512, 2).unwrap();
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         b.tracker = Tracker::Som;
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         let b = crate::scenario::bench_scenario(16_384, 2).unwrap();
+        assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
+        let b = crate::scenario::bench_scenario(16_384, 256).unwrap();
         let c = Cost::of(&b);
-        assert!(
-            c.tick_ms < TICK_BUDGET_MS && !c.fits() && !c.bearable(),
-            "{c:?}"
-        );
+        assert!(!c.fits() && !c.bearable(), "{c:?}");
+        // The paper's world with 10,000 AUVs in the box (and the world) grown to hold them.
+        let mut s = crate::preset("paper").unwrap();
+        s.set_agents(10_000);
+        assert!(Cost::of(&s).bearable(), "{:?}", Cost::of(&s));
     }
 }
