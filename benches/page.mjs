@@ -1,5 +1,5 @@
 // Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs, the
-// wasm step cost, and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
+// wasm step cost (the playground's, and the engine alone in the paper's and the benchmark world at N = 4…16,384), and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
 //   node benches/page.mjs [http://127.0.0.1:8000/]
 import { chromium } from 'playwright-core';
 import { readFileSync } from 'node:fs';
@@ -26,6 +26,14 @@ const r = await page.evaluate(async () => ({
   // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
+  // three, each after 10 ticks of warm-up.
+  grid: Object.fromEntries([4, 64, 1024, 16384].flatMap((n) => [2, 20].map((m) => {
+    const steps = Math.max(100, Math.min(4000, Math.round(4e6 / n)));
+    let best = Infinity;
+    for (let k = 0; k < 3; k++) best = Math.min(best, globalThis.shoalBench.engine(n, steps, m));
+    return [`${n}/${m}`, best];
+  }))),
 }));
 await browser.close();
 const gz = (f) => gzipSync(readFileSync(new URL(`../www/pkg/${f}`, import.meta.url)), { level: 9 }).length;
@@ -37,4 +45,5 @@ console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.to
 console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
 console.log(`wasm step, paper preset, the session's: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
 console.log(`wasm step, paper preset, the engine alone (as shoal bench natively): 4 AUVs ${r.engine4.toFixed(1)} ns, 256 AUVs ${r.engine256.toFixed(1)} ns per AUV-step`);
+console.log(`wasm step, benchmark world, the engine alone (as shoal bench --agents N --obstacles M), ns per AUV-step: ${Object.entries(r.grid).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ')}`);
 console.log(`gzipped: wasm ${(gz('shoal_bg.wasm') / 1024).toFixed(1)} KiB + glue ${(gz('shoal.js') / 1024).toFixed(1)} KiB`);
