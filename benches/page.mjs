@@ -26,6 +26,7 @@ const r = await page.evaluate(async () => ({
   // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  frame16k: await globalThis.shoalBench.frame(16384, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
   // three, each after 10 ticks of warm-up.
   grid: Object.fromEntries([4, 64, 1024, 16384].flatMap((n) => [2, 20].map((m) => {
@@ -43,6 +44,7 @@ console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.total.toFixed
 console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (${parts(r.frame256)})`);
 console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.toFixed(2)} ms (${parts(r.frame1k)})`);
 console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
+console.log(`frame, 16,384 AUVs (trails, virtual formation): ${r.frame16k.total.toFixed(2)} ms (${parts(r.frame16k)})`);
 console.log(`wasm step, paper preset, the session's: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
 console.log(`wasm step, paper preset, the engine alone (as shoal bench natively): 4 AUVs ${r.engine4.toFixed(1)} ns, 256 AUVs ${r.engine256.toFixed(1)} ns per AUV-step`);
 console.log(`wasm step, benchmark world, the engine alone (as shoal bench --agents N --obstacles M), ns per AUV-step: ${Object.entries(r.grid).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ')}`);
