@@ -6,6 +6,43 @@ use crate::svg::arrow_head;
 use wasm_bindgen::JsValue;
 use web_sys::CanvasRenderingContext2d as Ctx;
 
+// A batch of one kind of sub-path crosses from wasm into JS once, as one array of coordinates, and
+// the loop of canvas calls runs in JS: 10,000 AUVs are 20,000 calls (a move and an arc each), which
+// cost about twice as much made one by one from wasm.
+#[wasm_bindgen::prelude::wasm_bindgen(inline_js = r#"
+export function discs(ctx, xy, r) {
+  for (let k = 0; k + 1 < xy.length; k += 2) {
+    ctx.moveTo(xy[k] + r, xy[k + 1]);
+    ctx.arc(xy[k], xy[k + 1], r, 0, 2 * Math.PI);
+  }
+}
+export function segments(ctx, xy) {
+  for (let k = 0; k + 3 < xy.length; k += 4) {
+    ctx.moveTo(xy[k], xy[k + 1]);
+    ctx.lineTo(xy[k + 2], xy[k + 3]);
+  }
+}
+export function polyline(ctx, xy) {
+  ctx.moveTo(xy[0], xy[1]);
+  for (let k = 2; k + 1 < xy.length; k += 2) ctx.lineTo(xy[k], xy[k + 1]);
+}
+"#)]
+extern "C" {
+    /// Adds a disc of radius `r` at each `(x, y)` of `xy` to the current path.
+    fn discs(ctx: &Ctx, xy: &[f64], r: f64);
+    /// Adds a segment for each `(x0, y0, x1, y1)` of `xy` to the current path.
+    fn segments(ctx: &Ctx, xy: &[f64]);
+    /// Adds the polyline through the points of `xy` to the current path.
+    fn polyline(ctx: &Ctx, xy: &[f64]);
+}
+
+/// `points` as one flat array of coordinates, in `buf`.
+fn flat<'a>(buf: &'a mut Vec<f64>, points: &[Vec2]) -> &'a [f64] {
+    buf.clear();
+    buf.extend(points.iter().flat_map(|p| [p.x, p.y]));
+    buf
+}
+
 /// The context's style as last set, so a run of items in one style crosses into JS once, not per item.
 #[derive(Default)]
 struct Current {
@@ -114,6 +151,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
     ctx.set_line_join("round");
     let mut cur = Current::default();
     let mut clipped = false;
+    let mut buf = Vec::new();
     for item in scene.ordered().into_iter().filter(|i| keep(i.layer)) {
         // Into and out of the clip (layers are in order: one run of clipped layers).
         if let Some([a, b]) = scene.clip {
@@ -135,10 +173,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
         match &item.prim {
             Prim::Discs { centers, radius } => {
                 ctx.begin_path();
-                for c in centers {
-                    ctx.move_to(c.x + radius, c.y);
-                    let _ = ctx.arc(c.x, c.y, *radius, 0.0, std::f64::consts::TAU);
-                }
+                discs(ctx, flat(&mut buf, centers), *radius);
                 finish(ctx, st);
             }
             Prim::Circle { center, radius } => {
@@ -151,10 +186,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
                     continue;
                 }
                 ctx.begin_path();
-                ctx.move_to(points[0].x, points[0].y);
-                for p in &points[1..] {
-                    ctx.line_to(p.x, p.y);
-                }
+                polyline(ctx, flat(&mut buf, points));
                 if *closed {
                     ctx.close_path();
                 }
@@ -162,10 +194,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
             }
             Prim::Segments { points } => {
                 ctx.begin_path();
-                for pair in points.chunks_exact(2) {
-                    ctx.move_to(pair[0].x, pair[0].y);
-                    ctx.line_to(pair[1].x, pair[1].y);
-                }
+                segments(ctx, flat(&mut buf, points));
                 if st.stroke.is_some() {
                     ctx.stroke();
                 }
