@@ -22,7 +22,7 @@
 
 use crate::geometry::Planar;
 use crate::geometry::Vec2;
-use crate::obstacle::Prepared;
+use crate::obstacle::{each, Prepared};
 use crate::params::Params;
 
 /// The attraction of formula (2) at `q`.
@@ -156,18 +156,29 @@ fn near_radius(p: &Params) -> f64 {
     p.influence_distance + p.v_max + p.d_min
 }
 
+/// How far beyond its bounding circle an obstacle can matter to an AUV whose step may be `extra`
+/// longer than `v_max`: what an [`ObstacleGrid`](crate::obstacle::ObstacleGrid) is built and asked
+/// for (it covers the near set, the guard and the clearance cap).
+#[inline]
+pub fn near_reach(p: &Params, extra: f64) -> f64 {
+    near_radius(p) + extra + p.auv_radius
+}
+
 impl Near {
     /// Probes the obstacles near `x` (culled by squared bounding-circle distance: no square root
     /// for the far ones).
     #[inline]
     pub fn probe<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> Near {
-        Near::probe_beyond(obstacles, x, p, 0.0)
+        Near::probe_beyond(obstacles, None, x, p, 0.0)
     }
 
-    /// [`Near::probe`] for steps up to `extra` longer than `v_max` (a current's drift on top).
+    /// [`Near::probe`] for steps up to `extra` longer than `v_max` (a current's drift on top),
+    /// among the obstacles `among` when an [`ObstacleGrid`](crate::obstacle::ObstacleGrid) gave
+    /// them for [`near_reach`]`(p, extra)` (`None`: all).
     #[inline]
     pub fn probe_beyond<O: AsRef<Prepared>>(
         obstacles: &[O],
+        among: Option<&[u32]>,
         x: Vec2,
         p: &Params,
         extra: f64,
@@ -175,7 +186,7 @@ impl Near {
         let mut n = Near::default();
         let near_radius = |p: &Params| near_radius(p) + extra;
         let reach = near_radius(p) + p.auv_radius;
-        for (j, o) in obstacles.iter().map(AsRef::as_ref).enumerate() {
+        for (j, o) in each(obstacles, among) {
             if !o.within(x, reach) || o.box_lower_bound(x) > reach {
                 continue;
             }
@@ -228,12 +239,13 @@ impl Near {
 #[inline(always)]
 pub fn obstacle_step<O: AsRef<Prepared>>(
     obstacles: &[O],
+    among: Option<&[u32]>,
     x: Vec2,
     raw: Vec2,
     p: &Params,
 ) -> (Vec2, Vec2, f64) {
     let reach = near_radius(p) + p.auv_radius;
-    if !obstacles.iter().any(|o| o.as_ref().within(x, reach)) {
+    if !each(obstacles, among).any(|(_, o)| o.within(x, reach)) {
         // The common case, kept small enough to inline: nothing near.
         return (
             raw.clamp_norm(p.v_max),
@@ -241,17 +253,18 @@ pub fn obstacle_step<O: AsRef<Prepared>>(
             p.influence_distance + p.auv_radius,
         );
     }
-    obstacle_step_near(obstacles, x, raw, p)
+    obstacle_step_near(obstacles, among, x, raw, p)
 }
 
 #[inline(never)]
 fn obstacle_step_near<O: AsRef<Prepared>>(
     obstacles: &[O],
+    among: Option<&[u32]>,
     x: Vec2,
     raw: Vec2,
     p: &Params,
 ) -> (Vec2, Vec2, f64) {
-    commanded_step(obstacles, x, raw, Vec2::ZERO, p, |want| {
+    commanded_step(obstacles, among, x, raw, Vec2::ZERO, p, |want| {
         want.clamp_norm(p.v_max)
     })
 }
@@ -261,11 +274,12 @@ fn obstacle_step_near<O: AsRef<Prepared>>(
 /// goes through again. Returns the guarded step and the clearance after it.
 pub fn guard_step<O: AsRef<Prepared>>(
     obstacles: &[O],
+    among: Option<&[u32]>,
     x: Vec2,
     v: Vec2,
     p: &Params,
 ) -> (Vec2, f64) {
-    let near = Near::probe(obstacles, x, p);
+    let near = Near::probe_beyond(obstacles, among, x, p, 0.0);
     if near.len == 0 && !near.overflow {
         return (v, p.influence_distance + p.auv_radius);
     }
@@ -368,15 +382,22 @@ fn guard_near<O: AsRef<Prepared>>(
         }
         v *= 0.5;
     }
-    (Vec2::ZERO, clearance(obstacles, x, p))
+    (Vec2::ZERO, clearance(obstacles, None, x, p))
 }
 
 /// The clearance of an AUV at `x` (centre to the nearest surface), capped at `Q* + r_auv` as every
 /// clearance is: the obstacles whose bounds put them beyond the cap are skipped without a distance.
-pub fn clearance<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> f64 {
+/// `among`: the obstacles an [`ObstacleGrid`](crate::obstacle::ObstacleGrid) gave for
+/// [`near_reach`]`(p, 0)` (it covers the cap), or `None` for all.
+pub fn clearance<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    among: Option<&[u32]>,
+    x: Vec2,
+    p: &Params,
+) -> f64 {
     let cap = p.influence_distance + p.auv_radius;
     let mut c = cap;
-    for o in obstacles.iter().map(AsRef::as_ref) {
+    for (_, o) in each(obstacles, among) {
         // Both bounds hold outside the obstacle (the box's is 0 inside it): cull only while the
         // clearance so far is positive.
         let beyond = c > 0.0 && (!o.within(x, c) || o.box_lower_bound(x) >= c);
@@ -419,6 +440,7 @@ pub fn swept_over(o: &Prepared, x: Vec2, r: f64) -> bool {
 #[inline(always)]
 pub fn commanded_step<O: AsRef<Prepared>>(
     obstacles: &[O],
+    among: Option<&[u32]>,
     x: Vec2,
     raw: Vec2,
     drift: Vec2,
@@ -426,7 +448,7 @@ pub fn commanded_step<O: AsRef<Prepared>>(
     command: impl FnOnce(Vec2) -> Vec2,
 ) -> (Vec2, Vec2, f64) {
     let extra = drift.length();
-    let near = Near::probe_beyond(obstacles, x, p, extra);
+    let near = Near::probe_beyond(obstacles, among, x, p, extra);
     let push = if p.k_rep == 0.0 || near.len == 0 && !near.overflow {
         Vec2::ZERO
     } else {

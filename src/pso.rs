@@ -22,12 +22,13 @@
 
 use crate::apf;
 use crate::geometry::{Planar, Vec2};
-use crate::obstacle::Prepared;
+use crate::obstacle::{ObstacleGrid, Prepared};
 use crate::params::Params;
 use crate::rng::SimRng;
 use crate::vehicle::Vehicle;
 
-/// What moves an AUV besides its tracker: the water, the vehicle, failure.
+/// What moves an AUV besides its tracker: the water, the vehicle, failure; and which obstacles can
+/// be near it.
 #[derive(Debug, Default)]
 pub struct Sea<'a> {
     /// The current at each AUV this tick, m/tick (empty: still water).
@@ -42,6 +43,9 @@ pub struct Sea<'a> {
     pub speeds: &'a mut [f64],
     /// `failed[i]`: AUV i has failed (empty: none).
     pub failed: &'a [bool],
+    /// The tick's obstacle grid, built for [`apf::near_reach`] with the tick's largest drift
+    /// (`None`: every AUV looks at every obstacle).
+    pub near: Option<&'a ObstacleGrid>,
 }
 
 /// The terms of one AUV's last velocity update (the page's "learn" panel).
@@ -131,14 +135,23 @@ pub fn step(
             raw += *s;
         }
         let (v, repulsion, c) = if plain {
-            apf::obstacle_step(obstacles, x, raw, p)
+            apf::obstacle_step(
+                obstacles,
+                sea.near.and_then(|g| g.near(x, apf::near_reach(p, 0.0))),
+                x,
+                raw,
+                p,
+            )
         } else {
             let u = sea.drift.get(i).copied().unwrap_or(Vec2::ZERO);
             let (mut h, mut s) = (0.0, 0.0);
             if unicycle {
                 (h, s) = (sea.headings[i], sea.speeds[i]);
             }
-            let out = apf::commanded_step(obstacles, x, raw, u, p, |want| {
+            let among = sea
+                .near
+                .and_then(|g| g.near(x, apf::near_reach(p, u.length())));
+            let out = apf::commanded_step(obstacles, among, x, raw, u, p, |want| {
                 let cmd = if sea.aware { want - u } else { want };
                 sea.vehicle
                     .track(cmd.clamp_norm(p.v_max), &mut h, &mut s, p.v_max)

@@ -28,7 +28,7 @@
 //! O(N) for any spread-out layout and the order (hence every sum) is fixed.
 
 use crate::geometry::{Planar, Vec2};
-use crate::obstacle::Prepared;
+use crate::obstacle::{ObstacleGrid, Prepared};
 use crate::pairs::{Pair, PairGrid};
 use crate::params::Params;
 
@@ -119,16 +119,23 @@ impl Separation {
     }
 
     /// The pair guard (see the module docs). `before` are the positions at the start of the tick;
+    /// `near` the tick's obstacle grid (`None`: all obstacles) for the obstacle guard a corrected step
+    /// goes through again;
     /// `positions` and `velocities` are updated in place; [`Separation::shortened`] then lists the
     /// AUVs whose step changed. `pressed[i]` (empty: none) marks an AUV a moving obstacle is close
     /// to: in a pair with one that is not, the other gives way all of the excess (it is pushed
     /// aside), so the pressed one is not pinned between its neighbour and the obstacle.
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the swarm's three arrays, the obstacles and their grid, the parameters and the pressed flags are separate borrows of the world"
+    )]
     pub fn guard(
         &mut self,
         before: &[Vec2],
         positions: &mut [Vec2],
         velocities: &mut [Vec2],
         obstacles: &[impl AsRef<Prepared>],
+        near: Option<&ObstacleGrid>,
         p: &Params,
         pressed: &[bool],
     ) {
@@ -199,7 +206,8 @@ impl Separation {
         for i in 0..n {
             if self.scale[i] < 1.0 {
                 let v = (positions[i] - before[i]).clamp_norm(p.v_max);
-                let (v, _) = crate::apf::guard_step(obstacles, before[i], v, p);
+                let among = near.and_then(|g| g.near(before[i], crate::apf::near_reach(p, 0.0)));
+                let (v, _) = crate::apf::guard_step(obstacles, among, before[i], v, p);
                 positions[i] = before[i] + v;
                 velocities[i] = v;
             }
@@ -381,7 +389,7 @@ mod tests {
         let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
         let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
         g.compute(&before, &p);
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
         let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
         assert!(gap >= p.sep_min_gap, "gap {gap}");
         assert_eq!(g.shortened().collect::<Vec<_>>(), [0, 1]);
@@ -395,7 +403,7 @@ mod tests {
         let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
         let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
         g.compute(&before, &p);
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], &p, &[]);
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
     }
 

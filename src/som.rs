@@ -171,7 +171,7 @@ pub fn step(
         if let Some(v) = push.get(i).filter(|_| p.k_sep > 0.0) {
             raw += *v;
         }
-        let (disp, _, c) = crate::apf::obstacle_step(obstacles, *s, raw, p);
+        let (disp, _, c) = crate::apf::obstacle_step(obstacles, None, *s, raw, p);
         let next = *s + disp;
         *x = if next.is_finite() { next } else { *s };
         clearance[i] = c;

@@ -8,6 +8,7 @@ use crate::apf::{self, FieldObstacle, LeaderField};
 use crate::assignment::Hungarian;
 use crate::geometry::{wrap_angle, Planar, Vec2};
 use crate::metrics::{formation_error, Sample, SeparationGrid};
+use crate::obstacle::ObstacleGrid;
 use crate::params::Params;
 use crate::pso;
 use crate::route::Planner;
@@ -32,6 +33,10 @@ pub struct Stepper {
     pub(super) hungarian: Hungarian,
     som: SomScratch,
     grid: SeparationGrid,
+    /// Which obstacles can be near each AUV this tick.
+    near: ObstacleGrid,
+    /// No grid: every AUV looks at every obstacle ([`Stepper::exhaustive`]).
+    exhaustive: bool,
     separation: Separation,
     pub(super) planner: Planner,
 }
@@ -71,6 +76,15 @@ impl Stepper {
         Stepper::default()
     }
 
+    /// A stepper that has every AUV look at every obstacle (no [`ObstacleGrid`]): the reference
+    /// `tests/obstacle_grid.rs` holds the grid to, bit for bit.
+    pub fn exhaustive() -> Stepper {
+        Stepper {
+            exhaustive: true,
+            ..Stepper::default()
+        }
+    }
+
     /// Advances the world by one tick. Does nothing once the run has ended.
     pub fn step(&mut self, w: &mut World) {
         if w.is_done() {
@@ -97,6 +111,14 @@ impl Stepper {
             w.advance_leader();
         }
         w.update_key_points(self);
+        let p = &w.setup.params;
+        // The grid pays for its building (about a microsecond for 20 obstacles) from a dozen AUVs on.
+        if w.swarm.positions.len() >= 16 && !self.exhaustive {
+            let drift = self.drift.iter().map(|u| u.length()).fold(0.0, f64::max);
+            self.near.build(&w.slots, apf::near_reach(p, drift));
+        } else {
+            self.near.clear();
+        }
         self.previous.clear();
         self.previous.extend_from_slice(&w.swarm.positions);
         let p = &w.setup.params;
@@ -129,6 +151,7 @@ impl Stepper {
                         headings: &mut s.headings,
                         speeds: &mut s.speeds,
                         failed: &s.failed,
+                        near: Some(&self.near),
                     },
                 ) as u64;
             }
@@ -169,13 +192,15 @@ impl Stepper {
             &mut s.positions,
             &mut s.velocities,
             &w.slots,
+            Some(&self.near),
             p,
             &self.pressed,
         );
         for i in self.separation.shortened() {
             let x = s.positions[i];
             s.errors[i] = x.distance(w.formation.targets[i]);
-            s.clearance[i] = apf::clearance(&w.slots, x, p);
+            let among = self.near.near(x, apf::near_reach(p, 0.0));
+            s.clearance[i] = apf::clearance(&w.slots, among, x, p);
         }
         if p.route {
             w.detour_errors();

@@ -227,7 +227,7 @@ impl World {
         let s = &mut w.swarm;
         for i in 0..n {
             s.errors[i] = s.positions[i].distance(w.formation.targets[i]);
-            s.clearance[i] = apf::clearance(&w.slots, s.positions[i], p);
+            s.clearance[i] = apf::clearance(&w.slots, None, s.positions[i], p);
         }
         w.record.sample.min_separation = p.spacing;
         w.measure(&mut st);

@@ -12,8 +12,10 @@
 //! machine precision in a handful of steps (the tests check 1e-6 m at 10:1). The closed-form
 //! "scaled radius" approximation is off by metres at 4:1 and is not used anywhere.
 
+mod grid;
 mod prepared;
 
+pub use grid::{each, ObstacleGrid};
 pub use prepared::Prepared;
 
 use crate::error::{check_range, Error};
