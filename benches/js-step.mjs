@@ -4,10 +4,10 @@
 // (default: N = 4, 64, 1024, 16384 with M = 2 and 20; S = 2,000 ticks, fewer for 16,384 AUVs)
 // For each N AUVs and M obstacles it reads the benchmark world's start from
 // `shoal bench --agents N --obstacles M --start` (the scenario, every AUV's position, the key points'
-// offsets), lets V8 compile the step on a throwaway copy of that world, times S ticks of the
-// JavaScript step on a fresh one after 10 ticks of warm-up (as Shoal's), then runs
-// `shoal bench --agents N --obstacles M --steps S` on the same machine, and prints both in ns per
-// AUV-step (each the best of three).
+// offsets) and runs `shoal bench --agents N --obstacles M --steps S` on the same machine; then it
+// lets V8 compile the step on throwaway copies of the worlds, times S ticks of the JavaScript step
+// on fresh ones after 10 ticks of warm-up (as Shoal's), and prints both in ns per AUV-step (each the
+// best of three).
 //
 // The JavaScript step does the per-tick work Shoal does in that world, on typed arrays with no
 // allocation per tick: the leader key point by formula (4) with the APF of formulas (2) and (3);
@@ -465,6 +465,16 @@ const starts = cases.map((c) => {
   const [n, m] = c.split('/').map(Number);
   return { c, n, m, start: JSON.parse(execFileSync(shoal, ['bench', '--agents', `${n}`, '--obstacles', `${m}`, '--start'], { encoding: 'utf8', maxBuffer: 1 << 28 })) };
 });
+// Shoal first, each case the best of three runs of `shoal bench`, before V8 starts: its compiler
+// and collector threads would otherwise share the cores with the native runs.
+const native = starts.map(({ n, m }) => {
+  let best = Infinity;
+  for (let rep = 0; rep < 3; rep++) {
+    const out = execFileSync(shoal, ['bench', '--agents', `${n}`, '--obstacles', `${m}`, '--steps', `${ticks(n)}`], { encoding: 'utf8' });
+    best = Math.min(best, Number(/([0-9.]+) ns per AUV-step/.exec(out)[1]));
+  }
+  return best;
+});
 // V8 compiles the step while throwaway copies of every world run (a third of a second each, all
 // before any timing: a case timed first would otherwise pay for the JIT); then each case is the best
 // of three fresh worlds, timed after 10 ticks of warm-up like Shoal's.
@@ -472,21 +482,17 @@ for (const { start } of starts) {
   const hot = new JsWorld(start);
   for (const t = Date.now(); Date.now() - t < 330;) hot.step();
 }
-for (const { c, n, m, start } of starts) {
+starts.forEach(({ c, n, m, start }, k) => {
   const steps = ticks(n);
   let js = Infinity, w;
   for (let rep = 0; rep < 3; rep++) {
     w = new JsWorld(start);
-    for (let k = 0; k < 10; k++) w.step();
+    for (let t = 0; t < 10; t++) w.step();
     const t0 = process.hrtime.bigint();
-    for (let k = 0; k < steps; k++) w.step();
+    for (let t = 0; t < steps; t++) w.step();
     js = Math.min(js, Number(process.hrtime.bigint() - t0) / (steps * n));
   }
   if (!Number.isFinite(w.minSep) || !Number.isFinite(w.formationError)) throw new Error(`${c}: the JavaScript step went non-finite`);
-  let rust = Infinity;
-  for (let rep = 0; rep < 3; rep++) {
-    const native = execFileSync(shoal, ['bench', '--agents', `${n}`, '--obstacles', `${m}`, '--steps', `${steps}`], { encoding: 'utf8' });
-    rust = Math.min(rust, Number(/([0-9.]+) ns per AUV-step/.exec(native)[1]));
-  }
+  const rust = native[k];
   console.log(`${String(n).padStart(6)} AUVs ${String(m).padStart(3)} obstacles, ${steps} ticks: JavaScript ${js.toFixed(1).padStart(7)}  Shoal ${rust.toFixed(1).padStart(7)}  (JavaScript / Shoal ${(js / rust).toFixed(2)}; JS ${w.forming ? 'forming' : 'tracking'}, min separation ${w.minSep.toFixed(2)} m, ${w.hits} in contact)`);
-}
+});
