@@ -65,20 +65,6 @@ impl PairGrid {
         let (cols, rows) = self.build(positions, cut);
         let (xs, ys, ids, start) = (&self.xs, &self.ys, &self.ids, &self.start);
         let pairs = &mut self.pairs;
-        let mut scan = |a: usize, from: usize, to: usize| {
-            let (xa, ya, ia) = (xs[a], ys[a], ids[a]);
-            for ((&xb, &yb), &ib) in xs[from..to].iter().zip(&ys[from..to]).zip(&ids[from..to]) {
-                let (dx, dy) = (xa - xb, ya - yb);
-                let d2 = dx * dx + dy * dy;
-                if d2 < cut2 {
-                    pairs.push(if ia < ib {
-                        pair(ia, ib, d2)
-                    } else {
-                        pair(ib, ia, d2)
-                    });
-                }
-            }
-        };
         for r in 0..rows {
             for c in 0..cols {
                 let k = r * cols + c;
@@ -89,16 +75,17 @@ impl PairGrid {
                 // The rest of this cell and the next one in the row: one run.
                 let row_end = start[k + 1 + usize::from(c + 1 < cols)] as usize;
                 // The three cells below (fewer at the edges): one run.
-                let below = (r + 1 < rows).then(|| {
+                let (b0, b1) = if r + 1 < rows {
                     let k0 = (r + 1) * cols + c.saturating_sub(1);
                     let k1 = (r + 1) * cols + (c + 1).min(cols - 1);
                     (start[k0] as usize, start[k1 + 1] as usize)
-                });
+                } else {
+                    (0, 0)
+                };
                 for a in a0..a1 {
-                    scan(a, a + 1, row_end);
-                    if let Some((b0, b1)) = below {
-                        scan(a, b0, b1);
-                    }
+                    let here = (xs[a], ys[a], ids[a]);
+                    scan(pairs, here, (xs, ys, ids), a + 1..row_end, cut2);
+                    scan(pairs, here, (xs, ys, ids), b0..b1, cut2);
                 }
             }
         }
@@ -151,6 +138,33 @@ impl PairGrid {
     }
 }
 
+/// The pairs of the AUV `(x, y, id)` with the sorted AUVs of `run` closer than `√cut2` (inlined
+/// by force: the size-optimised wasm build would otherwise call it for every run).
+#[inline(always)]
+fn scan(
+    pairs: &mut Vec<Pair>,
+    (xa, ya, ia): (f64, f64, u32),
+    (xs, ys, ids): (&[f64], &[f64], &[u32]),
+    run: std::ops::Range<usize>,
+    cut2: f64,
+) {
+    let xs = &xs[run.clone()];
+    let (ys, ids) = (&ys[run.clone()][..xs.len()], &ids[run][..xs.len()]);
+    for k in 0..xs.len() {
+        let (xb, yb, ib) = (xs[k], ys[k], ids[k]);
+        let (dx, dy) = (xa - xb, ya - yb);
+        let d2 = dx * dx + dy * dy;
+        if d2 < cut2 {
+            pairs.push(if ia < ib {
+                pair(ia, ib, d2)
+            } else {
+                pair(ib, ia, d2)
+            });
+        }
+    }
+}
+
+#[inline(always)]
 fn pair(i: u32, j: u32, d2: f64) -> Pair {
     Pair { i, j, d2 }
 }
