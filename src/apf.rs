@@ -245,7 +245,14 @@ pub fn obstacle_step<O: AsRef<Prepared>>(
     p: &Params,
 ) -> (Vec2, Vec2, f64) {
     let reach = near_radius(p) + p.auv_radius;
-    if !each(obstacles, among).any(|(_, o)| o.within(x, reach)) {
+    let mut near = false;
+    for (_, o) in each(obstacles, among) {
+        if o.within(x, reach) {
+            near = true;
+            break;
+        }
+    }
+    if !near {
         // The common case, kept small enough to inline: nothing near.
         return (
             raw.clamp_norm(p.v_max),

@@ -228,17 +228,20 @@ impl Separation {
         for round in 0..9u32 {
             let mut pairs = std::mem::take(&mut self.closing);
             pairs.clear();
-            let moved_in = &self.moved_in;
-            pairs.extend(self.pairs.iter().copied().filter(|&(i, j)| {
-                let (i, j) = (i as usize, j as usize);
-                if round > 0 && moved_in[i] != round && moved_in[j] != round {
-                    return false;
+            // (A plain loop: the size-optimised wasm build calls a filter's closure per pair.)
+            for &(i, j) in &self.pairs {
+                let (iu, ju) = (i as usize, j as usize);
+                if round > 0 && self.moved_in[iu] != round && self.moved_in[ju] != round {
+                    continue;
                 }
-                let d2 = positions[i].distance_squared(positions[j]);
-                let b2 = before[i].distance_squared(before[j]);
-                d2 < limit2 && d2 < b2
-                    || b2 >= two_r * two_r && crossed(before, positions, i, j, two_r)
-            }));
+                let d2 = positions[iu].distance_squared(positions[ju]);
+                let b2 = before[iu].distance_squared(before[ju]);
+                if d2 < limit2 && d2 < b2
+                    || b2 >= two_r * two_r && crossed(before, positions, iu, ju, two_r)
+                {
+                    pairs.push((i, j));
+                }
+            }
             let done = pairs.is_empty();
             for &(i, j) in &pairs {
                 let (i, j) = (i as usize, j as usize);

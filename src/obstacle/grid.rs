@@ -147,17 +147,37 @@ impl ObstacleGrid {
 
 /// The obstacles a query looks at, with their indices: those of `among` (an [`ObstacleGrid`]'s
 /// answer), or all of them.
-#[inline]
-pub fn each<'a, O: AsRef<Prepared>>(
+#[inline(always)]
+pub fn each<'a, O: AsRef<Prepared>>(obstacles: &'a [O], among: Option<&'a [u32]>) -> Each<'a, O> {
+    Each {
+        obstacles,
+        among,
+        k: 0,
+    }
+}
+
+/// The iterator of [`each`] (a plain type with its `next` inlined by force: the size-optimised wasm
+/// build would otherwise call an adapter and a closure per obstacle, for every AUV).
+#[derive(Clone, Debug)]
+pub struct Each<'a, O> {
     obstacles: &'a [O],
     among: Option<&'a [u32]>,
-) -> impl Iterator<Item = (usize, &'a Prepared)> + 'a {
-    let list = among.unwrap_or(&[]);
-    let n = among.map_or(obstacles.len(), <[u32]>::len);
-    (0..n).map(move |k| {
-        let j = if among.is_some() { list[k] as usize } else { k };
-        (j, obstacles[j].as_ref())
-    })
+    k: usize,
+}
+
+impl<'a, O: AsRef<Prepared>> Iterator for Each<'a, O> {
+    type Item = (usize, &'a Prepared);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        let j = match self.among {
+            Some(list) => *list.get(self.k)? as usize,
+            None if self.k < self.obstacles.len() => self.k,
+            None => return None,
+        };
+        self.k += 1;
+        Some((j, self.obstacles.get(j)?.as_ref()))
+    }
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@
 mod grid;
 mod prepared;
 
-pub use grid::{each, ObstacleGrid};
+pub use grid::{each, Each, ObstacleGrid};
 pub use prepared::Prepared;
 
 use crate::error::{check_range, Error};
