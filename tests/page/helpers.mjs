@@ -80,3 +80,24 @@ export async function audit(p) {
   });
 }
 
+
+/**
+ * How long input waits: the longest a task queued at 40 moments over about 2 s waited for the main
+ * thread (what a click waits before its handler runs; playwright's own click adds its round trips,
+ * several frames).
+ */
+export function inputWait(p) {
+  return p.evaluate(() => new Promise((done) => {
+    const waits = [];
+    const probe = () => {
+      const t0 = performance.now();
+      const ch = new MessageChannel();
+      ch.port1.onmessage = () => {
+        waits.push(performance.now() - t0);
+        if (waits.length < 40) setTimeout(probe, 37 + (waits.length * 13) % 29); else done(Math.max(...waits));
+      };
+      ch.port2.postMessage(0);
+    };
+    probe();
+  }));
+}

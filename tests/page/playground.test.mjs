@@ -7,7 +7,7 @@ import { readFileSync, mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { randomBytes } from 'node:crypto';
-import { URL, SHOTS, run, open, sharedScenario as shared, toPage, centre, audit as axeAudit } from './helpers.mjs';
+import { URL, SHOTS, run, open, sharedScenario as shared, toPage, centre, audit as axeAudit, inputWait } from './helpers.mjs';
 
 let page;
 const sharedScenario = (p = page) => shared(p);
@@ -291,22 +291,7 @@ test('a link beyond the work budget asks first, and the page answers clicks all 
   assert.match(await p.locator('#budget-text').textContent(), /16,384 AUVs/);
   // Too heavy even to open anyway (a tick over 50 ms): only the reduced form is offered.
   assert.equal(await p.locator('#budget-anyway').isVisible(), false);
-  // How long input waits: the longest a task queued at 40 moments over about 2 s waited for the
-  // main thread (what a click waits before its handler runs; playwright's own click adds its
-  // round trips, several frames).
-  const answered = () => p.evaluate(() => new Promise((done) => {
-    const waits = [];
-    const probe = () => {
-      const t0 = performance.now();
-      const ch = new MessageChannel();
-      ch.port1.onmessage = () => {
-        waits.push(performance.now() - t0);
-        if (waits.length < 40) setTimeout(probe, 37 + (waits.length * 13) % 29); else done(Math.max(...waits));
-      };
-      ch.port2.postMessage(0);
-    };
-    probe();
-  }));
+  const answered = () => inputWait(p);
   assert.ok(await answered() < 200, 'input answered within 200 ms while asking');
   const offered = Number((await p.locator('#budget-reduced').textContent()).replace(/[^0-9]/g, ''));
   assert.ok(offered > 4 && offered < 16384, `${offered}`);

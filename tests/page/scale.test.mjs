@@ -1,0 +1,63 @@
+// Page tests of scale (issue 11): a swarm at the core's limit, typed into the AUV field, gets a
+// world that holds it, runs, and keeps the page answering; when the engine cannot keep up with the
+// chosen speed the run goes slower than real time and the page says so beside the speed control.
+// Run by `cargo xtask test` like playground.test.mjs.
+import { test, beforeEach, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { SHOTS, run, open, inputWait, sharedScenario } from './helpers.mjs';
+
+let page;
+beforeEach(async () => { run.problems = []; page = await open(); });
+afterEach(async () => {
+  await page.close();
+  assert.deepEqual(run.problems, [], 'the page logged errors');
+});
+
+/** Plays (or pauses) through the button, whatever the state was. */
+async function play(p, on) {
+  if ((await p.locator('#play').getAttribute('aria-pressed')) !== String(on)) await p.locator('#play').click();
+}
+
+const tick = (p) => p.evaluate(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK]; });
+
+test('the most AUVs the core allows run in the page, slower than real time, and input keeps answering', async () => {
+  const limit = await page.evaluate(async () => (await import('./pkg/shoal.js')).limits().agents);
+  assert.ok(limit >= 10000, `the core's limit ${limit}`);
+  const agents = page.getByLabel('AUVs', { exact: true });
+  await agents.fill(String(limit));
+  await agents.press('Enter');
+  assert.equal(await page.locator('#agents-error').textContent(), '');
+  const s = await sharedScenario(page);
+  assert.equal(s.agents, limit);
+  // The world grew to hold them (the paper's is 100 × 60 m), with its obstacles and goal as they were.
+  const [w, h] = [s.bounds.max[0] - s.bounds.min[0], s.bounds.max[1] - s.bounds.min[1]];
+  assert.ok(w * h >= limit * 1.5 * 1.5, `a ${w} × ${h} m world for ${limit} AUVs`);
+  assert.deepEqual(s.goal, [90, 30]);
+  assert.equal(s.obstacles.length, 2);
+  await page.locator('#speed').selectOption('16');
+  await play(page, true);
+  const t0 = await tick(page);
+  // 16× asks for 960 ticks a second; a tick of this swarm takes milliseconds, so the loop runs
+  // what a frame's budget affords and says how far behind it is.
+  await page.waitForFunction(() => /slower than real time: [0-9.]+×/.test(document.getElementById('speed-note').textContent), null, { timeout: 20000 });
+  const wait = await inputWait(page);
+  assert.ok(wait < 200, `input answered within 200 ms while ${limit} AUVs run (${wait.toFixed(0)} ms)`);
+  const t1 = await tick(page);
+  assert.ok(t1 > t0 + 5, `the run goes on: tick ${t0} -> ${t1}`);
+  // Every AUV is where the engine says, finite, inside the grown world.
+  const ok = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const rows = app.pg.trajectoryCsv().trim().split('\n');
+    const last = rows[rows.length - 1].split(',')[0];
+    return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
+  });
+  assert.equal(ok.length, limit);
+  assert.ok(ok.every(([x, y]) => Number.isFinite(x) && Number.isFinite(y)));
+  await page.screenshot({ path: `${SHOTS}swarm-${limit}.png` });
+  // Back at the paper's scale, the note goes once the loop keeps up.
+  await page.locator('#speed').selectOption('1');
+  await agents.fill('4');
+  await agents.press('Enter');
+  await play(page, true);
+  await page.waitForFunction(() => document.getElementById('speed-note').textContent === '', null, { timeout: 20000 });
+});
