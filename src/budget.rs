@@ -16,9 +16,10 @@
 //! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken);
 //! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 0.4 µs per
 //!   AUV (a swarm's AUVs, trails and key points are one item per colour: 10,000 AUVs with trails and
-//!   the virtual formation drew in 5.4 ms, 1,000 in 2.5), 0.15 ms per obstacle with its Q* ring and
-//!   1.4 µs more per polygon vertex (frames of about 50 ms with 256 circles, 133 ms with 256
-//!   polygons of 256 vertices, a few AUVs).
+//!   the virtual formation drew in 5.4 ms, 1,000 in 2.5), 0.02 ms per obstacle with its Q* ring and
+//!   0.5 µs more per polygon vertex (with the canvas calls of a path made in JS: 256 circles with
+//!   their rings drew in 4.8–5.0 ms, 256 polygons of 256 vertices in 30.3–30.6, a few AUVs; 50 and
+//!   133 ms before).
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
 //! set-up: the random starts (each tested against at most 256 placed ones and every obstacle), the
@@ -98,7 +99,7 @@ impl Cost {
         let setup_ns = starts_ns + 30.0 * v as f64 + route_ns;
         Cost {
             tick_ms: WASM_FACTOR * (1000.0 + nf * per_auv_ns) * 1e-6,
-            draw_ms: 1.5 + nf * 0.4e-3 + 0.15 * m + 1.4e-3 * polygon_vertices as f64,
+            draw_ms: 1.5 + nf * 0.4e-3 + 0.02 * m + 0.5e-3 * polygon_vertices as f64,
             setup_ms: WASM_FACTOR * setup_ns * 1e-6,
             agents: n,
             obstacles: s.obstacles.len(),
