@@ -198,7 +198,17 @@ export function wire() {
   });
   const agents = $('agents');
   $('agents-limit').textContent = `1–${app.LIMITS.agents}`;
-  restartOn('agents', 'change', () => pg.setAgents(agents.value), 'agents');
+  restartOn('agents', 'change', () => {
+    const size = () => { const b = JSON.parse(pg.scenarioCompact()).bounds; return [b.max[0] - b.min[0], b.max[1] - b.min[1]]; };
+    const [w0, h0] = size();
+    pg.setAgents(agents.value);
+    const [w, h] = size();
+    // A swarm too large for the world gets a larger one (Scenario::set_agents): say so, or the
+    // view's change of scale looks like a zoom.
+    if (w !== w0 || h !== h0) {
+      queueMicrotask(() => say(`The world grew from ${w0.toFixed(0)} × ${h0.toFixed(0)} m to ${w.toFixed(0)} × ${h.toFixed(0)} m to hold ${agents.value.trim()} AUVs, each with a square of 3 hull radii to start in; the obstacles and the goal stay where they were.`));
+    }
+  }, 'agents');
   restartOn('tracker', 'change', () => pg.setTracker($('tracker').value));
   document.querySelectorAll('[data-add]').forEach((b) => b.addEventListener('click', () => {
     attempt(() => { $('selection').textContent = pg.addObstacle(b.dataset.add); });

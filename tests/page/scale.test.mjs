@@ -27,6 +27,8 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   await agents.fill(String(limit));
   await agents.press('Enter');
   assert.equal(await page.locator('#agents-error').textContent(), '');
+  // The page says why the view's scale changed.
+  await page.waitForFunction(() => /The world grew from 100 × 60 m to \d+ × \d+ m to hold \d+ AUVs/.test(document.getElementById('message').textContent));
   const s = await sharedScenario(page);
   assert.equal(s.agents, limit);
   // The world grew to hold them (the paper's is 100 × 60 m), with its obstacles and goal as they were.
