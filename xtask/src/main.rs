@@ -3,7 +3,8 @@
 //! exact version of the `wasm-bindgen` crate, so there is nothing to `cargo install`.
 //!
 //! ```text
-//! cargo xtask build              # wasm32 release build + bindings into www/pkg/
+//! cargo xtask build [--names]    # wasm32 release build + bindings into www/pkg/ (--names keeps
+//!                                # the function names, for Chromium's profiler)
 //! cargo xtask serve [--port N]   # build, then serve www/ on 127.0.0.1 and print the URL
 //! cargo xtask dist [--out DIR]   # build, then write a deployable static folder (default dist/)
 //! cargo xtask test               # every test: native, wasm in headless Chromium, page tests
@@ -60,8 +61,9 @@ fn ensure_wasm_target() -> Res {
     Ok(())
 }
 
-/// Builds the wasm library and writes the JS bindings into `www/pkg/`.
-fn build() -> Res {
+/// Builds the wasm library and writes the JS bindings into `www/pkg/`; with `names`, the module
+/// keeps its name section (larger, for profiling: Chromium's profiler then names Rust functions).
+fn build_with(names: bool) -> Res {
     ensure_wasm_target()?;
     say("cargo build --lib --profile wasm --target wasm32-unknown-unknown");
     let mut c = cargo();
@@ -79,20 +81,28 @@ fn build() -> Res {
     let out = root().join("www/pkg");
     say("wasm-bindgen --target web (embedded)");
     // `strip = true` would remove the target_features section wasm-bindgen reads: strip here instead.
-    wasm_bindgen_cli::wasm_bindgen::run_cli_with_args([
+    let mut args: Vec<std::ffi::OsString> = vec![
         "wasm-bindgen".into(),
         "--target".into(),
         "web".into(),
         "--no-typescript".into(),
-        "--remove-name-section".into(),
         "--remove-producers-section".into(),
         "--out-dir".into(),
         out.clone().into_os_string(),
         wasm.into_os_string(),
-    ])
-    .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
+    ];
+    if !names {
+        args.insert(4, "--remove-name-section".into());
+    }
+    wasm_bindgen_cli::wasm_bindgen::run_cli_with_args(args)
+        .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
     println!("wrote {}", out.display());
     Ok(())
+}
+
+/// The page's build: no names.
+fn build() -> Res {
+    build_with(false)
 }
 
 fn mime(path: &Path) -> &'static str {
@@ -318,7 +328,7 @@ fn arg_value(args: &[String], flag: &str) -> Option<String> {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("build") => build(),
+        Some("build") => build_with(args.iter().any(|a| a == "--names")),
         Some("serve") => {
             let port = arg_value(&args, "--port")
                 .and_then(|p| p.parse().ok())
@@ -345,7 +355,10 @@ fn main() -> ExitCode {
             )
             .map_err(|e| format!("{e:#}"))
         }
-        _ => Err("usage: cargo xtask build | serve [--port N] | dist [--out DIR] | test".into()),
+        _ => Err(
+            "usage: cargo xtask build [--names] | serve [--port N] | dist [--out DIR] | test"
+                .into(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
