@@ -178,7 +178,7 @@ impl World {
         let p = &self.setup.params;
         let f = &mut self.formation;
         f.offsets_now(self.tick, p.morph_ticks, &mut st.offsets);
-        let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
+        let (c, s) = st.turn(f.heading);
         for (k, o) in st.offsets.iter().enumerate() {
             f.key_points[k] = f.leader_key + o.rotate_cs(c, s);
         }

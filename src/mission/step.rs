@@ -37,6 +37,9 @@ pub struct Stepper {
     near: ObstacleGrid,
     /// No grid: every AUV looks at every obstacle ([`Stepper::exhaustive`]).
     exhaustive: bool,
+    /// The last heading's bits with its cosine and sine: a formation heading straight keeps its
+    /// heading for many ticks, and its key points need no new trigonometry.
+    turned: Option<(u64, f64, f64)>,
     separation: Separation,
     pub(super) planner: Planner,
 }
@@ -82,6 +85,18 @@ impl Stepper {
         Stepper {
             exhaustive: true,
             ..Stepper::default()
+        }
+    }
+
+    /// The cosine and sine of heading `a` (by `libm`, remembered for the last heading).
+    pub(super) fn turn(&mut self, a: f64) -> (f64, f64) {
+        match self.turned {
+            Some((bits, c, s)) if bits == a.to_bits() => (c, s),
+            _ => {
+                let (c, s) = (libm::cos(a), libm::sin(a));
+                self.turned = Some((a.to_bits(), c, s));
+                (c, s)
+            }
         }
     }
 
