@@ -166,13 +166,7 @@ pub fn near_reach(p: &Params, extra: f64) -> f64 {
 
 impl Near {
     /// Probes the obstacles near `x` (culled by squared bounding-circle distance: no square root
-    /// for the far ones).
-    #[inline]
-    pub fn probe<O: AsRef<Prepared>>(obstacles: &[O], x: Vec2, p: &Params) -> Near {
-        Near::probe_beyond(obstacles, None, x, p, 0.0)
-    }
-
-    /// [`Near::probe`] for steps up to `extra` longer than `v_max` (a current's drift on top),
+    /// for the far ones), for steps up to `extra` longer than `v_max` (a current's drift on top),
     /// among the obstacles `among` when an [`ObstacleGrid`](crate::obstacle::ObstacleGrid) gave
     /// them for [`near_reach`]`(p, extra)` (`None`: all).
     #[inline]

@@ -7,8 +7,8 @@
 //! - a tick costs about 1 µs of its own (4 AUVs: 150–250 ns per AUV-step), and an AUV-step 60 ns
 //!   plus 35 ns for every other AUV within the pair guard's reach (2·r_auv + R_sep + 2·v_max): the
 //!   neighbour count is what crowds cost (the paper preset with 10,000 AUVs in its grown start box,
-//!   8.7 neighbours each, measured 368 ns per AUV-step; the benchmark world's spread swarm of 1,024,
-//!   2.2 neighbours, 91–101);
+//!   8.7 neighbours each by this model's count, measured 368 ns per AUV-step; the benchmark world's
+//!   spread swarm of 1,024, 2.2 neighbours by the count, 89–143);
 //! - plus 5 ns per obstacle (1,024 AUVs among 200 obstacles: 0.77 µs before the pair grid);
 //! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`: the paper preset with 1,024 and
 //!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,

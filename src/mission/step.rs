@@ -136,7 +136,6 @@ impl Stepper {
         }
         self.previous.clear();
         self.previous.extend_from_slice(&w.swarm.positions);
-        let p = &w.setup.params;
         let s = &mut w.swarm;
         self.separation.compute(&s.positions, p);
         match w.setup.tracker {

@@ -14,6 +14,15 @@ pub struct BenchWorld {
     stepper: Stepper,
 }
 
+impl BenchWorld {
+    fn of(s: crate::scenario::Scenario) -> Result<BenchWorld, JsError> {
+        Ok(BenchWorld {
+            world: World::new(s).map_err(js)?,
+            stepper: Stepper::new(),
+        })
+    }
+}
+
 #[wasm_bindgen]
 impl BenchWorld {
     /// Preset `name` with `agents` AUVs (its start box grown to hold them, as the CLI's).
@@ -21,20 +30,13 @@ impl BenchWorld {
     pub fn new(name: &str, agents: usize) -> Result<BenchWorld, JsError> {
         let mut s = crate::scenario::preset(name).map_err(js)?;
         s.set_agents(agents);
-        Ok(BenchWorld {
-            world: World::new(s).map_err(js)?,
-            stepper: Stepper::new(),
-        })
+        BenchWorld::of(s)
     }
 
     /// The benchmark world (`shoal bench`'s): the paper's world with `agents` AUVs and `obstacles`
     /// obstacles and a goal so far away that the run never ends.
     pub fn benchmark(agents: usize, obstacles: usize) -> Result<BenchWorld, JsError> {
-        let s = crate::scenario::bench_scenario(agents, obstacles).map_err(js)?;
-        Ok(BenchWorld {
-            world: World::new(s).map_err(js)?,
-            stepper: Stepper::new(),
-        })
+        BenchWorld::of(crate::scenario::bench_scenario(agents, obstacles).map_err(js)?)
     }
 
     /// Runs `ticks` ticks (fewer once the run has ended); how many ran.
