@@ -1,5 +1,5 @@
 //! The engine's step cost (ARCHITECTURE.md, "Budgets"): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
-//! 20 obstacles, and the paper scenario from start to arrival. Run with `cargo bench`; criterion
+//! 20 obstacles, the paper scenario from start to arrival, and the page's software rasteriser for a swarm. Run with `cargo bench`; criterion
 //! reports time per step and, through the element throughput, AUV-steps per second.
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
@@ -101,5 +101,13 @@ fn paper(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, step, pso_alone, paper);
+/// The page's software rasteriser for a swarm (`scene::Pixels`): 10,000 outlined discs a frame.
+fn discs(c: &mut Criterion) {
+    let mut b = shoal::scene::DiscBench::new(10_000);
+    c.bench_function("10,000 discs drawn in software, a frame", |x| {
+        x.iter(|| b.frame())
+    });
+}
+
+criterion_group!(benches, step, pso_alone, paper, discs);
 criterion_main!(benches);

@@ -1,7 +1,7 @@
 // `?bench` exposes timing hooks for benches/page.mjs (frame cost, step cost); nothing else uses them.
 import { app } from './engine.js';
 import { BenchWorld } from './pkg/shoal.js';
-import { canvases } from './loop.js';
+import { canvases, clock, setPlaying } from './loop.js';
 import { updateEvents, updatePanels } from './panels.js';
 
 const OVERLAYS = ['trails', 'formation', 'rings', 'field', 'labels', 'heat', 'forces', 'pso'];
@@ -35,6 +35,34 @@ export function installBench() {
       }
       for (const key of Object.keys(parts)) parts[key] /= frames;
       return { total: total / frames, parts };
+    },
+    // The page's own loop playing at `speed` for `ms`: the gaps between animation frames (what a
+    // user sees, the browser's painting included) and the long tasks (main-thread work over 50 ms).
+    async paced(agents, ms, speed = 16, off = []) {
+      pg.setAgents(String(agents));
+      for (const o of OVERLAYS) pg.setOverlay(o, !off.includes(o));
+      clock.speed = speed;
+      setPlaying(true);
+      const longs = [];
+      const po = new PerformanceObserver((l) => l.getEntries().forEach((e) => longs.push(e.duration)));
+      po.observe({ type: 'longtask' });
+      // A second to settle (the first frames measure the tick's cost), then the record.
+      await new Promise((r) => setTimeout(r, 1000));
+      longs.length = 0;
+      const gaps = [];
+      let last = performance.now();
+      const t0 = last;
+      while (last - t0 < ms) {
+        await new Promise((r) => requestAnimationFrame(r));
+        const now = performance.now();
+        gaps.push(now - last);
+        last = now;
+      }
+      po.disconnect();
+      setPlaying(false);
+      gaps.sort((a, b) => a - b);
+      const q = (f) => gaps[Math.min(gaps.length - 1, Math.floor(f * gaps.length))];
+      return { frames: gaps.length, median: q(0.5), p95: q(0.95), max: gaps[gaps.length - 1], long: longs.length, longMax: Math.max(0, ...longs) };
     },
     // ns per AUV-step of the engine alone in wasm (a world and its stepper, no session): in the
     // benchmark world with `obstacles` obstacles (`shoal bench --agents N --obstacles M` natively),

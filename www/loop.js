@@ -14,7 +14,7 @@ const MAX_TICKS_PER_FRAME = 2000;
  * the banner keep answering at any size of world. When the chosen speed needs more, the run goes
  * slower than real time and the page says so beside the speed control.
  */
-const STEP_BUDGET_MS = 25;
+const STEP_BUDGET_MS = 16;
 
 export const clock = { playing: false, speed: 1, acc: 0, last: 0, frame: 0, msPerTick: 0, rate: 0, behind: false };
 

@@ -11,11 +11,13 @@
 mod labels;
 mod moving;
 mod parts;
+mod pixels;
 mod world;
 
 pub use labels::{text_box, text_width, Labeller};
 pub use moving::*;
 pub use parts::*;
+pub use pixels::{DiscBench, Pixels};
 pub use world::*;
 
 use crate::geometry::{Bounds, Vec2};

@@ -49,3 +49,13 @@ impl BenchWorld {
         ran
     }
 }
+
+/// The software rasteriser alone (how the page draws a swarm): `frames` frames of
+/// [`crate::scene::DiscBench`] with `n` discs, for `benches/page.mjs` to time.
+#[wasm_bindgen(js_name = benchDiscs)]
+pub fn bench_discs(n: usize, frames: u32) {
+    let mut b = crate::scene::DiscBench::new(n);
+    for _ in 0..frames {
+        b.frame();
+    }
+}

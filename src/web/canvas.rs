@@ -1,7 +1,7 @@
 //! The Canvas 2D backend: draws a [`Scene`] on a `CanvasRenderingContext2d`.
 
 use crate::geometry::Vec2;
-use crate::scene::{Anchor, Color, Prim, Scene, Style};
+use crate::scene::{Anchor, Color, Pixels, Prim, Scene, Style};
 use crate::svg::arrow_head;
 use wasm_bindgen::JsValue;
 use web_sys::CanvasRenderingContext2d as Ctx;
@@ -136,6 +136,88 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
     );
 }
 
+/// Past this many discs in a scene, its discs are drawn in software ([`Pixels`]) and blitted: the
+/// canvas's own fill of thousands of discs costs the browser's rasteriser far more (see
+/// `scene/pixels.rs`). Headless Chromium, 1,000 AUVs and their key points: 2.3–3.8 ms a frame
+/// drawn either way; 10,000: frames 67 ms apart through the canvas, 17 through the image.
+const PIXELS_ABOVE: usize = 1024;
+
+/// The image discs are drawn on in software and the offscreen canvas it goes through on its way to
+/// the page's canvas, kept from frame to frame (one per thread; the page has one).
+struct Swarm {
+    pixels: Pixels,
+    canvas: web_sys::HtmlCanvasElement,
+    ctx: Ctx,
+    /// The dirty rectangle's bytes, row after row.
+    rows: Vec<u8>,
+}
+
+thread_local! {
+    static SWARM: std::cell::RefCell<Option<Swarm>> = const { std::cell::RefCell::new(None) };
+}
+
+impl Swarm {
+    fn new() -> Option<Swarm> {
+        use wasm_bindgen::JsCast;
+        let doc = web_sys::window()?.document()?;
+        let canvas: web_sys::HtmlCanvasElement =
+            doc.create_element("canvas").ok()?.dyn_into().ok()?;
+        let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+        Some(Swarm {
+            pixels: Pixels::new(),
+            canvas,
+            ctx,
+            rows: Vec::new(),
+        })
+    }
+
+    /// Readies an image of the size of `target`'s canvas.
+    fn fit(&mut self, target: &Ctx) -> Option<(f64, f64)> {
+        let c = target.canvas()?;
+        let (w, h) = (c.width(), c.height());
+        if self.canvas.width() != w || self.canvas.height() != h {
+            self.canvas.set_width(w);
+            self.canvas.set_height(h);
+        }
+        self.pixels.resize(w as usize, h as usize);
+        Some((w as f64, h as f64))
+    }
+
+    /// Draws what was drawn on the image onto `target` (in device pixels, inside its clip) and clears it.
+    fn flush(&mut self, target: &Ctx) {
+        let Some((x, y, w, h)) = self.pixels.dirty() else {
+            return;
+        };
+        self.rows.clear();
+        self.pixels.straight((x, y, w, h), &mut self.rows);
+        self.pixels.clear();
+        let Ok(img) = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(&self.rows),
+            w as u32,
+            h as u32,
+        ) else {
+            return;
+        };
+        let _ = self.ctx.put_image_data(&img, x as f64, y as f64);
+        let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
+        target.save();
+        let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+        let _ = target
+            .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
+                &self.canvas,
+                x,
+                y,
+                w,
+                h,
+                x,
+                y,
+                w,
+                h,
+            );
+        target.restore();
+    }
+}
+
 /// Draws `scene` with the context's current transform (the caller scales for the device pixel ratio).
 pub fn draw(ctx: &Ctx, scene: &Scene) {
     draw_layers(ctx, scene, |_| true);
@@ -152,7 +234,40 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
     let mut cur = Current::default();
     let mut clipped = false;
     let mut buf = Vec::new();
-    for item in scene.ordered().into_iter().filter(|i| keep(i.layer)) {
+    let items: Vec<_> = scene
+        .ordered()
+        .into_iter()
+        .filter(|i| keep(i.layer))
+        .collect();
+    let disc_count: usize = items
+        .iter()
+        .map(|i| match &i.prim {
+            Prim::Discs { centers, .. } => centers.len(),
+            _ => 0,
+        })
+        .sum();
+    // The swarm's image, and the device pixels to a scene's pixel (the caller's transform is a
+    // scale for the device pixel ratio).
+    let mut swarm = (disc_count > PIXELS_ABOVE)
+        .then(|| SWARM.with(|s| s.borrow_mut().take()).or_else(Swarm::new))
+        .flatten()
+        .and_then(|mut sw| {
+            let (w, _) = sw.fit(ctx)?;
+            Some((sw, w / scene.width.max(1.0)))
+        });
+    for item in items {
+        if let Some((sw, scale)) = swarm.as_mut() {
+            let crossing = scene.clip.is_some() && item.layer.clipped() != clipped;
+            if let (Prim::Discs { centers, radius }, false) = (&item.prim, crossing) {
+                let st = &item.style;
+                let stroke = st.stroke.map(|c| (c, st.width * *scale));
+                let k = *scale;
+                sw.pixels
+                    .discs(centers.iter().map(|c| *c * k), radius * k, st.fill, stroke);
+                continue;
+            }
+            sw.flush(ctx);
+        }
         // Into and out of the clip (layers are in order: one run of clipped layers).
         if let Some([a, b]) = scene.clip {
             if item.layer.clipped() != clipped {
@@ -242,6 +357,10 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
                 }
             }
         }
+    }
+    if let Some((mut sw, _)) = swarm {
+        sw.flush(ctx);
+        SWARM.with(|s| *s.borrow_mut() = Some(sw));
     }
     if clipped {
         ctx.restore();

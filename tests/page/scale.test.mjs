@@ -4,7 +4,7 @@
 // Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { SHOTS, run, open, inputWait, sharedScenario } from './helpers.mjs';
+import { SHOTS, run, open, inputWait, sharedScenario, toPage } from './helpers.mjs';
 
 let page;
 beforeEach(async () => { run.problems = []; page = await open(); });
@@ -65,4 +65,46 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   await agents.press('Enter');
   await play(page, true);
   await page.waitForFunction(() => document.getElementById('speed-note').textContent === '', null, { timeout: 20000 });
+});
+
+test('a swarm drawn in software shows every AUV where the engine has it', async () => {
+  // Past 1,024 discs a frame the page draws them into an image of its own (scene/pixels.rs); this
+  // reads the canvas back at each AUV's centre.
+  const agents = page.getByLabel('AUVs', { exact: true });
+  await agents.fill('3000');
+  await agents.press('Enter');
+  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+  const s = await sharedScenario(page);
+  assert.equal(s.agents, 3000);
+  const positions = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const rows = app.pg.trajectoryCsv().trim().split('\n');
+    const last = rows[rows.length - 1].split(',')[0];
+    return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
+  });
+  assert.equal(positions.length, 3000);
+  const box = await page.locator('#world').boundingBox();
+  const points = [];
+  for (const [x, y] of positions) {
+    const at = await toPage(page, s, x, y);
+    points.push([at.x - box.x, at.y - box.y]);
+  }
+  // The world's top-left corner (no AUV, obstacle or goal near it) gives the water's colour.
+  const corner = await toPage(page, s, s.bounds.min[0] + 0.5, s.bounds.max[1] - 0.5);
+  points.push([corner.x - box.x, corner.y - box.y]);
+  const colours = await page.evaluate(async (points) => {
+    await new Promise((r) => requestAnimationFrame(r));
+    const c = document.getElementById('world');
+    const k = c.width / c.getBoundingClientRect().width;
+    const img = c.getContext('2d').getImageData(0, 0, c.width, c.height);
+    return points.map(([x, y]) => {
+      const i = (Math.floor(y * k) * c.width + Math.floor(x * k)) * 4;
+      return Array.from(img.data.slice(i, i + 4)).join(',');
+    });
+  }, points);
+  const water = colours.pop();
+  const shown = colours.filter((c) => c !== water && c !== '255,255,255,255' && c.endsWith(',255'));
+  // Neighbours' outlines may cover a centre here and there; nearly all must show an AUV's fill.
+  assert.ok(shown.length >= 0.9 * colours.length, `${shown.length} of ${colours.length} AUV centres drawn (water ${water})`);
+  assert.ok(new Set(shown).size >= 4, `the AUVs' colours: ${[...new Set(shown)].join(' ')}`);
 });
