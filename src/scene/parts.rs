@@ -279,7 +279,7 @@ pub fn push_vehicles(
             }
         }
     }
-    if !heads.is_empty() && positions.len() < 1000 {
+    if !heads.is_empty() {
         scene.push(
             Layer::Vehicles,
             Prim::Segments { points: heads },
