@@ -1,4 +1,5 @@
-// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs, the
+// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs, frames as
+// played (1,000 to 16,384 AUVs at 1x and 16x), the software rasteriser for a swarm, the
 // wasm step cost (the playground's, and the engine alone in the paper's and the benchmark world at N = 4…16,384), and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
 //   node benches/page.mjs [http://127.0.0.1:8000/]
 import { chromium } from 'playwright-core';
@@ -27,6 +28,9 @@ const r = await page.evaluate(async () => ({
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame16k: await globalThis.shoalBench.frame(16384, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  // What a user sees: the page's own loop playing for 4 s (after 1 s to settle), the gaps between
+  // animation frames (the browser's painting included) and the long tasks, at 1x and 16x.
+  paced: Object.fromEntries([1000, 10000, 16384].flatMap((n) => [1, 16].map((speed) => [`${n} at ${speed}x`, null]))),
   // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
   // three, each after 10 ticks of warm-up.
   grid: Object.fromEntries([4, 64, 1024, 16384].flatMap((n) => [2, 20].map((m) => {
@@ -36,6 +40,22 @@ const r = await page.evaluate(async () => ({
     return [`${n}/${m}`, best];
   }))),
 }));
+for (const key of Object.keys(r.paced)) {
+  const [n, speed] = key.split(/ at |x/).map(Number);
+  r.paced[key] = await page.evaluate(([n, speed]) => globalThis.shoalBench.paced(n, 4000, speed, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']), [n, speed]);
+}
+// The software rasteriser for a swarm alone (scene/pixels.rs): 10,000 outlined discs a frame, best of 5.
+r.discs = await page.evaluate(async () => {
+  const { benchDiscs } = await import('./pkg/shoal.js');
+  benchDiscs(10000, 5);
+  let best = Infinity;
+  for (let k = 0; k < 5; k++) {
+    const t0 = performance.now();
+    benchDiscs(10000, 20);
+    best = Math.min(best, (performance.now() - t0) / 20);
+  }
+  return best;
+});
 await browser.close();
 const gz = (f) => gzipSync(readFileSync(new URL(`../www/pkg/${f}`, import.meta.url)), { level: 9 }).length;
 console.log(`first frame (load to banner): ${firstFrameMs} ms`);
@@ -45,6 +65,10 @@ console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (
 console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.toFixed(2)} ms (${parts(r.frame1k)})`);
 console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
 console.log(`frame, 16,384 AUVs (trails, virtual formation): ${r.frame16k.total.toFixed(2)} ms (${parts(r.frame16k)})`);
+for (const [key, f] of Object.entries(r.paced)) {
+  console.log(`playing, ${key} (trails, virtual formation): frames ${f.median.toFixed(1)} ms apart (median), 95th percentile ${f.p95.toFixed(1)}, longest ${f.max.toFixed(1)}; ${f.long} long tasks (longest ${f.longMax.toFixed(0)} ms)`);
+}
+console.log(`10,000 discs drawn in software (wasm): ${r.discs.toFixed(2)} ms a frame`);
 console.log(`wasm step, paper preset, the session's: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);
 console.log(`wasm step, paper preset, the engine alone (as shoal bench natively): 4 AUVs ${r.engine4.toFixed(1)} ns, 256 AUVs ${r.engine256.toFixed(1)} ns per AUV-step`);
 console.log(`wasm step, benchmark world, the engine alone (as shoal bench --agents N --obstacles M), ns per AUV-step: ${Object.entries(r.grid).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ')}`);

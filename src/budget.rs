@@ -14,9 +14,11 @@
 //!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
 //! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken);
-//! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 0.4 µs per
-//!   AUV (a swarm's AUVs, trails and key points are one item per colour: 10,000 AUVs with trails and
-//!   the virtual formation drew in 5.4 ms, 1,000 in 2.5), 0.02 ms per obstacle with its Q* ring and
+//! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 1 µs per
+//!   AUV (a swarm's AUVs, trails and key points are one item per colour, its discs drawn in software
+//!   past 1,024: 10,000 AUVs with trails and the virtual formation drew in 10.5–12.4 ms, 16,384 in
+//!   12.4–16.8, 1,000 in 1.8–3.4, the canvas's rasterising of the trails and edges counted, as the
+//!   blit makes it happen there; refitted from 0.4 µs, which left that out), 0.02 ms per obstacle with its Q* ring and
 //!   0.5 µs more per polygon vertex (with the canvas calls of a path made in JS: 256 circles with
 //!   their rings drew in 4.8–5.0 ms, 256 polygons of 256 vertices in 30.3–30.6, a few AUVs; 50 and
 //!   133 ms before).
@@ -99,7 +101,7 @@ impl Cost {
         let setup_ns = starts_ns + 30.0 * v as f64 + route_ns;
         Cost {
             tick_ms: WASM_FACTOR * (1000.0 + nf * per_auv_ns) * 1e-6,
-            draw_ms: 1.5 + nf * 0.4e-3 + 0.02 * m + 0.5e-3 * polygon_vertices as f64,
+            draw_ms: 1.5 + nf * 1.0e-3 + 0.02 * m + 0.5e-3 * polygon_vertices as f64,
             setup_ms: WASM_FACTOR * setup_ns * 1e-6,
             agents: n,
             obstacles: s.obstacles.len(),
@@ -154,14 +156,16 @@ mod tests {
         assert!(Cost::of(&s).fits());
         s.agents = k + 1;
         assert!(!Cost::of(&s).fits());
-        // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 fit a frame
-        // under PSO, and with 256 obstacles they are bearable no more.
+        // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 under PSO do not
+        // fit a frame (their drawing alone is estimated at 18 ms) but may be opened anyway, and
+        // with 256 obstacles they are bearable no more.
         let mut b = crate::scenario::bench_scenario(512, 2).unwrap();
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         b.tracker = Tracker::Som;
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         let b = crate::scenario::bench_scenario(16_384, 2).unwrap();
-        assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
+        let c = Cost::of(&b);
+        assert!(!c.fits() && c.bearable(), "{c:?}");
         let b = crate::scenario::bench_scenario(16_384, 256).unwrap();
         let c = Cost::of(&b);
         assert!(!c.fits() && !c.bearable(), "{c:?}");
