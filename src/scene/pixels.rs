@@ -86,26 +86,29 @@ impl Pixels {
         }
     }
 
-    /// Appends to `out` the pixels of the rectangle `(x, y, width, height)` (as [`Pixels::dirty`]
-    /// gives it; clamped to the image), row by row, as straight RGBA.
-    pub fn straight(&self, (x, y, w, h): (usize, usize, usize, usize), out: &mut Vec<u8>) {
+    /// Writes the pixels of the rectangle `(x, y, width, height)` (as [`Pixels::dirty`] gives it;
+    /// clamped to the image) as straight RGBA words (red in the low byte) into `out`, an image of
+    /// this one's size, at their places; the rest of `out` is left as it was.
+    pub fn straight(&self, (x, y, w, h): (usize, usize, usize, usize), out: &mut [u32]) {
         let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
         let (x0, y0) = (x.min(x1), y.min(y1));
-        let start = out.len();
-        out.resize(start + (x1 - x0) * (y1 - y0) * 4, 0);
-        let mut to = out[start..].chunks_exact_mut(4);
+        if out.len() < self.pre.len() {
+            return;
+        }
         for row in y0..y1 {
             let k = row * self.width;
-            for (&px, o) in self.pre[k + x0..k + x1].iter().zip(&mut to) {
-                let b = px.to_le_bytes();
-                match b[3] {
-                    0 => {}
-                    255 => o.copy_from_slice(&b),
-                    a => {
-                        let c = |v: u8| ((v as u32 * 255 + a as u32 / 2) / a as u32).min(255) as u8;
-                        o.copy_from_slice(&[c(b[0]), c(b[1]), c(b[2]), a]);
-                    }
-                }
+            for (&px, o) in self.pre[k + x0..k + x1]
+                .iter()
+                .zip(&mut out[k + x0..k + x1])
+            {
+                let a = px >> 24;
+                // Transparent and opaque pixels are the same either way.
+                *o = if a == 0 || a == 255 {
+                    px
+                } else {
+                    let c = |v: u32| ((v & 255) * 255 + a / 2) / a;
+                    c(px) | c(px >> 8) << 8 | c(px >> 16) << 16 | a << 24
+                };
             }
         }
     }
@@ -181,7 +184,7 @@ impl Pixels {
         let (qx, qy) = ((c.x * n + 0.5).floor(), (c.y * n + 0.5).floor());
         let (fx, fy) = ((qx / n).floor(), (qy / n).floor());
         let phase = |q: f64, f: f64| ((q - f * n) as usize).min(Stamp::PHASES - 1);
-        let cells = stamp.phase(phase(qx, fx), phase(qy, fy));
+        let (cells, spans) = stamp.phase(phase(qx, fx), phase(qy, fy));
         let o = stamp.reach as f64;
         let n = stamp.size as f64;
         let Some(area) = self.span([fx - o, fy - o], [fx - o + n, fy - o + n]) else {
@@ -195,11 +198,17 @@ impl Pixels {
             (y0 as f64 - (fy - o)) as usize,
         );
         let (width, size) = (self.width, stamp.size);
-        let n = x1 - x0;
         for y in y0..y1 {
-            let from = (y - y0 + sy) * size + sx;
-            let (from, row) = (&cells[from..from + n], &mut self.pre[y * width + x0..][..n]);
-            for (c, px) in from.iter().zip(row) {
+            // Only the row's cells that draw anything, and only those inside the image.
+            let r = y - y0 + sy;
+            let (a, b) = spans[r];
+            let (lo, hi) = (a.max(sx), b.min(sx + x1 - x0));
+            if lo >= hi {
+                continue;
+            }
+            let from = &cells[r * size + lo..r * size + hi];
+            let at = y * width + x0 + lo - sx;
+            for (c, px) in from.iter().zip(&mut self.pre[at..at + hi - lo]) {
                 c.over(px);
             }
         }
@@ -316,6 +325,8 @@ struct Stamp {
     /// Cells a side.
     size: usize,
     cells: Vec<Cell>,
+    /// For each row of each phase, the cells that draw anything: `[first, end)`.
+    spans: Vec<(usize, usize)>,
 }
 
 impl Stamp {
@@ -341,13 +352,31 @@ impl Stamp {
                 }
             }
         }
-        Stamp { reach, size, cells }
+        let spans = cells
+            .chunks_exact(size)
+            .map(|row| {
+                let drawn = |c: &Cell| c.0 >> 24 != 0;
+                match row.iter().position(drawn) {
+                    Some(a) => (a, size - row.iter().rev().position(drawn).unwrap_or(0)),
+                    None => (0, 0),
+                }
+            })
+            .collect();
+        Stamp {
+            reach,
+            size,
+            cells,
+            spans,
+        }
     }
 
-    /// The cells for a centre at phase `(px, py)`.
-    fn phase(&self, px: usize, py: usize) -> &[Cell] {
-        let n = self.size * self.size;
-        &self.cells[(py * Self::PHASES + px) * n..][..n]
+    /// The cells for a centre at phase `(px, py)`, and their rows' spans.
+    fn phase(&self, px: usize, py: usize) -> (&[Cell], &[(usize, usize)]) {
+        let (n, k) = (self.size * self.size, py * Self::PHASES + px);
+        (
+            &self.cells[k * n..][..n],
+            &self.spans[k * self.size..][..self.size],
+        )
     }
 }
 
@@ -386,9 +415,12 @@ mod tests {
 
     /// The straight RGBA of pixel `(x, y)`.
     fn at(p: &Pixels, x: usize, y: usize) -> [u8; 4] {
-        let mut out = Vec::new();
+        let mut out = vec![7; p.width * p.height];
         p.straight((x, y, 1, 1), &mut out);
-        out.try_into().unwrap()
+        let k = y * p.width + x;
+        let mut others = out[..k].iter().chain(&out[k + 1..]);
+        assert!(others.all(|&w| w == 7), "only the rectangle is written");
+        out[k].to_le_bytes()
     }
 
     #[test]

@@ -148,8 +148,11 @@ struct Swarm {
     pixels: Pixels,
     canvas: web_sys::HtmlCanvasElement,
     ctx: Ctx,
-    /// The dirty rectangle's bytes, row after row.
-    rows: Vec<u8>,
+    /// The image as straight RGBA (up to date in the rectangles flushed), and the same in JS with
+    /// the `ImageData` over it: kept, not made each frame (a new 3 MB image a frame kept the
+    /// garbage collector busy).
+    words: Vec<u32>,
+    js: Option<(js_sys::Uint32Array, web_sys::ImageData)>,
 }
 
 thread_local! {
@@ -167,7 +170,8 @@ impl Swarm {
             pixels: Pixels::new(),
             canvas,
             ctx,
-            rows: Vec::new(),
+            words: Vec::new(),
+            js: None,
         })
     }
 
@@ -180,6 +184,15 @@ impl Swarm {
             self.canvas.set_height(h);
         }
         self.pixels.resize(w as usize, h as usize);
+        let len = w as usize * h as usize;
+        if self.words.len() != len || self.js.is_none() {
+            self.words = vec![0; len];
+            let bytes = js_sys::Uint8ClampedArray::new_with_length(len as u32 * 4);
+            let img = web_sys::ImageData::new_with_js_u8_clamped_array_and_sh(&bytes, w, h).ok()?;
+            // The same memory as words (wasm and the web are little-endian: red first).
+            let words = js_sys::Uint32Array::new(&bytes.buffer());
+            self.js = Some((words, img));
+        }
         Some((w as f64, h as f64))
     }
 
@@ -188,17 +201,23 @@ impl Swarm {
         let Some((x, y, w, h)) = self.pixels.dirty() else {
             return;
         };
-        self.rows.clear();
-        self.pixels.straight((x, y, w, h), &mut self.rows);
+        self.pixels.straight((x, y, w, h), &mut self.words);
         self.pixels.clear();
-        let Ok(img) = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-            wasm_bindgen::Clamped(&self.rows),
-            w as u32,
-            h as u32,
-        ) else {
+        let Some((arr, img)) = &self.js else {
             return;
         };
-        let _ = self.ctx.put_image_data(&img, x as f64, y as f64);
+        let width = self.pixels.size().0;
+        for row in y..y + h {
+            let (a, b) = (row * width + x, row * width + x + w);
+            arr.subarray(a as u32, b as u32)
+                .copy_from(&self.words[a..b]);
+        }
+        let [xf, yf, wf, hf] = [x as f64, y as f64, w as f64, h as f64];
+        let _ = self
+            .ctx
+            .put_image_data_with_dirty_x_and_dirty_y_and_dirty_width_and_dirty_height(
+                img, 0.0, 0.0, xf, yf, wf, hf,
+            );
         let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
         target.save();
         let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);

@@ -68,44 +68,83 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   await page.waitForFunction(() => document.getElementById('speed-note').textContent === '', null, { timeout: 20000 });
 });
 
-test('a swarm drawn in software shows every AUV where the engine has it', async () => {
-  // Past 1,024 discs a frame the page draws them into an image of its own (scene/pixels.rs); this
-  // reads the canvas back at each AUV's centre.
-  const agents = page.getByLabel('AUVs', { exact: true });
-  await agents.fill('3000');
-  await agents.press('Enter');
-  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
-  const s = await sharedScenario(page);
-  assert.equal(s.agents, 3000);
-  const positions = await page.evaluate(async () => {
-    const { app } = await import('./engine.js');
-    const rows = app.pg.trajectoryCsv().trim().split('\n');
-    const last = rows[rows.length - 1].split(',')[0];
-    return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
-  });
-  assert.equal(positions.length, 3000);
-  const box = await page.locator('#world').boundingBox();
-  const points = [];
-  for (const [x, y] of positions) {
-    const at = await toPage(page, s, x, y);
-    points.push([at.x - box.x, at.y - box.y]);
-  }
-  // The world's top-left corner (no AUV, obstacle or goal near it) gives the water's colour.
-  const corner = await toPage(page, s, s.bounds.min[0] + 0.5, s.bounds.max[1] - 0.5);
-  points.push([corner.x - box.x, corner.y - box.y]);
-  const colours = await page.evaluate(async (points) => {
+/** The AUVs' positions at the last logged tick, metres. */
+const positions = (p) => p.evaluate(async () => {
+  const { app } = await import('./engine.js');
+  const rows = app.pg.trajectoryCsv().trim().split('\n');
+  const last = rows[rows.length - 1].split(',')[0];
+  return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
+});
+
+/**
+ * The colours ("r,g,b,a") of the world canvas's pixels within `reach` pixels of each AUV's centre
+ * (a square block), and the water's colour at the world's top-right corner (where the goal's side
+ * of the paper's world is empty).
+ */
+async function around(p, s, reach) {
+  // One mapping from metres to the canvas's CSS pixels (View::fit, as toPage has it).
+  const box = await p.locator('#world').boundingBox();
+  const o = await toPage(p, s, s.bounds.min[0], s.bounds.max[1]);
+  const px = ([x, y]) => [o.x - box.x + (x - s.bounds.min[0]) * o.scale, o.y - box.y + (s.bounds.max[1] - y) * o.scale];
+  const centres = (await positions(p)).map(px);
+  const corner = px([s.bounds.max[0] - 0.5, s.bounds.max[1] - 0.5]);
+  return p.evaluate(async ([centres, corner, reach]) => {
     await new Promise((r) => requestAnimationFrame(r));
     const c = document.getElementById('world');
     const k = c.width / c.getBoundingClientRect().width;
-    const img = c.getContext('2d').getImageData(0, 0, c.width, c.height);
-    return points.map(([x, y]) => {
-      const i = (Math.floor(y * k) * c.width + Math.floor(x * k)) * 4;
+    // Read through a copy (the world's canvas is not one to read back from often).
+    const copy = document.createElement('canvas');
+    [copy.width, copy.height] = [c.width, c.height];
+    const g = copy.getContext('2d', { willReadFrequently: true });
+    g.drawImage(c, 0, 0);
+    const img = g.getImageData(0, 0, c.width, c.height);
+    const at = (x, y) => {
+      const i = (y * c.width + x) * 4;
       return Array.from(img.data.slice(i, i + 4)).join(',');
+    };
+    const blocks = centres.map(([x, y]) => {
+      const [cx, cy] = [Math.floor(x * k), Math.floor(y * k)];
+      const out = [];
+      for (let dy = -reach; dy <= reach; dy++) for (let dx = -reach; dx <= reach; dx++) out.push(at(cx + dx, cy + dy));
+      return out;
     });
-  }, points);
-  const water = colours.pop();
-  const shown = colours.filter((c) => c !== water && c !== '255,255,255,255' && c.endsWith(',255'));
-  // Neighbours' outlines may cover a centre here and there; nearly all must show an AUV's fill.
-  assert.ok(shown.length >= 0.9 * colours.length, `${shown.length} of ${colours.length} AUV centres drawn (water ${water})`);
-  assert.ok(new Set(shown).size >= 4, `the AUVs' colours: ${[...new Set(shown)].join(' ')}`);
+    return { blocks, water: at(Math.floor(corner[0] * k), Math.floor(corner[1] * k)) };
+  }, [centres, corner, reach]);
+}
+
+test('a swarm drawn in software shows every AUV where the engine has it, in its colour', async () => {
+  // Past 1,024 discs a frame the page draws them into an image of its own (scene/pixels.rs); 8 AUVs
+  // are drawn by the canvas itself, so they give the colours to expect, one of each of the
+  // palette's 8. Paused, so the AUVs stay where the log has them.
+  await play(page, false);
+  const agents = page.getByLabel('AUVs', { exact: true });
+  await agents.fill('8');
+  await agents.press('Enter');
+  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+  let s = await sharedScenario(page);
+  // Each AUV's fill: the commonest colour of the 5 × 5 pixels about its centre (its heading's
+  // whisker and its outline take a few).
+  const few = await around(page, s, 2);
+  const fill = few.blocks.map((b) => {
+    const n = new Map();
+    for (const c of b) n.set(c, (n.get(c) || 0) + 1);
+    return [...n.entries()].sort((a, b) => b[1] - a[1])[0][0];
+  });
+  assert.equal(new Set(fill).size, 8, `eight colours: ${fill.join(' ')}`);
+  assert.ok(!fill.includes(few.water));
+  await agents.fill('3000');
+  await agents.press('Enter');
+  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+  s = await sharedScenario(page);
+  assert.equal(s.agents, 3000);
+  // 2.5 px discs: their solid fill is the pixels about the centre.
+  const many = await around(page, s, 1);
+  assert.equal(many.blocks.length, 3000);
+  // AUV i wears colour i mod 8: those in the last four colours (drawn over the first four where a
+  // crowd overlaps) show the very colour the canvas drew for the AUV of that number.
+  const wearing = many.blocks.map((b, i) => [b, i % 8]).filter(([, k]) => k >= 4);
+  const same = wearing.filter(([b, k]) => b.includes(fill[k])).length;
+  assert.ok(same >= 0.9 * wearing.length, `${same} of ${wearing.length} AUVs in the canvas's colours`);
+  const drawn = many.blocks.filter((b) => b.some((c) => c !== many.water)).length;
+  assert.ok(drawn >= 0.99 * 3000, `${drawn} of 3000 AUVs drawn (water ${many.water})`);
 });
