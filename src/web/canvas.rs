@@ -136,11 +136,22 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
     );
 }
 
-/// Past this many discs in a scene, its discs are drawn in software ([`Pixels`]) and blitted: the
+/// Past this many discs in a scene, its discs (and the swarm's lines, [`SWARM_LAYERS`]) are drawn
+/// in software ([`Pixels`]) and blitted: the
 /// canvas's own fill of thousands of discs costs the browser's rasteriser far more (see
 /// `scene/pixels.rs`). Headless Chromium, 1,000 AUVs and their key points: 2.3–3.8 ms a frame
 /// drawn either way; 10,000: frames 67 ms apart through the canvas, 17 through the image.
 const PIXELS_ABOVE: usize = 1024;
+
+/// The layers whose plain lines a swarm's image takes too (the tracked AUVs' trails, the
+/// formation's edges, the AUVs' headings): a canvas strokes them slowly at that size, and drawing
+/// them in the image saves flushing it between the discs (10,000 AUVs: the trails and edges were
+/// about 8 ms of a 16 ms drawing).
+const SWARM_LAYERS: [crate::scene::Layer; 3] = [
+    crate::scene::Layer::Paths,
+    crate::scene::Layer::Formation,
+    crate::scene::Layer::Vehicles,
+];
 
 /// The image discs are drawn on in software and the offscreen canvas it goes through on its way to
 /// the page's canvas, kept from frame to frame (one per thread; the page has one).
@@ -277,15 +288,45 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
     for item in items {
         if let Some((sw, scale)) = swarm.as_mut() {
             let crossing = scene.clip.is_some() && item.layer.clipped() != clipped;
-            if let (Prim::Discs { centers, radius }, false) = (&item.prim, crossing) {
-                let st = &item.style;
-                let stroke = st.stroke.map(|c| (c, st.width * *scale));
-                let k = *scale;
-                sw.pixels
-                    .discs(centers.iter().map(|c| *c * k), radius * k, st.fill, stroke);
-                continue;
+            let (st, k) = (&item.style, *scale);
+            match (&item.prim, crossing) {
+                (Prim::Discs { centers, radius }, false) => {
+                    let stroke = st.stroke.map(|c| (c, st.width * k));
+                    let centers = centers.iter().map(|c| *c * k);
+                    sw.pixels.discs(centers, radius * k, st.fill, stroke);
+                    continue;
+                }
+                // The swarm's own lines (trails, the formation's edges, headings): plain strokes.
+                (Prim::Segments { points }, false)
+                    if SWARM_LAYERS.contains(&item.layer)
+                        && st.dash.is_none()
+                        && st.width <= 4.0 =>
+                {
+                    if let Some(c) = st.stroke {
+                        let segments = points.chunks_exact(2).map(|p| [p[0] * k, p[1] * k]);
+                        sw.pixels.segments(segments, st.width * k, c);
+                    }
+                    continue;
+                }
+                // The tracked AUVs' trails: plain polylines.
+                (Prim::Path { points, closed }, false)
+                    if SWARM_LAYERS.contains(&item.layer)
+                        && st.dash.is_none()
+                        && st.fill.is_none()
+                        && st.width <= 4.0 =>
+                {
+                    if let Some(c) = st.stroke {
+                        let close = closed.then(|| [points.last(), points.first()]);
+                        let closing = close
+                            .into_iter()
+                            .filter_map(|[a, b]| Some([*a? * k, *b? * k]));
+                        let segments = points.windows(2).map(|p| [p[0] * k, p[1] * k]);
+                        sw.pixels.segments(segments.chain(closing), st.width * k, c);
+                    }
+                    continue;
+                }
+                _ => sw.flush(ctx),
             }
-            sw.flush(ctx);
         }
         // Into and out of the clip (layers are in order: one run of clipped layers).
         if let Some([a, b]) = scene.clip {
