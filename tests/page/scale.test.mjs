@@ -42,12 +42,12 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   // 16× asks for 960 ticks a second; a tick of this swarm takes milliseconds, so the loop runs
   // what a frame's budget affords and says how far behind it is.
   await page.waitForFunction(() => /slower than real time: [0-9.]+×/.test(document.getElementById('speed-note').textContent), null, { timeout: 20000 });
-  // The page keeps answering, though not always within a frame: at this size the tick is 7–9 ms in
-  // wasm and the swarm's drawing 12–17 ms, and input measured 52–102 ms here (three rounds of 40
-  // probes; 100–203 before the swarm was drawn in software, README "Performance"). 300 ms is
+  // The page keeps answering: at this size the tick is 7–9 ms in wasm, the engine gets 16 ms of a
+  // frame at 16× and the swarm's drawing 12, and input measured 40–62 ms here (three rounds of 40
+  // probes; 100–203 before the swarm was drawn in software, README "Performance"). 200 ms is
   // "answers", with room for a slow machine.
   const wait = await inputWait(page);
-  assert.ok(wait < 300, `input answered within 300 ms while ${limit} AUVs run (${wait.toFixed(0)} ms)`);
+  assert.ok(wait < 200, `input answered within 200 ms while ${limit} AUVs run (${wait.toFixed(0)} ms)`);
   const t1 = await tick(page);
   assert.ok(t1 > t0 + 5, `the run goes on: tick ${t0} -> ${t1}`);
   // Every AUV is where the engine says, finite, inside the grown world.
