@@ -194,7 +194,7 @@ impl Pixels {
         if !len.is_finite() || len <= 1e-6 {
             return;
         }
-        // Swap axes so that x is the major one; `put` swaps back.
+        // Swap axes so that x is the major one (the pixel index swaps back).
         let steep = d.y.abs() > d.x.abs();
         let (a, b) = if steep {
             (Vec2::new(a.y, a.x), Vec2::new(b.y, b.x))
