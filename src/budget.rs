@@ -15,10 +15,10 @@
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
 //! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken);
 //! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 1 µs per
-//!   AUV (a swarm's AUVs, trails and key points are one item per colour, its discs drawn in software
-//!   past 1,024: 10,000 AUVs with trails and the virtual formation drew in 10.5–12.4 ms, 16,384 in
-//!   12.4–16.8, 1,000 in 1.8–3.4, the canvas's rasterising of the trails and edges counted, as the
-//!   blit makes it happen there; refitted from 0.4 µs, which left that out), 0.02 ms per obstacle with its Q* ring and
+//!   AUV (past 1,024 discs a swarm's discs and lines are drawn in software and blitted: 10,000 AUVs
+//!   with trails and the virtual formation drew in 9.8–10.0 ms, 16,384 in 11.5–11.7, 1,000 in
+//!   1.45–1.49; refitted from 0.4 µs, which left out the canvas's own rasterising, before the
+//!   software drawing the larger part of a swarm's frame), 0.02 ms per obstacle with its Q* ring and
 //!   0.5 µs more per polygon vertex (with the canvas calls of a path made in JS: 256 circles with
 //!   their rings drew in 4.8–5.0 ms, 256 polygons of 256 vertices in 30.3–30.6, a few AUVs; 50 and
 //!   133 ms before).
