@@ -139,8 +139,9 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
 /// Past this many discs in a scene, its discs (and the swarm's lines, [`SWARM_LAYERS`]) are drawn
 /// in software ([`Pixels`]) and blitted: the
 /// canvas's own fill of thousands of discs costs the browser's rasteriser far more (see
-/// `scene/pixels.rs`). Headless Chromium, 1,000 AUVs and their key points: 2.3–3.8 ms a frame
-/// drawn either way; 10,000: frames 67 ms apart through the canvas, 17 through the image.
+/// `scene/pixels.rs`). Headless Chromium, playing 1,000 AUVs with trails and the virtual formation:
+/// frames 2.3–3.8 ms of work through the canvas, 2.2–2.3 through the image; 10,000: frames 67 ms
+/// apart through the canvas, 17 through the image.
 const PIXELS_ABOVE: usize = 1024;
 
 /// The layers whose plain lines a swarm's image takes too (the tracked AUVs' trails, the
@@ -160,8 +161,7 @@ struct Swarm {
     canvas: web_sys::HtmlCanvasElement,
     ctx: Ctx,
     /// The image as straight RGBA (up to date in the rectangles flushed), and the same in JS with
-    /// the `ImageData` over it: kept, not made each frame (a new 3 MB image a frame kept the
-    /// garbage collector busy).
+    /// the `ImageData` over it: kept, not made each frame (a new 3 MB image a frame was garbage).
     words: Vec<u32>,
     js: Option<(js_sys::Uint32Array, web_sys::ImageData)>,
 }
@@ -186,8 +186,9 @@ impl Swarm {
         })
     }
 
-    /// Readies an image of the size of `target`'s canvas.
-    fn fit(&mut self, target: &Ctx) -> Option<(f64, f64)> {
+    /// Readies an image of the size of `target`'s canvas; the device pixels to a pixel of a scene
+    /// `scene_width` wide (the caller's transform is a scale for the device pixel ratio).
+    fn fit(&mut self, target: &Ctx, scene_width: f64) -> Option<f64> {
         let c = target.canvas()?;
         let (w, h) = (c.width(), c.height());
         if self.canvas.width() != w || self.canvas.height() != h {
@@ -204,7 +205,38 @@ impl Swarm {
             let words = js_sys::Uint32Array::new(&bytes.buffer());
             self.js = Some((words, img));
         }
-        Some((w as f64, h as f64))
+        Some(w as f64 / scene_width.max(1.0))
+    }
+
+    /// Draws `item` on the image, scaled by `k`, if it is what the image takes: discs, and the
+    /// swarm's plain lines ([`SWARM_LAYERS`]); false, and nothing drawn, for anything else.
+    fn take(&mut self, item: &crate::scene::Item, k: f64) -> bool {
+        let st = &item.style;
+        let line =
+            SWARM_LAYERS.contains(&item.layer) && st.dash.is_none() && st.width <= Pixels::MAX_LINE;
+        match (&item.prim, st.stroke) {
+            (Prim::Discs { centers, radius }, _) => {
+                let stroke = st.stroke.map(|c| (c, st.width * k));
+                let centers = centers.iter().map(|c| *c * k);
+                self.pixels.discs(centers, radius * k, st.fill, stroke);
+            }
+            (Prim::Segments { points }, Some(c)) if line => {
+                let segments = points.chunks_exact(2).map(|p| [p[0] * k, p[1] * k]);
+                self.pixels.segments(segments, st.width * k, c);
+            }
+            // The tracked AUVs' trails.
+            (Prim::Path { points, closed }, Some(c)) if line && st.fill.is_none() => {
+                let closing = match points[..] {
+                    [first, .., last] if *closed => Some([last * k, first * k]),
+                    _ => None,
+                };
+                let segments = points.windows(2).map(|p| [p[0] * k, p[1] * k]);
+                self.pixels
+                    .segments(segments.chain(closing), st.width * k, c);
+            }
+            _ => return false,
+        }
+        true
     }
 
     /// Draws what was drawn on the image onto `target` (in device pixels, inside its clip) and clears it.
@@ -223,13 +255,12 @@ impl Swarm {
             arr.subarray(a as u32, b as u32)
                 .copy_from(&self.words[a..b]);
         }
-        let [xf, yf, wf, hf] = [x as f64, y as f64, w as f64, h as f64];
+        let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
         let _ = self
             .ctx
             .put_image_data_with_dirty_x_and_dirty_y_and_dirty_width_and_dirty_height(
-                img, 0.0, 0.0, xf, yf, wf, hf,
+                img, 0.0, 0.0, x, y, w, h,
             );
-        let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
         target.save();
         let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         let _ = target
@@ -276,57 +307,19 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
             _ => 0,
         })
         .sum();
-    // The swarm's image, and the device pixels to a scene's pixel (the caller's transform is a
-    // scale for the device pixel ratio).
+    // The swarm's image, and the device pixels to a scene's pixel.
     let mut swarm = (disc_count > PIXELS_ABOVE)
         .then(|| SWARM.with(|s| s.borrow_mut().take()).or_else(Swarm::new))
         .flatten()
-        .and_then(|mut sw| {
-            let (w, _) = sw.fit(ctx)?;
-            Some((sw, w / scene.width.max(1.0)))
-        });
+        .and_then(|mut sw| Some((sw.fit(ctx, scene.width)?, sw)));
     for item in items {
-        if let Some((sw, scale)) = swarm.as_mut() {
+        if let Some((k, sw)) = swarm.as_mut() {
+            // What the image takes it draws; anything else (or the clip's edge) flushes it first.
             let crossing = scene.clip.is_some() && item.layer.clipped() != clipped;
-            let (st, k) = (&item.style, *scale);
-            match (&item.prim, crossing) {
-                (Prim::Discs { centers, radius }, false) => {
-                    let stroke = st.stroke.map(|c| (c, st.width * k));
-                    let centers = centers.iter().map(|c| *c * k);
-                    sw.pixels.discs(centers, radius * k, st.fill, stroke);
-                    continue;
-                }
-                // The swarm's own lines (trails, the formation's edges, headings): plain strokes.
-                (Prim::Segments { points }, false)
-                    if SWARM_LAYERS.contains(&item.layer)
-                        && st.dash.is_none()
-                        && st.width <= 4.0 =>
-                {
-                    if let Some(c) = st.stroke {
-                        let segments = points.chunks_exact(2).map(|p| [p[0] * k, p[1] * k]);
-                        sw.pixels.segments(segments, st.width * k, c);
-                    }
-                    continue;
-                }
-                // The tracked AUVs' trails: plain polylines.
-                (Prim::Path { points, closed }, false)
-                    if SWARM_LAYERS.contains(&item.layer)
-                        && st.dash.is_none()
-                        && st.fill.is_none()
-                        && st.width <= 4.0 =>
-                {
-                    if let Some(c) = st.stroke {
-                        let close = closed.then(|| [points.last(), points.first()]);
-                        let closing = close
-                            .into_iter()
-                            .filter_map(|[a, b]| Some([*a? * k, *b? * k]));
-                        let segments = points.windows(2).map(|p| [p[0] * k, p[1] * k]);
-                        sw.pixels.segments(segments.chain(closing), st.width * k, c);
-                    }
-                    continue;
-                }
-                _ => sw.flush(ctx),
+            if !crossing && sw.take(item, *k) {
+                continue;
             }
+            sw.flush(ctx);
         }
         // Into and out of the clip (layers are in order: one run of clipped layers).
         if let Some([a, b]) = scene.clip {
@@ -418,7 +411,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
             }
         }
     }
-    if let Some((mut sw, _)) = swarm {
+    if let Some((_, mut sw)) = swarm {
         sw.flush(ctx);
         SWARM.with(|s| *s.borrow_mut() = Some(sw));
     }

@@ -6,7 +6,10 @@ use crate::geometry::Vec2;
 use crate::scene::Color;
 
 impl Pixels {
-    /// Draws a line `width` pixels wide (at most 4) in `color` along each segment `[a, b]`, ends
+    /// The widest line [`Pixels::segments`] draws, pixels (wider ones are drawn this wide).
+    pub const MAX_LINE: f64 = 4.0;
+
+    /// Draws a line `width` pixels wide (at most [`Pixels::MAX_LINE`]) in `color` along each segment `[a, b]`, ends
     /// square, edges smoothed as the discs' are. Where two segments meet or cross, a translucent
     /// colour is laid twice (the canvas would lay a path's once). A segment with a coordinate that
     /// is not finite, or shorter than a millionth of a pixel, draws nothing.
@@ -19,7 +22,7 @@ impl Pixels {
         if width.is_nan() || width <= 0.0 {
             return;
         }
-        let w = width.min(4.0) as f32;
+        let w = width.min(Self::MAX_LINE) as f32;
         // The colour at each of 256 coverages, worked out once.
         let base = Premul::of(color);
         let shades: Vec<Cell> = (0..=255)
