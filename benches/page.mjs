@@ -28,9 +28,6 @@ const r = await page.evaluate(async () => ({
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   frame16k: await globalThis.shoalBench.frame(16384, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
-  // What a user sees: the page's own loop playing for 4 s (after 1 s to settle), the gaps between
-  // animation frames (the browser's painting included) and the long tasks, at 1x and 16x.
-  paced: Object.fromEntries([1000, 10000, 16384].flatMap((n) => [1, 16].map((speed) => [`${n} at ${speed}x`, null]))),
   // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
   // three, each after 10 ticks of warm-up.
   grid: Object.fromEntries([4, 64, 1024, 16384].flatMap((n) => [2, 20].map((m) => {
@@ -40,9 +37,13 @@ const r = await page.evaluate(async () => ({
     return [`${n}/${m}`, best];
   }))),
 }));
-for (const key of Object.keys(r.paced)) {
-  const [n, speed] = key.split(/ at |x/).map(Number);
-  r.paced[key] = await page.evaluate(([n, speed]) => globalThis.shoalBench.paced(n, 4000, speed, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']), [n, speed]);
+// What a user sees: the page's own loop playing for 4 s (after 1 s to settle), the gaps between
+// animation frames (the browser's painting included) and the long tasks, at 1x and 16x.
+r.paced = {};
+for (const n of [1000, 10000, 16384]) {
+  for (const speed of [1, 16]) {
+    r.paced[`${n} at ${speed}x`] = await page.evaluate(([n, speed]) => globalThis.shoalBench.paced(n, 4000, speed, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']), [n, speed]);
+  }
 }
 // The software rasteriser for a swarm alone (scene/pixels.rs): 10,000 outlined discs a frame, best of 5.
 r.discs = await page.evaluate(async () => {

@@ -20,6 +20,14 @@ async function play(p, on) {
 
 const tick = (p) => p.evaluate(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK]; });
 
+/** The AUVs' positions at the last logged tick, metres. */
+const positions = (p) => p.evaluate(async () => {
+  const { app } = await import('./engine.js');
+  const rows = app.pg.trajectoryCsv().trim().split('\n');
+  const last = rows[rows.length - 1].split(',')[0];
+  return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
+});
+
 test('the most AUVs the core allows run in the page, slower than real time, and input keeps answering', async () => {
   const limit = await page.evaluate(async () => (await import('./pkg/shoal.js')).limits().agents);
   assert.ok(limit >= 10000, `the core's limit ${limit}`);
@@ -51,12 +59,7 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   const t1 = await tick(page);
   assert.ok(t1 > t0 + 5, `the run goes on: tick ${t0} -> ${t1}`);
   // Every AUV is where the engine says, finite, inside the grown world.
-  const ok = await page.evaluate(async () => {
-    const { app } = await import('./engine.js');
-    const rows = app.pg.trajectoryCsv().trim().split('\n');
-    const last = rows[rows.length - 1].split(',')[0];
-    return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
-  });
+  const ok = await positions(page);
   assert.equal(ok.length, limit);
   assert.ok(ok.every(([x, y]) => Number.isFinite(x) && Number.isFinite(y)));
   await page.screenshot({ path: `${SHOTS}swarm-${limit}.png` });
@@ -66,14 +69,6 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   await agents.press('Enter');
   await play(page, true);
   await page.waitForFunction(() => document.getElementById('speed-note').textContent === '', null, { timeout: 20000 });
-});
-
-/** The AUVs' positions at the last logged tick, metres. */
-const positions = (p) => p.evaluate(async () => {
-  const { app } = await import('./engine.js');
-  const rows = app.pg.trajectoryCsv().trim().split('\n');
-  const last = rows[rows.length - 1].split(',')[0];
-  return rows.filter((r) => r.startsWith(`${last},`)).map((r) => r.split(',').slice(2, 4).map(Number));
 });
 
 /**
