@@ -26,6 +26,17 @@ mod lines;
 use super::Color;
 use crate::geometry::Vec2;
 
+/// `⌈2³² / a⌉` for each alpha `a` (0 unused): un-premultiplying by a multiply and a shift.
+const INVERSE: [u64; 256] = {
+    let mut t = [0; 256];
+    let mut a = 1;
+    while a < 256 {
+        t[a] = (1u64 << 32).div_ceil(a as u64);
+        a += 1;
+    }
+    t
+};
+
 /// An RGBA image to draw discs and lines on, with the rectangle drawn on since it was last cleared.
 #[derive(Clone, Debug, Default)]
 pub struct Pixels {
@@ -36,6 +47,16 @@ pub struct Pixels {
     pre: Vec<u32>,
     /// `[x0, y0, x1, y1)` in pixels: all that is not transparent lies inside.
     dirty: Option<[usize; 4]>,
+}
+
+/// The straight RGBA of a premultiplied pixel of alpha 1 to 254: `round(v·255 / a)` a channel, by a
+/// multiply (`v·255 + a/2 < 2¹⁶`, so the error of the rounded-up reciprocal, under 2⁻¹⁶, never
+/// reaches the next multiple of `a`).
+fn straight(px: u32) -> u32 {
+    let a = px >> 24;
+    let inv = INVERSE[a as usize];
+    let c = |v: u32| ((u64::from((v & 255) * 255 + a / 2) * inv) >> 32) as u32;
+    c(px) | c(px >> 8) << 8 | c(px >> 16) << 16 | a << 24
 }
 
 /// A colour premultiplied by its alpha, each channel 0–1.
@@ -94,31 +115,27 @@ impl Pixels {
         }
     }
 
-    /// Writes the pixels of the rectangle `(x, y, width, height)` (as [`Pixels::dirty`] gives it;
-    /// clamped to the image) as straight RGBA words (red in the low byte) into `out`, an image of
-    /// this one's size, at their places; the rest of `out` is left as it was.
-    pub fn straight(&self, (x, y, w, h): (usize, usize, usize, usize), out: &mut [u32]) {
-        let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
-        let (x0, y0) = (x.min(x1), y.min(y1));
-        if out.len() < self.pre.len() {
+    /// Hands the image over as straight RGBA words (red in the low byte), as the web's `ImageData`
+    /// wants it: the rectangle drawn on (as [`Pixels::dirty`] gives it) is un-premultiplied in place
+    /// and `f` gets it with the whole image, row by row (outside the rectangle all is transparent);
+    /// then the image is cleared. Nothing when nothing was drawn. In place, the pixels left
+    /// transparent or opaque (most of a swarm's) are only read, and no second image is written.
+    pub fn hand_over(&mut self, f: impl FnOnce((usize, usize, usize, usize), &[u32])) {
+        let Some(rect @ (x, y, w, h)) = self.dirty() else {
             return;
-        }
-        for row in y0..y1 {
+        };
+        for row in y..y + h {
             let k = row * self.width;
-            for (&px, o) in self.pre[k + x0..k + x1]
-                .iter()
-                .zip(&mut out[k + x0..k + x1])
-            {
-                let a = px >> 24;
+            for px in &mut self.pre[k + x..k + x + w] {
+                let a = *px >> 24;
                 // Transparent and opaque pixels are the same either way.
-                *o = if a == 0 || a == 255 {
-                    px
-                } else {
-                    let c = |v: u32| ((v & 255) * 255 + a / 2) / a;
-                    c(px) | c(px >> 8) << 8 | c(px >> 16) << 16 | a << 24
-                };
+                if a != 0 && a != 255 {
+                    *px = straight(*px);
+                }
             }
         }
+        f(rect, &self.pre);
+        self.clear();
     }
 
     /// The rectangle drawn on since the last clear, as `(x, y, width, height)`; `None` when nothing was.
@@ -222,12 +239,60 @@ mod tests {
 
     /// The straight RGBA of pixel `(x, y)`.
     pub(super) fn at(p: &Pixels, x: usize, y: usize) -> [u8; 4] {
-        let mut out = vec![7; p.width * p.height];
-        p.straight((x, y, 1, 1), &mut out);
-        let k = y * p.width + x;
-        let mut others = out[..k].iter().chain(&out[k + 1..]);
-        assert!(others.all(|&w| w == 7), "only the rectangle is written");
-        out[k].to_le_bytes()
+        let px = p.pre[y * p.width + x];
+        let a = px >> 24;
+        if a == 0 || a == 255 { px } else { straight(px) }.to_le_bytes()
+    }
+
+    /// The hand-over gives the straight pixels at their places, transparent beyond the dirty box,
+    /// and leaves the image clear.
+    #[test]
+    fn hand_over_gives_the_straight_image_and_clears_it() {
+        let mut p = Pixels::new();
+        p.resize(40, 30);
+        p.discs(
+            [Vec2::new(12.0, 9.0)],
+            5.0,
+            Some(Color(200, 40, 10, 120)),
+            None,
+        );
+        p.discs(
+            [Vec2::new(20.0, 14.0)],
+            3.0,
+            Some(Color(0, 90, 250, 255)),
+            None,
+        );
+        let want: Vec<[u8; 4]> = (0..30)
+            .flat_map(|y| (0..40).map(move |x| (x, y)))
+            .map(|(x, y)| at(&p, x, y))
+            .collect();
+        let dirty = p.dirty();
+        let mut got = None;
+        p.hand_over(|rect, words| got = Some((rect, words.to_vec())));
+        let (rect, words) = got.expect("something was drawn");
+        assert_eq!(Some(rect), dirty);
+        let words: Vec<[u8; 4]> = words.iter().map(|w| w.to_le_bytes()).collect();
+        assert_eq!(words, want);
+        assert!(want.iter().any(|c| c[3] == 120) && want.iter().any(|c| c[3] == 255));
+        assert!(p.pre.iter().all(|&w| w == 0));
+        assert_eq!(p.dirty(), None);
+        let mut called = false;
+        p.hand_over(|_, _| called = true);
+        assert!(!called, "nothing drawn, nothing handed over");
+    }
+
+    /// The reciprocal's rounding equals the division's for every alpha and channel value.
+    #[test]
+    fn straight_divides_exactly() {
+        let div = |v: u32, a: u32| (v * 255 + a / 2) / a;
+        for a in 1..255u32 {
+            for v in 0..=a {
+                let (g, b) = (a - v, v / 2);
+                let got = straight(v | g << 8 | b << 16 | a << 24).to_le_bytes();
+                let want = [div(v, a), div(g, a), div(b, a), a].map(|c| c as u8);
+                assert_eq!(got, want, "a={a} v={v}");
+            }
+        }
     }
 
     /// The alpha drawn in all, in pixels' worth.

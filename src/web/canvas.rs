@@ -160,10 +160,6 @@ struct Swarm {
     pixels: Pixels,
     canvas: web_sys::HtmlCanvasElement,
     ctx: Ctx,
-    /// The image as straight RGBA (up to date in the rectangles flushed), and the same in JS with
-    /// the `ImageData` over it: kept, not made each frame (a new 3 MB image a frame was garbage).
-    words: Vec<u32>,
-    js: Option<(js_sys::Uint32Array, web_sys::ImageData)>,
 }
 
 thread_local! {
@@ -181,8 +177,6 @@ impl Swarm {
             pixels: Pixels::new(),
             canvas,
             ctx,
-            words: Vec::new(),
-            js: None,
         })
     }
 
@@ -196,15 +190,6 @@ impl Swarm {
             self.canvas.set_height(h);
         }
         self.pixels.resize(w as usize, h as usize);
-        let len = w as usize * h as usize;
-        if self.words.len() != len || self.js.is_none() {
-            self.words = vec![0; len];
-            let bytes = js_sys::Uint8ClampedArray::new_with_length(len as u32 * 4);
-            let img = web_sys::ImageData::new_with_js_u8_clamped_array_and_sh(&bytes, w, h).ok()?;
-            // The same memory as words (wasm and the web are little-endian: red first).
-            let words = js_sys::Uint32Array::new(&bytes.buffer());
-            self.js = Some((words, img));
-        }
         Some(w as f64 / scene_width.max(1.0))
     }
 
@@ -241,26 +226,34 @@ impl Swarm {
 
     /// Draws what was drawn on the image onto `target` (in device pixels, inside its clip) and clears it.
     fn flush(&mut self, target: &Ctx) {
-        let Some((x, y, w, h)) = self.pixels.dirty() else {
-            return;
-        };
-        self.pixels.straight((x, y, w, h), &mut self.words);
-        self.pixels.clear();
-        let Some((arr, img)) = &self.js else {
-            return;
-        };
-        let width = self.pixels.size().0;
-        for row in y..y + h {
-            let (a, b) = (row * width + x, row * width + x + w);
-            arr.subarray(a as u32, b as u32)
-                .copy_from(&self.words[a..b]);
-        }
-        let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
-        let _ = self
-            .ctx
-            .put_image_data_with_dirty_x_and_dirty_y_and_dirty_width_and_dirty_height(
-                img, 0.0, 0.0, x, y, w, h,
+        use wasm_bindgen::JsCast;
+        let (width, height) = self.pixels.size();
+        let ctx = &self.ctx;
+        let mut drawn = None;
+        self.pixels.hand_over(|(x, y, w, h), words| {
+            // A view of wasm's memory, made and used before anything could grow (and detach) it:
+            // the image goes to the canvas without a copy into JS.
+            let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+            let view = js_sys::Uint8ClampedArray::new_with_byte_offset_and_length(
+                &memory.buffer(),
+                words.as_ptr() as u32,
+                4 * words.len() as u32,
             );
+            let (width, height) = (width as u32, height as u32);
+            let Ok(img) =
+                web_sys::ImageData::new_with_js_u8_clamped_array_and_sh(&view, width, height)
+            else {
+                return;
+            };
+            let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
+            let _ = ctx.put_image_data_with_dirty_x_and_dirty_y_and_dirty_width_and_dirty_height(
+                &img, 0.0, 0.0, x, y, w, h,
+            );
+            drawn = Some([x, y, w, h]);
+        });
+        let Some([x, y, w, h]) = drawn else {
+            return;
+        };
         target.save();
         let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         let _ = target
