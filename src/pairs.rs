@@ -38,6 +38,9 @@ pub struct PairGrid {
     xs: Vec<f64>,
     ys: Vec<f64>,
     ids: Vec<u32>,
+    /// The cell (row, column) of each AUV, then of each sorted AUV.
+    cell_rc: Vec<(u32, u32)>,
+    cells: Vec<(u32, u32)>,
     /// The pairs closer than the cut-off of the last [`PairGrid::find`], in a fixed order.
     pub pairs: Vec<Pair>,
 }
@@ -62,37 +65,34 @@ impl PairGrid {
             }
             return;
         }
-        let (cols, rows) = self.build(positions, cut);
+        let cols = self.build(positions, cut);
         let (xs, ys, ids, start) = (&self.xs, &self.ys, &self.ids, &self.start);
+        let rows = (start.len() - 1) / cols;
         let pairs = &mut self.pairs;
-        for r in 0..rows {
-            for c in 0..cols {
-                let k = r * cols + c;
-                let (a0, a1) = (start[k] as usize, start[k + 1] as usize);
-                if a0 == a1 {
-                    continue;
-                }
-                // The rest of this cell and the next one in the row: one run.
-                let row_end = start[k + 1 + usize::from(c + 1 < cols)] as usize;
-                // The three cells below (fewer at the edges): one run.
-                let (b0, b1) = if r + 1 < rows {
-                    let k0 = (r + 1) * cols + c.saturating_sub(1);
-                    let k1 = (r + 1) * cols + (c + 1).min(cols - 1);
-                    (start[k0] as usize, start[k1 + 1] as usize)
-                } else {
-                    (0, 0)
-                };
-                for a in a0..a1 {
-                    let here = (xs[a], ys[a], ids[a]);
-                    scan(pairs, here, (xs, ys, ids), a + 1..row_end, cut2);
-                    scan(pairs, here, (xs, ys, ids), b0..b1, cut2);
-                }
-            }
+        // The sorted AUVs in order: cell by cell in row-major order, as the runs are laid out, so
+        // the empty cells cost nothing.
+        for (a, &(r, c)) in self.cells.iter().enumerate() {
+            let (r, c) = (r as usize, c as usize);
+            let k = r * cols + c;
+            // The rest of this cell and the next one in the row: one run.
+            let row_end = start[k + 1 + usize::from(c + 1 < cols)] as usize;
+            // The three cells below (fewer at the edges): one run.
+            let (b0, b1) = if r + 1 < rows {
+                let k0 = (r + 1) * cols + c.saturating_sub(1);
+                let k1 = (r + 1) * cols + (c + 1).min(cols - 1);
+                (start[k0] as usize, start[k1 + 1] as usize)
+            } else {
+                (0, 0)
+            };
+            let here = (xs[a], ys[a], ids[a]);
+            scan(pairs, here, (xs, ys, ids), a + 1..row_end, cut2);
+            scan(pairs, here, (xs, ys, ids), b0..b1, cut2);
         }
     }
 
-    /// Sorts `positions` into cells at least `cut` wide; returns the columns and rows.
-    fn build(&mut self, positions: &[Vec2], cut: f64) -> (usize, usize) {
+    /// Sorts `positions` into cells at least `cut` wide; returns the columns (`start` has a
+    /// slot more than the cells).
+    fn build(&mut self, positions: &[Vec2], cut: f64) -> usize {
         let n = positions.len();
         let (mut lo, mut hi) = (positions[0], positions[0]);
         for p in positions {
@@ -108,6 +108,7 @@ impl PairGrid {
         let cols = (ext.x / cell) as usize + 1;
         let rows = (ext.y / cell) as usize + 1;
         self.cell_of.clear();
+        self.cell_rc.clear();
         self.start.clear();
         self.start.resize(cols * rows + 1, 0);
         for p in positions {
@@ -115,10 +116,14 @@ impl PairGrid {
             let r = (((p.y - lo.y) / cell) as usize).min(rows - 1);
             let k = r * cols + c;
             self.cell_of.push(k as u32);
+            self.cell_rc.push((r as u32, c as u32));
             self.start[k + 1] += 1;
         }
-        for k in 0..cols * rows {
-            self.start[k + 1] += self.start[k];
+        // A running total (not `start[k + 1] += start[k]`, which waits on the store before it).
+        let mut total = 0;
+        for s in &mut self.start {
+            total += *s;
+            *s = total;
         }
         self.fill.clone_from(&self.start);
         for v in [&mut self.xs, &mut self.ys] {
@@ -127,14 +132,17 @@ impl PairGrid {
         }
         self.ids.clear();
         self.ids.resize(n, 0);
+        self.cells.clear();
+        self.cells.resize(n, (0, 0));
         for (i, &k) in self.cell_of.iter().enumerate() {
             let slot = self.fill[k as usize] as usize;
             self.fill[k as usize] += 1;
             self.xs[slot] = positions[i].x;
             self.ys[slot] = positions[i].y;
             self.ids[slot] = i as u32;
+            self.cells[slot] = self.cell_rc[i];
         }
-        (cols, rows)
+        cols
     }
 }
 
