@@ -14,7 +14,8 @@
 //! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`: the paper preset with 1,024 and
 //!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
 //!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
-//! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken);
+//! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken; 1.2 to 1.5 since the
+//!   browser build is opt-level "s", so the model errs high);
 //! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 1 µs per
 //!   AUV (past 1,024 discs a swarm's discs and lines are drawn in software and blitted: 10,000 AUVs
 //!   with trails and the virtual formation drew in 9.8–10.0 ms, 16,384 in 11.5–11.7, 1,000 in
