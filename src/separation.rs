@@ -19,8 +19,9 @@
 //!    other, is kept, so two AUVs meeting head-on go round each other instead of locking); a
 //!    corrected step goes through the obstacle guard again;
 //! 2. exactly: a pair whose hulls still end closer than `e_min`, and closer than they began, has the
-//!    steps that close it halved (from where they began), up to four times, then cancelled; in a crowd where pairs
-//!    still close after four more rounds, the whole tick's steps are cancelled. A shorter step along
+//!    steps that close it halved (from where they began), up to four times, then cancelled, round
+//!    after round until no pair closes: an AUV stopped can stop the one behind it, so a queue stops
+//!    from its front back, and the rest of the crowd moves on. A shorter step along
 //!    the same direction stays clear of convex obstacles (the obstacle guard's bound holds along the
 //!    whole step), so this pass never pushes an AUV into one.
 //!
@@ -214,9 +215,12 @@ impl Separation {
         }
         // 2. Exactly: a pair that still ends closer than e_min, and closer than it began, has both
         //    steps halved, up to four times; then the steps of the pairs still closing are
-        //    cancelled, for up to four rounds; if a pair is closing still (a dense crowd), every
-        //    step of the tick is cancelled: then each pair is exactly as far apart as it began. The
-        //    work is bounded: at most nine passes over the pairs.
+        //    cancelled, round after round, until none closes. Every round from the fifth on stops
+        //    at least one more AUV for good (a closing pair has an AUV whose own step closes it, or
+        //    both give way, and a pair of two stopped AUVs is as far apart as it began), so the
+        //    rounds end within 4 + n; each looks only at the pairs of the AUVs the round before
+        //    moved. (Until issue 11's fourth stop every step of the tick was cancelled after nine
+        //    rounds: a forming swarm of 1,024 stood still in 1,451 of its first 2,010 ticks.)
         //    Only pairs close at the start can end close (no AUV moves more than v_max): the
         //    candidates found in pass 1 are all the exact pass looks at.
         //    A pair neither of whose AUVs the last round moved is as it was then: not closing (had it
@@ -225,7 +229,8 @@ impl Separation {
         let limit2 = limit * limit;
         self.moved_in.clear();
         self.moved_in.resize(n, 0);
-        for round in 0..9u32 {
+        let rounds = 4 + n as u32 + 1;
+        for round in 0..rounds {
             let mut pairs = std::mem::take(&mut self.closing);
             pairs.clear();
             // (A plain loop: the size-optimised wasm build calls a filter's closure per pair.)
@@ -267,6 +272,7 @@ impl Separation {
                 return;
             }
         }
+        // Not reached (see above); kept so that the guard's promise does not rest on that alone.
         positions.copy_from_slice(before);
         velocities.iter_mut().for_each(|v| *v = Vec2::ZERO);
         self.scale.iter_mut().for_each(|s| *s = 0.0);
@@ -408,6 +414,108 @@ mod tests {
         g.compute(&before, &p);
         g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
+    }
+
+    /// A queue held at its front stops from the front back, link by link (here twenty links, in the
+    /// order least favourable to the first pass), and an AUV elsewhere keeps its step: the guard
+    /// stops whom it must, not the tick.
+    #[test]
+    fn a_queue_stops_from_its_front_back_and_the_rest_moves_on() {
+        let p = on();
+        let gap = 2.0 * p.auv_radius + p.sep_min_gap;
+        // AUV 0 at the back ... AUV 19 at the front (standing), each `gap` behind the next; AUV 20
+        // far off. All but the front step +x at v_max.
+        let mut before: Vec<Vec2> = (0..20).map(|k| Vec2::new(k as f64 * gap, 0.0)).collect();
+        before.push(Vec2::new(0.0, 40.0));
+        let step = |k: usize| {
+            if k == 19 {
+                Vec2::ZERO
+            } else {
+                Vec2::new(p.v_max, 0.0)
+            }
+        };
+        let mut v: Vec<Vec2> = (0..21).map(step).collect();
+        let mut x: Vec<Vec2> = (0..21).map(|k| before[k] + v[k]).collect();
+        let mut g = Separation::new();
+        g.compute(&before, &p);
+        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+        assert_eq!(
+            x[20],
+            before[20] + step(20),
+            "the AUV far off keeps its step"
+        );
+        for k in 0..20 {
+            assert!(
+                x[k].x <= before[k].x + 1e-12,
+                "AUV {k} of the queue stopped: {:?}",
+                x[k]
+            );
+        }
+        for k in 0..19 {
+            let d = x[k].distance(x[k + 1]);
+            assert!(d >= gap - 1e-12, "link {k}: {d}");
+        }
+    }
+
+    /// In random crowds with random steps the guard keeps its promise (no pair ends closer than
+    /// `2·r_auv + e_min` and closer than it began, none passes through another), and it stops no
+    /// AUV that has no close pair.
+    #[test]
+    fn in_any_crowd_no_pair_closes_in_and_the_lonely_keep_their_steps() {
+        let p = on();
+        let limit = 2.0 * p.auv_radius + p.sep_min_gap;
+        let mut rng = crate::rng::SimRng::new(11);
+        let mut g = Separation::new();
+        let mut stopped_some = false;
+        for case in 0..300 {
+            let n = [5usize, 40, 200][case % 3];
+            let side = [2.0, 6.0, 20.0][case % 3] * rng.range(0.8, 1.5);
+            let mut before: Vec<Vec2> = Vec::new();
+            while before.len() < n {
+                let c = Vec2::new(rng.range(0.0, side), rng.range(0.0, side));
+                if before.iter().all(|b| b.distance(c) >= limit) {
+                    before.push(c);
+                }
+                if before.len() < n && rng.range(0.0, 1.0) < 0.001 {
+                    break;
+                }
+            }
+            let n = before.len();
+            let mut v: Vec<Vec2> = (0..n)
+                .map(|_| {
+                    Vec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)).clamp_norm(1.0) * p.v_max
+                })
+                .collect();
+            let wanted = v.clone();
+            let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
+            g.compute(&before, &p);
+            g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+            let reach = guard_cut(&p);
+            for i in 0..n {
+                assert!(x[i].is_finite());
+                let lonely = (0..n).all(|j| j == i || before[i].distance(before[j]) >= reach);
+                if lonely {
+                    assert_eq!(v[i], wanted[i], "case {case}: AUV {i} has no close pair");
+                } else if v[i] != wanted[i] {
+                    stopped_some = true;
+                }
+                for j in i + 1..n {
+                    let (d, b) = (x[i].distance(x[j]), before[i].distance(before[j]));
+                    assert!(
+                        d >= limit || d >= b,
+                        "case {case}: pair {i},{j} from {b} to {d}"
+                    );
+                    assert!(
+                        !crossed(&before, &x, i, j, 2.0 * p.auv_radius),
+                        "case {case}: {i},{j} crossed"
+                    );
+                }
+            }
+        }
+        assert!(
+            stopped_some,
+            "the crowds were dense enough to need the guard"
+        );
     }
 
     /// The closest pair from this tick's list is the closest of all whenever it answers, for random
