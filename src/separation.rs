@@ -48,6 +48,13 @@ pub struct Separation {
     /// The candidate pairs of the last guard (close at the start of the tick).
     pairs: Vec<(u32, u32)>,
     closing: Vec<(u32, u32)>,
+    /// Each AUV's candidate pairs, as indices into `pairs` in ascending order: AUV k's are
+    /// `of_auv[of_start[k]..of_start[k + 1]]`.
+    of_start: Vec<u32>,
+    of_auv: Vec<u32>,
+    /// The AUVs the last round of the exact pass moved, and the pairs the next round looks at.
+    moved: Vec<u32>,
+    frontier: Vec<u32>,
     /// Whether `pairs` holds the last guard's candidates (for [`Separation::contacts`]).
     fresh: bool,
 }
@@ -225,20 +232,22 @@ impl Separation {
         //    candidates found in pass 1 are all the exact pass looks at.
         //    A pair neither of whose AUVs the last round moved is as it was then: not closing (had it
         //    been, the round would have moved one of them), so later rounds look only at the pairs
-        //    of the AUVs the round before moved.
+        //    of the AUVs the round before moved (from each AUV's list of pairs, in the pairs' order:
+        //    a queue of N held at its front takes N rounds, each of a few pairs).
         let limit2 = limit * limit;
         self.moved_in.clear();
         self.moved_in.resize(n, 0);
+        self.index_pairs(n);
+        self.frontier.clear();
+        self.frontier.extend(0..self.pairs.len() as u32);
         let rounds = 4 + n as u32 + 1;
         for round in 0..rounds {
             let mut pairs = std::mem::take(&mut self.closing);
             pairs.clear();
             // (A plain loop: the size-optimised wasm build calls a filter's closure per pair.)
-            for &(i, j) in &self.pairs {
+            for &q in &self.frontier {
+                let (i, j) = self.pairs[q as usize];
                 let (iu, ju) = (i as usize, j as usize);
-                if round > 0 && self.moved_in[iu] != round && self.moved_in[ju] != round {
-                    continue;
-                }
                 let d2 = positions[iu].distance_squared(positions[ju]);
                 let b2 = before[iu].distance_squared(before[ju]);
                 if d2 < limit2 && d2 < b2
@@ -264,18 +273,60 @@ impl Separation {
                     positions[k] = before[k] + v;
                     velocities[k] = v;
                     self.scale[k] = 0.0;
-                    self.moved_in[k] = round + 1;
+                    if self.moved_in[k] != round + 1 {
+                        self.moved_in[k] = round + 1;
+                        self.moved.push(k as u32);
+                    }
                 }
             }
             self.closing = pairs;
             if done {
                 return;
             }
+            // The next round's pairs: those of the AUVs this one moved, once each, in order.
+            self.frontier.clear();
+            for &k in &self.moved {
+                let k = k as usize;
+                let (a, b) = (self.of_start[k] as usize, self.of_start[k + 1] as usize);
+                self.frontier.extend_from_slice(&self.of_auv[a..b]);
+            }
+            self.moved.clear();
+            self.frontier.sort_unstable();
+            self.frontier.dedup();
         }
         // Not reached (see above); kept so that the guard's promise does not rest on that alone.
         positions.copy_from_slice(before);
         velocities.iter_mut().for_each(|v| *v = Vec2::ZERO);
         self.scale.iter_mut().for_each(|s| *s = 0.0);
+    }
+}
+
+impl Separation {
+    /// Lists each of the `n` AUVs' candidate pairs (`of_start`, `of_auv`) by a counting sort of
+    /// `pairs`, so each AUV's come in the pairs' order.
+    fn index_pairs(&mut self, n: usize) {
+        self.of_start.clear();
+        self.of_start.resize(n + 1, 0);
+        for &(i, j) in &self.pairs {
+            self.of_start[i as usize] += 1;
+            self.of_start[j as usize] += 1;
+        }
+        // Each AUV's end, then filled from the back: each list comes out in the pairs' order and
+        // each end falls back to its start.
+        let mut total = 0;
+        for s in &mut self.of_start[..n] {
+            total += *s;
+            *s = total;
+        }
+        self.of_start[n] = total;
+        self.of_auv.clear();
+        self.of_auv.resize(total as usize, 0);
+        for (q, &(i, j)) in self.pairs.iter().enumerate().rev() {
+            for k in [j as usize, i as usize] {
+                self.of_start[k] -= 1;
+                self.of_auv[self.of_start[k] as usize] = q as u32;
+            }
+        }
     }
 }
 
@@ -416,44 +467,46 @@ mod tests {
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
     }
 
-    /// A queue held at its front stops from the front back, link by link (here twenty links, in the
-    /// order least favourable to the first pass), and an AUV elsewhere keeps its step: the guard
-    /// stops whom it must, not the tick.
+    /// A queue held at its front stops from the front back, link by link (twenty links and two
+    /// thousand, in the order least favourable to the first pass: a round a link), and an AUV
+    /// elsewhere keeps its step: the guard stops whom it must, not the tick.
     #[test]
     fn a_queue_stops_from_its_front_back_and_the_rest_moves_on() {
         let p = on();
         let gap = 2.0 * p.auv_radius + p.sep_min_gap;
-        // AUV 0 at the back ... AUV 19 at the front (standing), each `gap` behind the next; AUV 20
-        // far off. All but the front step +x at v_max.
-        let mut before: Vec<Vec2> = (0..20).map(|k| Vec2::new(k as f64 * gap, 0.0)).collect();
-        before.push(Vec2::new(0.0, 40.0));
-        let step = |k: usize| {
-            if k == 19 {
-                Vec2::ZERO
-            } else {
-                Vec2::new(p.v_max, 0.0)
-            }
-        };
-        let mut v: Vec<Vec2> = (0..21).map(step).collect();
-        let mut x: Vec<Vec2> = (0..21).map(|k| before[k] + v[k]).collect();
         let mut g = Separation::new();
-        g.compute(&before, &p);
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
-        assert_eq!(
-            x[20],
-            before[20] + step(20),
-            "the AUV far off keeps its step"
-        );
-        for k in 0..20 {
-            assert!(
-                x[k].x <= before[k].x + 1e-12,
-                "AUV {k} of the queue stopped: {:?}",
-                x[k]
+        for len in [20, 2000] {
+            // AUV 0 at the back ... AUV len − 1 at the front (standing), each `gap` behind the next;
+            // AUV len far off. All but the front step +x at v_max.
+            let mut before: Vec<Vec2> = (0..len).map(|k| Vec2::new(k as f64 * gap, 0.0)).collect();
+            before.push(Vec2::new(0.0, 40.0));
+            let step = |k: usize| {
+                if k == len - 1 {
+                    Vec2::ZERO
+                } else {
+                    Vec2::new(p.v_max, 0.0)
+                }
+            };
+            let mut v: Vec<Vec2> = (0..=len).map(step).collect();
+            let mut x: Vec<Vec2> = (0..=len).map(|k| before[k] + v[k]).collect();
+            g.compute(&before, &p);
+            g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+            assert_eq!(
+                x[len],
+                before[len] + step(len),
+                "the AUV far off keeps its step"
             );
-        }
-        for k in 0..19 {
-            let d = x[k].distance(x[k + 1]);
-            assert!(d >= gap - 1e-12, "link {k}: {d}");
+            for k in 0..len {
+                assert!(
+                    x[k].x <= before[k].x + 1e-12,
+                    "AUV {k} of {len} stopped: {:?}",
+                    x[k]
+                );
+            }
+            for k in 0..len - 1 {
+                let d = x[k].distance(x[k + 1]);
+                assert!(d >= gap - 1e-12, "link {k} of {len}: {d}");
+            }
         }
     }
 
