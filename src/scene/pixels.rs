@@ -26,17 +26,6 @@ mod lines;
 use super::Color;
 use crate::geometry::Vec2;
 
-/// `⌈2³² / a⌉` for each alpha `a` (0 unused): un-premultiplying by a multiply and a shift.
-const INVERSE: [u64; 256] = {
-    let mut t = [0; 256];
-    let mut a = 1;
-    while a < 256 {
-        t[a] = (1u64 << 32).div_ceil(a as u64);
-        a += 1;
-    }
-    t
-};
-
 /// An RGBA image to draw discs and lines on, with the rectangle drawn on since it was last cleared.
 #[derive(Clone, Debug, Default)]
 pub struct Pixels {
@@ -49,10 +38,20 @@ pub struct Pixels {
     dirty: Option<[usize; 4]>,
 }
 
-/// The straight RGBA of a premultiplied pixel of alpha 1 to 254: `round(v·255 / a)` a channel, by a
-/// multiply (`v·255 + a/2 < 2¹⁶`, so the error of the rounded-up reciprocal, under 2⁻¹⁶, never
-/// reaches the next multiple of `a`).
+/// The straight RGBA of a premultiplied pixel: `round(v·255 / a)` a channel, by a multiply with the
+/// rounded-up reciprocal `⌈2³² / a⌉` and a shift (`v·255 + a/2 < 2¹⁶`, so its error, under 2⁻¹⁶,
+/// never reaches the next multiple of `a`). A transparent pixel (0 for 0) and an opaque one (the
+/// division by 255 is exact) come out as they were.
 fn straight(px: u32) -> u32 {
+    const INVERSE: [u64; 256] = {
+        let mut t = [0; 256];
+        let mut a = 1;
+        while a < 256 {
+            t[a] = (1u64 << 32).div_ceil(a as u64);
+            a += 1;
+        }
+        t
+    };
     let a = px >> 24;
     let inv = INVERSE[a as usize];
     let c = |v: u32| ((u64::from((v & 255) * 255 + a / 2) * inv) >> 32) as u32;
@@ -126,12 +125,10 @@ impl Pixels {
         };
         for row in y..y + h {
             let k = row * self.width;
+            // Every pixel, without a test for the translucent ones: a swarm's edges scatter them,
+            // and the test mispredicted (natively, 10,000 discs on 864 × 518: 1.3 -> 0.87 ms).
             for px in &mut self.pre[k + x..k + x + w] {
-                let a = *px >> 24;
-                // Transparent and opaque pixels are the same either way.
-                if a != 0 && a != 255 {
-                    *px = straight(*px);
-                }
+                *px = straight(*px);
             }
         }
         f(rect, &self.pre);
@@ -239,9 +236,7 @@ mod tests {
 
     /// The straight RGBA of pixel `(x, y)`.
     pub(super) fn at(p: &Pixels, x: usize, y: usize) -> [u8; 4] {
-        let px = p.pre[y * p.width + x];
-        let a = px >> 24;
-        if a == 0 || a == 255 { px } else { straight(px) }.to_le_bytes()
+        straight(p.pre[y * p.width + x]).to_le_bytes()
     }
 
     /// The hand-over gives the straight pixels at their places, transparent beyond the dirty box,
@@ -284,15 +279,20 @@ mod tests {
     /// The reciprocal's rounding equals the division's for every alpha and channel value.
     #[test]
     fn straight_divides_exactly() {
-        let div = |v: u32, a: u32| (v * 255 + a / 2) / a;
-        for a in 1..255u32 {
+        let div = |v: u32, a: u32| (v * 255 + a / 2) / a.max(1);
+        for a in 0..=255u32 {
             for v in 0..=a {
                 let (g, b) = (a - v, v / 2);
-                let got = straight(v | g << 8 | b << 16 | a << 24).to_le_bytes();
+                let px = v | g << 8 | b << 16 | a << 24;
+                let got = straight(px).to_le_bytes();
                 let want = [div(v, a), div(g, a), div(b, a), a].map(|c| c as u8);
                 assert_eq!(got, want, "a={a} v={v}");
+                if a == 255 {
+                    assert_eq!(straight(px), px, "opaque is as it was");
+                }
             }
         }
+        assert_eq!(straight(0), 0);
     }
 
     /// The alpha drawn in all, in pixels' worth.
