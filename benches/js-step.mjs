@@ -37,7 +37,7 @@ class JsWorld {
     Object.assign(this, {
       x: f(), y: f(), vx: f(), vy: f(), px: f(), py: f(), tx: f(), ty: f(), ox: f(), oy: f(),
       bx: f(), by: f(), err: f(), clr: f(), sx: f(), sy: f(), scale: f(), len: f(),
-      movedIn: new Uint32Array(n),
+      movedIn: new Uint32Array(n), moved: new Int32Array(n), ofStart: new Int32Array(n + 1),
     });
     start.positions.forEach(([x, y], i) => {
       this.x[i] = x; this.y[i] = y; this.px[i] = x; this.py[i] = y;
@@ -49,6 +49,7 @@ class JsWorld {
     this.obstacles = s.obstacles.map(prepare);
     this.near = { len: 0, idx: new Int32Array(64), d: new Float64Array(64), nx: new Float64Array(64), ny: new Float64Array(64) };
     this.pairs = new PairGrid(n);
+    this.ofAuv = new Int32Array(2 * this.pairs.cap); this.frontier = new Int32Array(2 * this.pairs.cap);
     this.forming = true;
     this.converged = 0;
     this.tick = 0;
@@ -246,12 +247,26 @@ class JsWorld {
     }
     movedIn.fill(0);
     const l2 = limit * limit;
-    for (let round = 0; round < 9; round++) {
+    // Rounds until no pair closes (as `separation.rs`); after the first, only the pairs of the AUVs
+    // the round before moved, from each AUV's list of pairs (a counting sort, in the pairs' order).
+    const { ofStart } = this;
+    const { ofAuv, frontier } = this;
+    ofStart.fill(0);
+    let fl = 0;
+    for (let k = 0; k < pr.len; k++) {
+      if (pr.d2[k] >= g2) continue;
+      ofStart[pr.i[k]]++; ofStart[pr.j[k]]++; frontier[fl++] = k;
+    }
+    let total = 0;
+    for (let k = 0; k < n; k++) { total += ofStart[k]; ofStart[k] = total; }
+    ofStart[n] = total;
+    for (let q = fl - 1; q >= 0; q--) { const k = frontier[q]; ofAuv[--ofStart[pr.j[k]]] = k; ofAuv[--ofStart[pr.i[k]]] = k; }
+    for (let round = 0; round < 5 + n; round++) {
       let closing = 0;
-      for (let k = 0; k < pr.len; k++) {
-        if (pr.d2[k] >= g2) continue;
+      this.movedLen = 0;
+      for (let f = 0; f < fl; f++) {
+        const k = frontier[f];
         const i = pr.i[k], j = pr.j[k];
-        if (round > 0 && movedIn[i] !== round && movedIn[j] !== round) continue;
         const d2 = sq(x[i] - x[j], y[i] - y[j]), b2 = sq(bx[i] - bx[j], by[i] - by[j]);
         if (!((d2 < l2 && d2 < b2) || (b2 >= twoR * twoR && crossed(this, i, j, twoR)))) continue;
         closing++;
@@ -262,6 +277,15 @@ class JsWorld {
         if (cj || !ci) this.giveWay(j, round);
       }
       if (closing === 0) return;
+      fl = 0;
+      for (let m = 0; m < this.movedLen; m++) {
+        const k = this.moved[m];
+        for (let a = ofStart[k]; a < ofStart[k + 1]; a++) frontier[fl++] = ofAuv[a];
+      }
+      const next = frontier.subarray(0, fl).sort();
+      let u = 0;
+      for (let a = 0; a < fl; a++) if (a === 0 || next[a] !== next[a - 1]) frontier[u++] = next[a];
+      fl = u;
     }
     x.set(bx); y.set(by); vx.fill(0); vy.fill(0); scale.fill(0);
   }
@@ -272,7 +296,8 @@ class JsWorld {
     const f = round < 4 ? 0.5 : 0;
     vx[k] = (x[k] - bx[k]) * f; vy[k] = (y[k] - by[k]) * f;
     x[k] = bx[k] + vx[k]; y[k] = by[k] + vy[k];
-    this.scale[k] = 0; this.movedIn[k] = round + 1;
+    this.scale[k] = 0;
+    if (this.movedIn[k] !== round + 1) { this.movedIn[k] = round + 1; this.moved[this.movedLen++] = k; }
   }
 
   measure() {

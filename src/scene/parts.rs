@@ -309,6 +309,11 @@ pub fn push_open_path(
 /// Most points drawn per path (longer histories are thinned evenly, keeping the last point).
 pub const MAX_PATH_POINTS: usize = 512;
 
+/// A path's points closer than this (pixels) to the point kept before are left out: at a swarm's
+/// scale a pixel holds many ticks of a trail (10,000 AUVs' view: the 64 tracked trails were 3 ms of
+/// a frame's drawing as steps of a fraction of a pixel each).
+pub const MIN_PIXELS_APART: f64 = 1.0;
+
 /// Most trail points a frame draws in all: a swarm's trails are thinned so that 10,000 of them cost
 /// what a few hundred do (each keeps at least [`MIN_TRAIL_POINTS`]).
 pub const MAX_TRAIL_POINTS: usize = 40_000;
@@ -333,14 +338,20 @@ pub fn push_thinned_path(scene: &mut Scene, view: &View, path: &[Vec2], style: S
     }
 }
 
-/// `path` thinned evenly to at most `max` points (the last kept), in pixels, clipped to the world:
-/// the runs inside it.
+/// `path` thinned evenly to at most `max` points (the last kept), in pixels, without points closer
+/// than [`MIN_PIXELS_APART`] to the point before, clipped to the world: the runs inside it.
 fn thinned_runs(view: &View, path: &[Vec2], max: usize) -> Vec<Vec<Vec2>> {
     let stride = path.len().div_ceil(max.max(2)).max(1);
-    let mut pts: Vec<Vec2> = path.iter().step_by(stride).map(|p| view.px(*p)).collect();
-    if let Some(last) = path.last() {
-        if (path.len() - 1) % stride != 0 {
-            pts.push(view.px(*last));
+    let mut pts: Vec<Vec2> = Vec::with_capacity(path.len() / stride + 2);
+    for p in path.iter().step_by(stride) {
+        let p = view.px(*p);
+        if pts.last().is_none_or(|l| l.distance_squared(p) >= MIN_PIXELS_APART.powi(2)) {
+            pts.push(p);
+        }
+    }
+    if let Some(last) = path.last().map(|p| view.px(*p)) {
+        if pts.last() != Some(&last) {
+            pts.push(last);
         }
     }
     // Clipped to the world: a trail that left it (a route round the edge, a drift) stops at it.
