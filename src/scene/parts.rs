@@ -345,7 +345,10 @@ fn thinned_runs(view: &View, path: &[Vec2], max: usize) -> Vec<Vec<Vec2>> {
     let mut pts: Vec<Vec2> = Vec::with_capacity(path.len() / stride + 2);
     for p in path.iter().step_by(stride) {
         let p = view.px(*p);
-        if pts.last().is_none_or(|l| l.distance_squared(p) >= MIN_PIXELS_APART.powi(2)) {
+        if pts
+            .last()
+            .is_none_or(|l| l.distance_squared(p) >= MIN_PIXELS_APART * MIN_PIXELS_APART)
+        {
             pts.push(p);
         }
     }
