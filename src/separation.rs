@@ -225,9 +225,9 @@ impl Separation {
         //    cancelled, round after round, until none closes. Every round from the fifth on stops
         //    at least one more AUV for good (a closing pair has an AUV whose own step closes it, or
         //    both give way, and a pair of two stopped AUVs is as far apart as it began), so the
-        //    rounds end within 4 + n; each looks only at the pairs of the AUVs the round before
-        //    moved. (Until issue 11's fourth stop every step of the tick was cancelled after nine
-        //    rounds: a forming swarm of 1,024 stood still in 1,451 of its first 2,010 ticks.)
+        //    rounds end within 4 + n. (Until issue 11's fourth stop every step of the tick was
+        //    cancelled after nine rounds: a forming swarm of 1,024 stood still in 1,451 of its
+        //    first 2,010 ticks.)
         //    Only pairs close at the start can end close (no AUV moves more than v_max): the
         //    candidates found in pass 1 are all the exact pass looks at.
         //    A pair neither of whose AUVs the last round moved is as it was then: not closing (had it
@@ -299,9 +299,7 @@ impl Separation {
         velocities.iter_mut().for_each(|v| *v = Vec2::ZERO);
         self.scale.iter_mut().for_each(|s| *s = 0.0);
     }
-}
 
-impl Separation {
     /// Lists each of the `n` AUVs' candidate pairs (`of_start`, `of_auv`) by a counting sort of
     /// `pairs`, so each AUV's come in the pairs' order.
     fn index_pairs(&mut self, n: usize) {
