@@ -52,13 +52,14 @@ export function updateEvents() {
 
 /** Every path length up to 8 AUVs; beyond, min, median and max (the full list expands below). */
 function pathSummary(lengths) {
-  const all = Array.from(lengths);
   const open = $('paths-all').open;
-  if (open) $('paths-list').textContent = all.map((l, i) => `${i + 1}: ${l.toFixed(1)}`).join('  ') + ' m';
-  if (all.length <= 8) return all.map((l) => l.toFixed(1)).join(' ') + ' m';
-  const sorted = all.slice().sort((a, b) => a - b);
+  if (open) $('paths-list').textContent = Array.from(lengths, (l, i) => `${i + 1}: ${l.toFixed(1)}`).join('  ') + ' m';
+  if (lengths.length <= 8) return Array.from(lengths, (l) => l.toFixed(1)).join(' ') + ' m';
+  // A typed array sorts by value natively (a JS array with a comparator took most of this
+  // panel's time at 10,000 AUVs).
+  const sorted = lengths.slice().sort();
   const mid = sorted[Math.floor(sorted.length / 2)];
-  return `min ${sorted[0].toFixed(1)}, median ${mid.toFixed(1)}, max ${sorted[sorted.length - 1].toFixed(1)} m over ${all.length} AUVs`;
+  return `min ${sorted[0].toFixed(1)}, median ${mid.toFixed(1)}, max ${sorted[sorted.length - 1].toFixed(1)} m over ${lengths.length} AUVs`;
 }
 
 /** The timeline slider follows the run (not while it is being dragged). */
