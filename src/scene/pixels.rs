@@ -126,7 +126,8 @@ impl Pixels {
         for row in y..y + h {
             let k = row * self.width;
             // Every pixel, without a test for the translucent ones: a swarm's edges scatter them,
-            // and the test mispredicted (natively, 10,000 discs on 864 × 518: 1.3 -> 0.87 ms).
+            // and the test cost more than the multiply (natively, 10,000 discs on 864 × 518: 1.3 ->
+            // 0.87 ms).
             for px in &mut self.pre[k + x..k + x + w] {
                 *px = straight(*px);
             }
