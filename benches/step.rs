@@ -1,5 +1,6 @@
 //! The engine's step cost (ARCHITECTURE.md, "Budgets"): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
-//! 20 obstacles, the paper scenario from start to arrival, and the page's software rasteriser for a swarm. Run with `cargo bench`; criterion
+//! 20 obstacles, the paper scenario from start to arrival, the page's software rasteriser for a swarm, and the pair guard's
+//! longest queue. Run with `cargo bench`; criterion
 //! reports time per step and, through the element throughput, AUV-steps per second.
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
@@ -109,5 +110,33 @@ fn discs(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, step, pso_alone, paper, discs);
+/// The pair guard's worst case for its rounds: a queue of 16,384 AUVs a hull gap apart, all stepping
+/// forward but the front one, in the order least favourable to its first pass, so the exact pass
+/// stops it one link a round (`separation.rs`: each round reads only the moved AUVs' pairs).
+fn queue(c: &mut Criterion) {
+    use shoal::geometry::Vec2;
+    use shoal::separation::Separation;
+    let p = shoal::Params {
+        k_sep: 0.05,
+        separation_guard: true,
+        ..shoal::Params::default()
+    };
+    let n = 16_384;
+    let gap = 2.0 * p.auv_radius + p.sep_min_gap;
+    let before: Vec<Vec2> = (0..n).map(|k| Vec2::new(k as f64 * gap, 0.0)).collect();
+    let step = |k: usize| Vec2::new(if k + 1 == n { 0.0 } else { p.v_max }, 0.0);
+    let mut g = Separation::new();
+    c.bench_function("pair guard, a queue of 16,384 held at its front", |b| {
+        b.iter(|| {
+            let mut v: Vec<Vec2> = (0..n).map(step).collect();
+            let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
+            g.compute(&before, &p);
+            let none: &[shoal::obstacle::Prepared] = &[];
+            g.guard(&before, &mut x, &mut v, none, None, &p, &[]);
+            x
+        })
+    });
+}
+
+criterion_group!(benches, step, pso_alone, paper, discs, queue);
 criterion_main!(benches);
