@@ -117,8 +117,8 @@ impl Pixels {
     /// Hands the image over as straight RGBA words (red in the low byte), as the web's `ImageData`
     /// wants it: the rectangle drawn on (as [`Pixels::dirty`] gives it) is un-premultiplied in place
     /// and `f` gets it with the whole image, row by row (outside the rectangle all is transparent);
-    /// then the image is cleared. Nothing when nothing was drawn. In place, the pixels left
-    /// transparent or opaque (most of a swarm's) are only read, and no second image is written.
+    /// then the image is cleared. Nothing when nothing was drawn. In place: no second image is
+    /// written.
     pub fn hand_over(&mut self, f: impl FnOnce((usize, usize, usize, usize), &[u32])) {
         let Some(rect @ (x, y, w, h)) = self.dirty() else {
             return;
@@ -240,24 +240,19 @@ mod tests {
         straight(p.pre[y * p.width + x]).to_le_bytes()
     }
 
+    /// A disc filled with `color`, without an outline.
+    fn fill(p: &mut Pixels, (x, y): (f64, f64), r: f64, color: Color) {
+        p.discs([Vec2::new(x, y)], r, Some(color), None);
+    }
+
     /// The hand-over gives the straight pixels at their places, transparent beyond the dirty box,
     /// and leaves the image clear.
     #[test]
     fn hand_over_gives_the_straight_image_and_clears_it() {
         let mut p = Pixels::new();
         p.resize(40, 30);
-        p.discs(
-            [Vec2::new(12.0, 9.0)],
-            5.0,
-            Some(Color(200, 40, 10, 120)),
-            None,
-        );
-        p.discs(
-            [Vec2::new(20.0, 14.0)],
-            3.0,
-            Some(Color(0, 90, 250, 255)),
-            None,
-        );
+        fill(&mut p, (12.0, 9.0), 5.0, Color(200, 40, 10, 120));
+        fill(&mut p, (20.0, 14.0), 3.0, Color(0, 90, 250, 255));
         let want: Vec<[u8; 4]> = (0..30)
             .flat_map(|y| (0..40).map(move |x| (x, y)))
             .map(|(x, y)| at(&p, x, y))
@@ -305,18 +300,8 @@ mod tests {
     fn translucent_colours_blend_source_over() {
         let mut p = Pixels::new();
         p.resize(10, 10);
-        p.discs(
-            [Vec2::new(5.0, 5.0)],
-            4.0,
-            Some(Color(0, 0, 255, 255)),
-            None,
-        );
-        p.discs(
-            [Vec2::new(5.0, 5.0)],
-            4.0,
-            Some(Color(255, 0, 0, 128)),
-            None,
-        );
+        fill(&mut p, (5.0, 5.0), 4.0, Color(0, 0, 255, 255));
+        fill(&mut p, (5.0, 5.0), 4.0, Color(255, 0, 0, 128));
         let c = at(&p, 5, 5);
         assert_eq!(c[3], 255);
         assert!(
@@ -326,12 +311,7 @@ mod tests {
         // Over nothing, a translucent colour keeps its colour and its alpha.
         let mut q = Pixels::new();
         q.resize(10, 10);
-        q.discs(
-            [Vec2::new(5.0, 5.0)],
-            4.0,
-            Some(Color(10, 20, 30, 100)),
-            None,
-        );
+        fill(&mut q, (5.0, 5.0), 4.0, Color(10, 20, 30, 100));
         // (to within the byte the premultiplied store rounds to)
         let c = at(&q, 5, 5);
         assert_eq!(c[3], 100);

@@ -141,26 +141,22 @@ mod tests {
 
     #[test]
     fn a_one_pixel_line_on_a_pixel_row_fills_that_row_alone() {
-        let mut p = Pixels::new();
-        p.resize(20, 20);
-        p.segments(
-            [[Vec2::new(2.0, 7.5), Vec2::new(17.0, 7.5)]],
-            1.0,
-            Color::rgb(0, 0, 0),
-        );
+        // A black line one pixel wide from `a` to `b` on a clear 20 × 20 image.
+        let line = |a: (f64, f64), b: (f64, f64)| {
+            let mut p = Pixels::new();
+            p.resize(20, 20);
+            let (a, b) = (Vec2::new(a.0, a.1), Vec2::new(b.0, b.1));
+            p.segments([[a, b]], 1.0, Color::rgb(0, 0, 0));
+            p
+        };
+        let p = line((2.0, 7.5), (17.0, 7.5));
         for x in 3..17 {
             assert_eq!(at(&p, x, 7), [0, 0, 0, 255]);
             assert_eq!(at(&p, x, 6), [0; 4]);
             assert_eq!(at(&p, x, 8), [0; 4]);
         }
         // The same line standing up.
-        let mut q = Pixels::new();
-        q.resize(20, 20);
-        q.segments(
-            [[Vec2::new(7.5, 17.0), Vec2::new(7.5, 2.0)]],
-            1.0,
-            Color::rgb(0, 0, 0),
-        );
+        let q = line((7.5, 17.0), (7.5, 2.0));
         for y in 3..17 {
             assert_eq!(at(&q, 7, y), [0, 0, 0, 255]);
             assert_eq!(at(&q, 6, y), [0; 4]);
