@@ -154,12 +154,20 @@ const SWARM_LAYERS: [crate::scene::Layer; 3] = [
     crate::scene::Layer::Vehicles,
 ];
 
-/// The image discs are drawn on in software and the offscreen canvas it goes through on its way to
-/// the page's canvas, kept from frame to frame (one per thread; the page has one).
+/// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
+/// drawn onto another until the frame is painted, so writing that canvas again in the same frame
+/// copies its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs with a frame's
+/// four hand-overs (two drawings of two): 1.3–1.5 ms each through one canvas or two in turn, 0.2–0.4
+/// through four (so a drawing of two, or Compare's two of two, never writes a canvas twice a frame).
+const TURNS: usize = 4;
+
+/// The image discs are drawn on in software and the offscreen canvases it goes through on its way
+/// to the page's canvas, in turn ([`TURNS`]), kept from frame to frame (one per thread; the page has
+/// one).
 struct Swarm {
     pixels: Pixels,
-    canvas: web_sys::HtmlCanvasElement,
-    ctx: Ctx,
+    canvases: Vec<(web_sys::HtmlCanvasElement, Ctx)>,
+    turn: usize,
 }
 
 thread_local! {
@@ -170,13 +178,17 @@ impl Swarm {
     fn new() -> Option<Swarm> {
         use wasm_bindgen::JsCast;
         let doc = web_sys::window()?.document()?;
-        let canvas: web_sys::HtmlCanvasElement =
-            doc.create_element("canvas").ok()?.dyn_into().ok()?;
-        let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+        let mut canvases = Vec::with_capacity(TURNS);
+        for _ in 0..TURNS {
+            let canvas: web_sys::HtmlCanvasElement =
+                doc.create_element("canvas").ok()?.dyn_into().ok()?;
+            let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+            canvases.push((canvas, ctx));
+        }
         Some(Swarm {
             pixels: Pixels::new(),
-            canvas,
-            ctx,
+            canvases,
+            turn: 0,
         })
     }
 
@@ -185,9 +197,11 @@ impl Swarm {
     fn fit(&mut self, target: &Ctx, scene_width: f64) -> Option<f64> {
         let c = target.canvas()?;
         let (w, h) = (c.width(), c.height());
-        if self.canvas.width() != w || self.canvas.height() != h {
-            self.canvas.set_width(w);
-            self.canvas.set_height(h);
+        for (canvas, _) in &self.canvases {
+            if canvas.width() != w || canvas.height() != h {
+                canvas.set_width(w);
+                canvas.set_height(h);
+            }
         }
         self.pixels.resize(w as usize, h as usize);
         Some(w as f64 / scene_width.max(1.0))
@@ -228,7 +242,7 @@ impl Swarm {
     fn flush(&mut self, target: &Ctx) {
         use wasm_bindgen::JsCast;
         let (width, height) = self.pixels.size();
-        let ctx = &self.ctx;
+        let (canvas, ctx) = &self.canvases[self.turn];
         let mut drawn = None;
         self.pixels.hand_over(|(x, y, w, h), words| {
             // A view of wasm's memory, made and used before anything could grow (and detach) it:
@@ -254,11 +268,12 @@ impl Swarm {
         let Some([x, y, w, h]) = drawn else {
             return;
         };
+        self.turn = (self.turn + 1) % TURNS;
         target.save();
         let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         let _ = target
             .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
-                &self.canvas,
+                canvas,
                 x,
                 y,
                 w,
