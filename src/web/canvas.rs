@@ -208,16 +208,21 @@ impl Swarm {
     }
 
     /// Draws `item` on the image, scaled by `k`, if it is what the image takes: discs, and the
-    /// swarm's plain lines ([`SWARM_LAYERS`]); false, and nothing drawn, for anything else.
+    /// swarm's plain lines and circles ([`SWARM_LAYERS`]); false, and nothing drawn, for anything else.
     fn take(&mut self, item: &crate::scene::Item, k: f64) -> bool {
         let st = &item.style;
         let line =
             SWARM_LAYERS.contains(&item.layer) && st.dash.is_none() && st.width <= Pixels::MAX_LINE;
+        let stroke = st.stroke.map(|c| (c, st.width * k));
         match (&item.prim, st.stroke) {
             (Prim::Discs { centers, radius }, _) => {
-                let stroke = st.stroke.map(|c| (c, st.width * k));
                 let centers = centers.iter().map(|c| *c * k);
                 self.pixels.discs(centers, radius * k, st.fill, stroke);
+            }
+            // The goal's ring among the swarm's layers (drawn by the canvas, it flushed the image
+            // between the trails and the AUVs: a second hand-over a frame).
+            (Prim::Circle { center, radius }, _) if line => {
+                self.pixels.discs([*center * k], radius * k, st.fill, stroke);
             }
             (Prim::Segments { points }, Some(c)) if line => {
                 let segments = points.chunks_exact(2).map(|p| [p[0] * k, p[1] * k]);
