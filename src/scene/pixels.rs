@@ -18,10 +18,13 @@
 //! on it.
 //!
 //! The image and its hand-over are here; `discs.rs` draws discs (stamped from cells worked out once
-//! per look), `lines.rs` thin lines.
+//! per look), `lines.rs` thin lines, `swarm.rs` which of a scene's items the image takes.
 
 mod discs;
 mod lines;
+mod swarm;
+
+pub use swarm::SWARM_LAYERS;
 
 use super::Color;
 use crate::geometry::Vec2;

@@ -136,23 +136,13 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
     );
 }
 
-/// Past this many discs in a scene, its discs (and the swarm's lines, [`SWARM_LAYERS`]) are drawn
+/// Past this many discs in a scene, its discs (and the swarm's lines, [`crate::scene::SWARM_LAYERS`]) are drawn
 /// in software ([`Pixels`]) and blitted: the
 /// canvas's own fill of thousands of discs costs the browser's rasteriser far more (see
 /// `scene/pixels.rs`). Headless Chromium, playing 1,000 AUVs with trails and the virtual formation:
 /// frames 2.3–3.8 ms of work through the canvas, 2.2–2.3 through the image; 10,000: frames 67 ms
 /// apart through the canvas, 17 through the image.
 const PIXELS_ABOVE: usize = 1024;
-
-/// The layers whose plain lines a swarm's image takes too (the tracked AUVs' trails, the
-/// formation's edges, the AUVs' headings): a canvas strokes them slowly at that size, and drawing
-/// them in the image saves flushing it between the discs (10,000 AUVs: the trails and edges were
-/// about 8 ms of a 16 ms drawing).
-const SWARM_LAYERS: [crate::scene::Layer; 3] = [
-    crate::scene::Layer::Paths,
-    crate::scene::Layer::Formation,
-    crate::scene::Layer::Vehicles,
-];
 
 /// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
 /// drawn onto another until the frame is painted, so writing that canvas again in the same frame
@@ -207,42 +197,6 @@ impl Swarm {
         Some(w as f64 / scene_width.max(1.0))
     }
 
-    /// Draws `item` on the image, scaled by `k`, if it is what the image takes: discs, and the
-    /// swarm's plain lines and circles ([`SWARM_LAYERS`]); false, and nothing drawn, for anything else.
-    fn take(&mut self, item: &crate::scene::Item, k: f64) -> bool {
-        let st = &item.style;
-        let line =
-            SWARM_LAYERS.contains(&item.layer) && st.dash.is_none() && st.width <= Pixels::MAX_LINE;
-        let stroke = st.stroke.map(|c| (c, st.width * k));
-        match (&item.prim, st.stroke) {
-            (Prim::Discs { centers, radius }, _) => {
-                let centers = centers.iter().map(|c| *c * k);
-                self.pixels.discs(centers, radius * k, st.fill, stroke);
-            }
-            // The goal's ring among the swarm's layers (drawn by the canvas, it flushed the image
-            // between the trails and the AUVs: a second hand-over a frame).
-            (Prim::Circle { center, radius }, _) if line => {
-                self.pixels.discs([*center * k], radius * k, st.fill, stroke);
-            }
-            (Prim::Segments { points }, Some(c)) if line => {
-                let segments = points.chunks_exact(2).map(|p| [p[0] * k, p[1] * k]);
-                self.pixels.segments(segments, st.width * k, c);
-            }
-            // The tracked AUVs' trails.
-            (Prim::Path { points, closed }, Some(c)) if line && st.fill.is_none() => {
-                let closing = match points[..] {
-                    [first, .., last] if *closed => Some([last * k, first * k]),
-                    _ => None,
-                };
-                let segments = points.windows(2).map(|p| [p[0] * k, p[1] * k]);
-                self.pixels
-                    .segments(segments.chain(closing), st.width * k, c);
-            }
-            _ => return false,
-        }
-        true
-    }
-
     /// Draws what was drawn on the image onto `target` (in device pixels, inside its clip) and clears it.
     fn flush(&mut self, target: &Ctx) {
         use wasm_bindgen::JsCast;
@@ -278,15 +232,7 @@ impl Swarm {
         let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         let _ = target
             .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
-                canvas,
-                x,
-                y,
-                w,
-                h,
-                x,
-                y,
-                w,
-                h,
+                canvas, x, y, w, h, x, y, w, h,
             );
         target.restore();
     }
@@ -329,7 +275,7 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
         if let Some((k, sw)) = swarm.as_mut() {
             // What the image takes it draws; anything else (or the clip's edge) flushes it first.
             let crossing = scene.clip.is_some() && item.layer.clipped() != clipped;
-            if !crossing && sw.take(item, *k) {
+            if !crossing && sw.pixels.take(item, *k) {
                 continue;
             }
             sw.flush(ctx);
