@@ -1,7 +1,8 @@
-//! The engine's step cost (ARCHITECTURE.md, "Budgets"): ns per AUV-step for N = 4, 64, 1024, 16384 AUVs with 2 and
-//! 20 obstacles, the paper scenario from start to arrival, the page's software rasteriser for a swarm, and the pair guard's
-//! longest queue. Run with `cargo bench`; criterion
-//! reports time per step and, through the element throughput, AUV-steps per second.
+//! The engine's step cost (ARCHITECTURE.md, "Budgets"): ns per AUV-step for N = 4, 64, 1024,
+//! 16384 AUVs with 2 and 20 obstacles, the paper scenario from start to arrival, the page's software
+//! rasteriser for a swarm (10,000 discs, and the scene of 10,000 AUVs drawn on it), and the pair
+//! guard's longest queue. Run with `cargo bench`; criterion reports time per step and, through the
+//! element throughput, AUV-steps per second.
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -110,6 +111,35 @@ fn discs(c: &mut Criterion) {
     });
 }
 
+/// The page's drawing of 10,000 AUVs with their trails and the virtual formation, as far as it is
+/// the core's: the view built as a scene and the swarm's items drawn on its image
+/// (`scene::Pixels::take`) and handed over, on a world 984 × 590 pixels (the page's in
+/// `benches/page.mjs`). What the canvas does with the image, and the items it draws itself, are
+/// the browser's.
+fn swarm_image(c: &mut Criterion) {
+    let mut s = shoal::Session::new(preset("paper").expect("paper")).expect("session");
+    s.set_agents("10000").expect("10,000 AUVs");
+    s.resize(984.0, 590.0);
+    for o in ["rings", "field", "labels", "heat", "forces", "pso"] {
+        s.set_overlay(o, false).expect("overlay");
+    }
+    s.step(300);
+    let mut scene = shoal::scene::Scene::default();
+    let mut pixels = shoal::scene::Pixels::new();
+    pixels.resize(984, 590);
+    c.bench_function(
+        "10,000 AUVs: the scene and the swarm's image, a frame",
+        |b| {
+            b.iter(|| {
+                s.scene_into(&mut scene);
+                let taken = scene.items.iter().filter(|i| pixels.take(i, 1.0)).count();
+                pixels.hand_over(|_, words| assert!(!words.is_empty()));
+                taken
+            })
+        },
+    );
+}
+
 /// The pair guard's worst case for its rounds: a queue of 16,384 AUVs a hull gap apart, all stepping
 /// forward but the front one, in the order least favourable to its first pass, so the exact pass
 /// stops it one link a round (`separation.rs`: each round reads only the moved AUVs' pairs).
@@ -138,5 +168,5 @@ fn queue(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, step, pso_alone, paper, discs, queue);
+criterion_group!(benches, step, pso_alone, paper, discs, swarm_image, queue);
 criterion_main!(benches);
