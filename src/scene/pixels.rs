@@ -22,6 +22,7 @@
 
 mod discs;
 mod lines;
+mod strokes;
 mod swarm;
 
 pub use swarm::SWARM_LAYERS;
@@ -39,6 +40,8 @@ pub struct Pixels {
     pre: Vec<u32>,
     /// `[x0, y0, x1, y1)` in pixels: all that is not transparent lies inside.
     dirty: Option<[usize; 4]>,
+    /// The short segments' cells, kept from frame to frame (`strokes.rs`).
+    strokes: strokes::Strokes,
 }
 
 /// The straight RGBA of a premultiplied pixel: `round(v·255 / a)` a channel, by a multiply with the
@@ -188,6 +191,17 @@ impl Cell {
 
     /// Lays this cell over the premultiplied pixel `px` (source-over): `px · (255 − α) / 255 +
     /// cell`, a channel at a time, two channels to one multiply (each is 16 bits of the word wide).
+    #[inline(always)]
+    fn blend(self, px: &mut u32) {
+        let k = 255 - (self.0 >> 24);
+        let lanes = |d: u32| {
+            let x = d * k + 0x0080_0080;
+            ((x + ((x >> 8) & 0x00ff_00ff)) >> 8) & 0x00ff_00ff
+        };
+        let d = *px;
+        *px = self.0 + (lanes(d & 0x00ff_00ff) | (lanes((d >> 8) & 0x00ff_00ff) << 8));
+    }
+
     #[inline(always)]
     fn over(self, px: &mut u32) {
         let sa = self.0 >> 24;

@@ -23,80 +23,99 @@ impl Pixels {
             return;
         }
         let w = width.min(Self::MAX_LINE) as f32;
-        // The colour at each of 256 coverages, worked out once.
-        let base = Premul::of(color);
-        let shades: Vec<Cell> = (0..=255)
-            .map(|q| Cell::of(base.times(q as f32 / 255.0)))
-            .collect();
+        let shades = shades(color);
         for [a, b] in segments {
-            if a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite() {
+            let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+            if finite && !self.stroke(a, b, w, &shades) {
                 self.line(a, b, w, &shades);
             }
         }
     }
 
-    /// One segment of [`Pixels::segments`]: along its major axis a column (or row) at a time, the
-    /// pixels within half the width (and half a pixel) of the line, by their distance to it.
-    fn line(&mut self, a: Vec2, b: Vec2, w: f32, shades: &[Cell]) {
-        let d = b - a;
-        let len = d.length();
-        // (`len` is NaN or infinite only for coordinates near f64's limits: nothing to draw.)
-        if !len.is_finite() || len <= 1e-6 {
-            return;
-        }
-        // Swap axes so that x is the major one (the pixel index swaps back).
-        let steep = d.y.abs() > d.x.abs();
-        let (a, b) = if steep {
-            (Vec2::new(a.y, a.x), Vec2::new(b.y, b.x))
-        } else {
-            (a, b)
-        };
-        let (a, b) = if a.x <= b.x { (a, b) } else { (b, a) };
-        let (major, minor) = if steep {
-            (self.height, self.width)
-        } else {
-            (self.width, self.height)
-        };
-        let slope = (b.y - a.y) / (b.x - a.x).max(1e-12);
-        // Distance to the line per unit of minor-axis offset, and the reach in the minor axis.
-        let k = ((b.x - a.x) / len) as f32;
-        let half = w / 2.0 + 0.5;
-        let reach = (half / k) as f64;
-        let full = w.min(1.0);
-        let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64) as usize;
-        let (c0, c1) = (clamp(a.x.floor(), major), clamp(b.x.floor() + 1.0, major));
-        let (mut lo, mut hi) = (usize::MAX, 0);
-        let (mut mlo, mut mhi) = (usize::MAX, 0);
-        for c in c0..c1 {
-            // The line's minor coordinate at this column's centre (kept within the segment).
-            let x = (c as f64 + 0.5).clamp(a.x, b.x);
-            let y = a.y + (x - a.x) * slope;
-            let (r0, r1) = (
-                clamp((y - reach).floor(), minor),
-                clamp((y + reach).floor() + 1.0, minor),
-            );
-            for r in r0..r1 {
-                let dist = ((r as f64 + 0.5 - y).abs() as f32) * k;
-                let cover = (half - dist).clamp(0.0, full);
-                let q = (cover * 255.0 + 0.5) as usize;
-                if q == 0 {
-                    continue;
-                }
-                let at = if steep {
-                    c * self.width + r
-                } else {
-                    r * self.width + c
-                };
-                shades[q.min(255)].over(&mut self.pre[at]);
-                (lo, hi, mlo, mhi) = (lo.min(c), hi.max(c + 1), mlo.min(r), mhi.max(r + 1));
+    /// One segment of [`Pixels::segments`], walked ([`walk`]) and laid on the image.
+    pub(super) fn line(&mut self, a: Vec2, b: Vec2, w: f32, shades: &[Cell]) {
+        let width = self.width;
+        let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
+        let pre = &mut self.pre;
+        walk(a, b, w, (self.width, self.height), |x, y, q| {
+            shades[q as usize].blend(&mut pre[y * width + x]);
+            if q != 0 {
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x + 1), y1.max(y + 1));
             }
+        });
+        if x0 < x1 {
+            self.touch([x0, y0, x1, y1]);
         }
-        if lo < hi {
-            self.touch(if steep {
-                [mlo, lo, mhi, hi]
+    }
+}
+
+/// `color` at each of 256 coverages, worked out once for a call's segments.
+pub(super) fn shades(color: Color) -> Vec<Cell> {
+    let base = Premul::of(color);
+    (0..=255)
+        .map(|q| Cell::of(base.times(q as f32 / 255.0)))
+        .collect()
+}
+
+/// The pixels of a line `w` wide along `[a, b]` inside `[0, width) × [0, height)`, each given to
+/// `lay(x, y, q)` with its coverage `q` of 255: along the segment's major axis a column (or row) at
+/// a time, the pixels within half the width (and half a pixel) of the line, by their distance to
+/// it. Some of a column's pixels come with `q` 0 (the line misses them): laying a clear shade is a
+/// no-op, cheaper than a branch the rows' coverage makes unpredictable. Every distance is measured
+/// from `a`, so a segment moved by whole pixels covers the same pixels moved (`strokes.rs` keeps
+/// the cells of short ones by that).
+pub(super) fn walk(
+    a: Vec2,
+    b: Vec2,
+    w: f32,
+    (width, height): (usize, usize),
+    mut lay: impl FnMut(usize, usize, u32),
+) {
+    let d = b - a;
+    let len = d.length();
+    // (`len` is NaN or infinite only for coordinates near f64's limits: nothing to draw.)
+    if !len.is_finite() || len <= 1e-6 {
+        return;
+    }
+    // Swap axes so that x is the major one (the pixel swaps back).
+    let steep = d.y.abs() > d.x.abs();
+    let (a, b) = if steep {
+        (Vec2::new(a.y, a.x), Vec2::new(b.y, b.x))
+    } else {
+        (a, b)
+    };
+    let (a, b) = if a.x <= b.x { (a, b) } else { (b, a) };
+    let (major, minor) = if steep {
+        (height, width)
+    } else {
+        (width, height)
+    };
+    let slope = (b.y - a.y) / (b.x - a.x).max(1e-12);
+    // Distance to the line per unit of minor-axis offset, and the reach in the minor axis.
+    let k = ((b.x - a.x) / len) as f32;
+    let half = w / 2.0 + 0.5;
+    let reach = (half / k) as f64;
+    let full = w.min(1.0);
+    // `⌊v⌋` and `⌊v⌋ + 1` clamped to `[0, n]`, without a call to `floor` (natively a call):
+    // truncation is the floor of a non-negative `v`, and a negative one clamps to 0 either way.
+    let from = |v: f64, n: usize| (v.max(0.0) as usize).min(n);
+    let to = |v: f64, n: usize| ((v + 1.0).max(0.0) as usize).min(n);
+    for c in from(a.x, major)..to(b.x, major) {
+        // The line's minor offset from `a` at this column's centre (kept within the segment).
+        let rise = ((c as f64 + 0.5).clamp(a.x, b.x) - a.x) * slope;
+        let y = a.y + rise;
+        let r0 = from(y - reach, minor);
+        // The signed minor distance of row `r`'s centre from the line, a row further each step.
+        let mut dist = ((r0 as f64 + 0.5 - a.y) - rise) as f32;
+        for r in r0..to(y + reach, minor) {
+            let cover = (half - dist.abs() * k).clamp(0.0, full);
+            dist += 1.0;
+            let q = ((cover * 255.0 + 0.5) as u32).min(255);
+            if steep {
+                lay(r, c, q);
             } else {
-                [lo, mlo, hi, mhi]
-            });
+                lay(c, r, q);
+            }
         }
     }
 }
@@ -111,10 +130,13 @@ mod tests {
         let grey = Color::rgb(90, 90, 90);
         let mut rng = crate::rng::SimRng::new(5);
         for k in 0..200 {
-            let (a, b) = (
-                Vec2::new(rng.range(5.0, 95.0), rng.range(5.0, 95.0)),
-                Vec2::new(rng.range(5.0, 95.0), rng.range(5.0, 95.0)),
-            );
+            let a = Vec2::new(rng.range(5.0, 95.0), rng.range(5.0, 95.0));
+            // Every other one short (a stamped stroke, up to an eighth of a pixel off).
+            let b = if k % 2 == 0 {
+                Vec2::new(rng.range(5.0, 95.0), rng.range(5.0, 95.0))
+            } else {
+                a + Vec2::new(rng.range(-5.6, 5.6), rng.range(-5.6, 5.6))
+            };
             let w = [1.0, 1.4, 2.5][k % 3];
             let mut p = Pixels::new();
             p.resize(100, 100);
