@@ -131,10 +131,19 @@ impl Pixels {
         };
         for row in y..y + h {
             let k = row * self.width;
-            // Every pixel, without a test for the translucent ones: a swarm's edges scatter them,
-            // and the test cost more than the multiply (natively, 10,000 discs on 864 × 518: 1.3 ->
-            // 0.87 ms).
-            for px in &mut self.pre[k + x..k + x + w] {
+            // Four pixels at a time, skipped when all four are clear (the water between a swarm's
+            // AUVs and trails; natively, the core's drawing of 10,000 AUVs 3.82 -> 3.58 ms), and
+            // no test for the translucent ones: a swarm's edges scatter them, and a test a pixel
+            // cost more than the multiply (natively, 10,000 discs on 864 × 518: 1.3 -> 0.87 ms).
+            let mut quads = self.pre[k + x..k + x + w].chunks_exact_mut(4);
+            for q in &mut quads {
+                if q[0] | q[1] | q[2] | q[3] != 0 {
+                    for px in q {
+                        *px = straight(*px);
+                    }
+                }
+            }
+            for px in quads.into_remainder() {
                 *px = straight(*px);
             }
         }
@@ -191,8 +200,11 @@ impl Cell {
 
     /// Lays this cell over the premultiplied pixel `px` (source-over): `px · (255 − α) / 255 +
     /// cell`, a channel at a time, two channels to one multiply (each is 16 bits of the word wide).
+    /// No branch: the division is exact at both ends (an opaque cell gives itself, a clear one
+    /// leaves `px` as it was), and a test for those cost more than the multiply (natively, 10,000
+    /// discs a frame: 1.99 -> 1.73 ms without it).
     #[inline(always)]
-    fn blend(self, px: &mut u32) {
+    fn over(self, px: &mut u32) {
         let k = 255 - (self.0 >> 24);
         let lanes = |d: u32| {
             let x = d * k + 0x0080_0080;
@@ -200,22 +212,6 @@ impl Cell {
         };
         let d = *px;
         *px = self.0 + (lanes(d & 0x00ff_00ff) | (lanes((d >> 8) & 0x00ff_00ff) << 8));
-    }
-
-    #[inline(always)]
-    fn over(self, px: &mut u32) {
-        let sa = self.0 >> 24;
-        if sa == 255 {
-            *px = self.0;
-        } else if sa != 0 {
-            let k = 255 - sa;
-            let lanes = |d: u32| {
-                let x = d * k + 0x0080_0080;
-                ((x + ((x >> 8) & 0x00ff_00ff)) >> 8) & 0x00ff_00ff
-            };
-            let d = *px;
-            *px = self.0 + (lanes(d & 0x00ff_00ff) | (lanes((d >> 8) & 0x00ff_00ff) << 8));
-        }
     }
 }
 

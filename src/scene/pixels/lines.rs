@@ -38,7 +38,7 @@ impl Pixels {
         let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
         let pre = &mut self.pre;
         walk(a, b, w, (self.width, self.height), |x, y, q| {
-            shades[q as usize].blend(&mut pre[y * width + x]);
+            shades[q as usize].over(&mut pre[y * width + x]);
             if q != 0 {
                 (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x + 1), y1.max(y + 1));
             }

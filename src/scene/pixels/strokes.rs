@@ -135,7 +135,7 @@ impl Pixels {
             // Wholly inside: no cell needs a test, and the box is the stroke's.
             for &cell in cells {
                 let (x, y) = offset(cell);
-                shades[(cell >> 16) as usize].blend(&mut self.pre[(y * width + x) as usize]);
+                shades[(cell >> 16) as usize].over(&mut self.pre[(y * width + x) as usize]);
             }
             self.touch([x0, y0, x1, y1].map(|v| v as usize));
         } else {
@@ -144,7 +144,7 @@ impl Pixels {
             for &cell in cells {
                 let (x, y) = offset(cell);
                 if x >= 0 && y >= 0 && x < width && y < height {
-                    shades[(cell >> 16) as usize].blend(&mut self.pre[(y * width + x) as usize]);
+                    shades[(cell >> 16) as usize].over(&mut self.pre[(y * width + x) as usize]);
                     area = [
                         area[0].min(x),
                         area[1].min(y),
