@@ -42,6 +42,8 @@ pub struct Pixels {
     dirty: Option<[usize; 4]>,
     /// The short segments' cells, kept from frame to frame (`strokes.rs`).
     strokes: strokes::Strokes,
+    /// The small discs' stamps by their look, kept from frame to frame (`discs.rs`).
+    stamps: discs::Stamps,
 }
 
 /// The straight RGBA of a premultiplied pixel: `round(v·255 / a)` a channel, by a multiply with the
@@ -190,7 +192,7 @@ impl Pixels {
 
 /// A pixel of a disc as premultiplied RGBA in one word (as [`Pixels`] holds them), ready to lay
 /// over a pixel of the image.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Debug)]
 struct Cell(u32);
 
 impl Cell {

@@ -21,18 +21,21 @@ impl Pixels {
         let Some(look) = Look::new(r, fill, stroke) else {
             return;
         };
-        // Small discs (a swarm's) are stamped from their pixels worked out once per phase; a large
-        // one pixel by pixel.
-        let stamp = (look.outer <= Stamp::MAX_OUTER).then(|| Stamp::new(&look));
+        // Small discs (a swarm's) are stamped from their pixels worked out once per phase (and kept
+        // for the next frame's discs of the same look); a large one pixel by pixel.
+        let key = (r.to_bits(), fill, stroke.map(|(c, w)| (c, w.to_bits())));
+        let mut stamps = std::mem::take(&mut self.stamps);
+        let stamp = (look.outer <= Stamp::MAX_OUTER).then(|| stamps.get(key, &look));
         for c in centers {
             if !(c.x.is_finite() && c.y.is_finite()) {
                 continue;
             }
-            match &stamp {
+            match stamp {
                 Some(s) => self.stamp(s, c),
                 None => self.shade(&look, c),
             }
         }
+        self.stamps = stamps;
     }
 
     /// Stamps `stamp` about `c`.
@@ -146,8 +149,36 @@ impl Look {
     }
 }
 
+/// What a look is known by: its radius and outline width (as bits) and its colours.
+type LookKey = (u64, Option<Color>, Option<(Color, u64)>);
+
+/// The stamps of the looks drawn lately (a swarm's few colours), up to [`Stamps::MAX`].
+#[derive(Clone, Debug, Default)]
+pub(super) struct Stamps(Vec<(LookKey, Stamp)>);
+
+impl Stamps {
+    /// Most looks kept; past it they are forgotten and worked out again as they come.
+    const MAX: usize = 32;
+
+    /// The stamp of `look`, known by `key`, worked out now if it is new.
+    fn get(&mut self, key: LookKey, look: &Look) -> &Stamp {
+        let k = match self.0.iter().position(|(k, _)| *k == key) {
+            Some(k) => k,
+            None => {
+                if self.0.len() >= Self::MAX {
+                    self.0.clear();
+                }
+                self.0.push((key, Stamp::new(look)));
+                self.0.len() - 1
+            }
+        };
+        &self.0[k].1
+    }
+}
+
 /// A small disc's cells worked out once at each of `PHASES` × `PHASES` offsets of its centre
 /// within a pixel (a centre is placed to the nearest quarter of a pixel).
+#[derive(Clone, Debug)]
 struct Stamp {
     /// Cells from the centre's pixel to the stamp's first row and column.
     reach: usize,
