@@ -44,12 +44,16 @@ pub struct Pixels {
     strokes: strokes::Strokes,
     /// The small discs' stamps by their look, kept from frame to frame (`discs.rs`).
     stamps: discs::Stamps,
+    /// The lines' shades by their colour, kept from frame to frame (`lines.rs`).
+    shades: lines::Shades,
 }
 
 /// The straight RGBA of a premultiplied pixel: `round(v·255 / a)` a channel, by a multiply with the
 /// rounded-up reciprocal `⌈2³² / a⌉` and a shift (`v·255 + a/2 < 2¹⁶`, so its error, under 2⁻¹⁶,
 /// never reaches the next multiple of `a`). A transparent pixel (0 for 0) and an opaque one (the
-/// division by 255 is exact) come out as they were.
+/// division by 255 is exact) come out as they were. Inlined by force: the size-optimised wasm
+/// called it for every pixel (10,000 AUVs in headless Chromium: the hand-over 1.0 -> 0.87 ms).
+#[inline(always)]
 fn straight(px: u32) -> u32 {
     const INVERSE: [u64; 256] = {
         let mut t = [0; 256];

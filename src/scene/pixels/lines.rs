@@ -23,13 +23,15 @@ impl Pixels {
             return;
         }
         let w = width.min(Self::MAX_LINE) as f32;
-        let shades = shades(color);
+        let mut kept = std::mem::take(&mut self.shades);
+        let shades = kept.of(color);
         for [a, b] in segments {
             let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
-            if finite && !self.stroke(a, b, w, &shades) {
-                self.line(a, b, w, &shades);
+            if finite && !self.stroke(a, b, w, shades) {
+                self.line(a, b, w, shades);
             }
         }
+        self.shades = kept;
     }
 
     /// One segment of [`Pixels::segments`], walked ([`walk`]) and laid on the image.
@@ -49,7 +51,33 @@ impl Pixels {
     }
 }
 
-/// `color` at each of 256 coverages, worked out once for a call's segments.
+/// The shades ([`shades`]) of the colours drawn lately, up to [`Shades::MAX`]: a swarm's trails are
+/// dozens of paths in a few colours (64 trails: working out each path's shades again was about a
+/// quarter of their drawing in the browser).
+#[derive(Clone, Debug, Default)]
+pub(super) struct Shades(Vec<(Color, Vec<Cell>)>);
+
+impl Shades {
+    /// Most colours kept; past it they are forgotten and worked out again as they come.
+    const MAX: usize = 16;
+
+    /// The shades of `color`, worked out now if it is new.
+    fn of(&mut self, color: Color) -> &[Cell] {
+        let k = match self.0.iter().position(|(c, _)| *c == color) {
+            Some(k) => k,
+            None => {
+                if self.0.len() >= Self::MAX {
+                    self.0.clear();
+                }
+                self.0.push((color, shades(color)));
+                self.0.len() - 1
+            }
+        };
+        &self.0[k].1
+    }
+}
+
+/// `color` at each of 256 coverages.
 pub(super) fn shades(color: Color) -> Vec<Cell> {
     let base = Premul::of(color);
     (0..=255)
