@@ -388,4 +388,55 @@ mod tests {
         assert!(p.pre.iter().all(|&b| b == 0));
         assert_eq!(p.dirty(), None);
     }
+
+    /// What is kept from item to item (the discs' stamps, the lines' shades and strokes) draws
+    /// exactly what an image that keeps nothing draws, also past the most looks and colours kept.
+    #[test]
+    fn what_is_kept_between_items_draws_as_a_fresh_image_does() {
+        let mut rng = crate::rng::SimRng::new(9);
+        // 36 looks that share radii, fills and outline widths (so a look known by less than all
+        // three is drawn as another), and 20 colours of lines.
+        let fills = [
+            Color::rgb(200, 30, 30),
+            Color(20, 90, 200, 160),
+            Color::rgb(0, 0, 0),
+            Color(9, 9, 9, 90),
+        ];
+        let looks: Vec<(f64, Color, f64)> = (0..36)
+            .map(|k| {
+                (
+                    [2.0, 3.5, 5.0][k % 3],
+                    fills[k / 3 % 4],
+                    [0.0, 1.0, 2.0][k / 12],
+                )
+            })
+            .collect();
+        let colours: Vec<Color> = (0..20)
+            .map(|k| Color(k * 12, 200 - k * 9, 90, [255, 130][k as usize % 2]))
+            .collect();
+        let mut p = Pixels::new();
+        p.resize(48, 40);
+        for k in 0..300 {
+            let (r, c, w) = looks[rng.range(0.0, 36.0) as usize % 36];
+            let at = Vec2::new(rng.range(-4.0, 52.0), rng.range(-4.0, 44.0));
+            let mut fresh = Pixels {
+                strokes: Default::default(),
+                stamps: Default::default(),
+                shades: Default::default(),
+                ..p.clone()
+            };
+            let d = Vec2::new(rng.range(-6.0, 6.0), rng.range(-6.0, 6.0));
+            for q in [&mut p, &mut fresh] {
+                if k % 2 == 0 {
+                    let stroke = (w > 0.0).then_some((Color::rgb(255, 255, 255), w));
+                    q.discs([at, at + Vec2::new(r, 1.0)], r, Some(c), stroke);
+                } else {
+                    let c = colours[k % 20];
+                    q.segments([[at, at + d], [at + d, at + d * 3.0]], 0.5 + w, c);
+                }
+            }
+            assert_eq!(p.pre, fresh.pre, "item {k}");
+            assert_eq!(p.dirty, fresh.dirty, "item {k}");
+        }
+    }
 }
