@@ -206,12 +206,21 @@ impl Cell {
 
     /// Lays this cell over the premultiplied pixel `px` (source-over): `px · (255 − α) / 255 +
     /// cell`, a channel at a time, two channels to one multiply (each is 16 bits of the word wide).
-    /// No branch: the division is exact at both ends (an opaque cell gives itself, a clear one
-    /// leaves `px` as it was), and a test for those cost more than the multiply (natively, 10,000
-    /// discs a frame: 1.99 -> 1.73 ms without it).
+    /// An opaque cell is a store and a clear one nothing. The division alone would give the same (it
+    /// is exact at both ends), and natively it is faster without the tests (criterion, 10,000 discs:
+    /// 1.73 ms against 1.99), but this image is drawn in the browser, where the tests pay: 10,000
+    /// discs (`benchDiscs` in headless Chromium) 1.90–2.04 ms a frame with them, 2.16–2.27 without.
     #[inline(always)]
     fn over(self, px: &mut u32) {
-        let k = 255 - (self.0 >> 24);
+        let sa = self.0 >> 24;
+        if sa == 255 {
+            *px = self.0;
+            return;
+        }
+        if sa == 0 {
+            return;
+        }
+        let k = 255 - sa;
         let lanes = |d: u32| {
             let x = d * k + 0x0080_0080;
             ((x + ((x >> 8) & 0x00ff_00ff)) >> 8) & 0x00ff_00ff
