@@ -206,27 +206,32 @@ impl Cell {
 
     /// Lays this cell over the premultiplied pixel `px` (source-over): `px · (255 − α) / 255 +
     /// cell`, a channel at a time, two channels to one multiply (each is 16 bits of the word wide).
-    /// An opaque cell is a store and a clear one nothing. The division alone would give the same (it
-    /// is exact at both ends), and natively it is faster without the tests (criterion, 10,000 discs:
-    /// 1.73 ms against 1.99), but this image is drawn in the browser, where the tests pay: 10,000
-    /// discs (`benchDiscs` in headless Chromium) 1.90–2.04 ms a frame with them, 2.16–2.27 without.
+    /// Exact at both ends: an opaque cell gives itself, a clear one leaves `px` as it was. No branch,
+    /// for the lines, whose walk lays clear cells among the others unpredictably (10,000 AUVs in
+    /// headless Chromium: the headings and edges 0.82–0.96 ms a drawing with [`Cell::lay`]'s tests,
+    /// 0.76–0.78 without).
     #[inline(always)]
     fn over(self, px: &mut u32) {
-        let sa = self.0 >> 24;
-        if sa == 255 {
-            *px = self.0;
-            return;
-        }
-        if sa == 0 {
-            return;
-        }
-        let k = 255 - sa;
+        let k = 255 - (self.0 >> 24);
         let lanes = |d: u32| {
             let x = d * k + 0x0080_0080;
             ((x + ((x >> 8) & 0x00ff_00ff)) >> 8) & 0x00ff_00ff
         };
         let d = *px;
         *px = self.0 + (lanes(d & 0x00ff_00ff) | (lanes((d >> 8) & 0x00ff_00ff) << 8));
+    }
+
+    /// [`Cell::over`], an opaque cell as a store and a clear one as nothing: for the discs, whose
+    /// stamps are mostly opaque inside. In headless Chromium 10,000 discs (`benchDiscs`) took
+    /// 1.90–2.04 ms a frame so, 2.16–2.27 through `over` alone (natively the reverse: criterion,
+    /// 1.99 against 1.73 ms; but the image is drawn in the browser).
+    #[inline(always)]
+    fn lay(self, px: &mut u32) {
+        match self.0 >> 24 {
+            255 => *px = self.0,
+            0 => {}
+            _ => self.over(px),
+        }
     }
 }
 
@@ -362,11 +367,13 @@ mod tests {
                 let da = byte(255);
                 let d = [byte(da), byte(da), byte(da), da];
                 let word = |b: [u32; 4]| b.iter().rev().fold(0, |w, &c| (w << 8) | c);
-                let mut px = word(d);
+                let (mut px, mut laid) = (word(d), word(d));
                 Cell(word(s)).over(&mut px);
+                Cell(word(s)).lay(&mut laid);
                 let want: [u32; 4] =
                     std::array::from_fn(|i| s[i] + (d[i] * (255 - sa) + 127) / 255);
                 assert_eq!(px, word(want), "{s:?} over {d:?}");
+                assert_eq!(laid, px, "{s:?} laid on {d:?}");
             }
         }
     }

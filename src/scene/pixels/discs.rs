@@ -70,7 +70,7 @@ impl Pixels {
             let from = &cells[r * size + lo..r * size + hi];
             let at = y * width + x0 + lo - sx;
             for (c, px) in from.iter().zip(&mut self.pre[at..at + hi - lo]) {
-                c.over(px);
+                c.lay(px);
             }
         }
     }
@@ -92,7 +92,7 @@ impl Pixels {
             let row = &mut self.pre[y * width + x0..y * width + x1];
             for (i, px) in row.iter_mut().enumerate() {
                 let dx = ((x0 + i) as f64 + 0.5 - c.x) as f32;
-                Cell::of(look.at(dx * dx + dy * dy)).over(px);
+                Cell::of(look.at(dx * dx + dy * dy)).lay(px);
             }
         }
     }
