@@ -18,7 +18,10 @@
 //! on it.
 //!
 //! The image and its hand-over are here; `discs.rs` draws discs (stamped from cells worked out once
-//! per look), `lines.rs` thin lines, `swarm.rs` which of a scene's items the image takes.
+//! per look), `lines.rs` thin lines (walked along each segment's major axis), `strokes.rs` short
+//! segments (stamped from cells walked once), `swarm.rs` which of a scene's items the image takes.
+//! What is worked out once (the discs' stamps, the lines' shades, the strokes) is kept from frame
+//! to frame, bounded.
 
 mod discs;
 mod lines;
