@@ -145,11 +145,14 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
 const PIXELS_ABOVE: usize = 1024;
 
 /// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
-/// drawn onto another until the frame is painted, so writing that canvas again in the same frame
-/// copies its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs with a frame's
-/// four hand-overs (two drawings of two): 1.3–1.5 ms each through one canvas or two in turn, 0.2–0.4
-/// through four (so a drawing of two, or Compare's two of two, never writes a canvas twice a frame).
-const TURNS: usize = 4;
+/// drawn onto another until the next frame is painted, so writing that canvas again sooner copies
+/// its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs: a frame's hand-over
+/// 1.3–1.5 ms through one canvas, 0.2–0.4 through four (0.1–0.2 of it the write itself); with two
+/// hand-overs a frame (Compare's two views, or a probe drawing beside the page's loop) the drawing
+/// took 7.6–8.0 ms through two canvases, 4.9–5.2 through three. Three, then: a canvas is written
+/// again a frame and a half later at the most. Each is the size of the page's canvas (984 × 590
+/// device pixels, 2.3 MB, in the benchmarks).
+const TURNS: usize = 3;
 
 /// The image discs are drawn on in software and the offscreen canvases it goes through on its way
 /// to the page's canvas, in turn ([`TURNS`]), kept from frame to frame (one per thread; the page has
