@@ -65,6 +65,7 @@ mod tests {
         let red = Color::rgb(200, 20, 20);
         let item = |layer, prim, style| Item { layer, prim, style };
         let (a, b) = (Vec2::new(4.0, 5.0), Vec2::new(20.0, 12.0));
+        let seg = |layer, style| item(layer, Prim::Segments { points: vec![a, b] }, style);
         let taken = [
             item(
                 Layer::Labels,
@@ -82,11 +83,7 @@ mod tests {
                 },
                 Style::stroke(red, 1.0),
             ),
-            item(
-                Layer::Vehicles,
-                Prim::Segments { points: vec![a, b] },
-                Style::stroke(red, 1.0),
-            ),
+            seg(Layer::Vehicles, Style::stroke(red, 1.0)),
             item(
                 Layer::Paths,
                 Prim::Path {
@@ -97,21 +94,9 @@ mod tests {
             ),
         ];
         let left = [
-            item(
-                Layer::Overlay,
-                Prim::Segments { points: vec![a, b] },
-                Style::stroke(red, 1.0),
-            ),
-            item(
-                Layer::Paths,
-                Prim::Segments { points: vec![a, b] },
-                Style::stroke(red, 1.0).dashed(3.0, 2.0),
-            ),
-            item(
-                Layer::Paths,
-                Prim::Segments { points: vec![a, b] },
-                Style::stroke(red, 6.0),
-            ),
+            seg(Layer::Overlay, Style::stroke(red, 1.0)),
+            seg(Layer::Paths, Style::stroke(red, 1.0).dashed(3.0, 2.0)),
+            seg(Layer::Paths, Style::stroke(red, 6.0)),
             item(
                 Layer::Formation,
                 Prim::Path {
