@@ -12,7 +12,9 @@ impl Pixels {
     /// Draws a line `width` pixels wide (at most [`Pixels::MAX_LINE`]) in `color` along each segment `[a, b]`, ends
     /// square, edges smoothed as the discs' are. Where two segments meet or cross, a translucent
     /// colour is laid twice (the canvas would lay a path's once). A segment with a coordinate that
-    /// is not finite, or shorter than a millionth of a pixel, draws nothing.
+    /// is not finite, or shorter than a millionth of a pixel, draws nothing. One up to 8 px long is
+    /// stamped (`strokes.rs`): its ends are placed to an eighth of a pixel, so one shorter than a
+    /// sixteenth may draw nothing either.
     pub fn segments(
         &mut self,
         segments: impl IntoIterator<Item = [Vec2; 2]>,
