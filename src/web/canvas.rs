@@ -136,10 +136,9 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
     );
 }
 
-/// Past this many discs in a scene, its discs (and the swarm's lines, [`crate::scene::SWARM_LAYERS`]) are drawn
-/// in software ([`Pixels`]) and blitted: the
-/// canvas's own fill of thousands of discs costs the browser's rasteriser far more (see
-/// `scene/pixels.rs`). Headless Chromium, playing 1,000 AUVs with trails and the virtual formation:
+/// Past this many discs in a scene, its discs (and the swarm's lines and circles,
+/// [`crate::scene::SWARM_LAYERS`]) are drawn in software ([`Pixels`]) and blitted: the canvas's own
+/// fill of thousands of discs costs the browser's rasteriser far more (see `scene/pixels.rs`). Headless Chromium, playing 1,000 AUVs with trails and the virtual formation:
 /// frames 2.3–3.8 ms of work through the canvas, 2.2–2.3 through the image; 10,000: frames 67 ms
 /// apart through the canvas, 17 through the image.
 const PIXELS_ABOVE: usize = 1024;
