@@ -20,7 +20,7 @@
 //!   AUV (past 1,024 discs a swarm's discs and lines are drawn in software and blitted: 10,000 AUVs
 //!   with trails and the virtual formation drew in 9.8–10.0 ms, 16,384 in 11.5–11.7, 1,000 in
 //!   1.45–1.49, when this was fitted; 10.1–10.4 and 12.5–12.6 at issue 11's fourth stop, the
-//!   swarm moving, 5.9–6.9 and 7.7–8.1 at its fifth, so the model errs high, now about twice;
+//!   swarm moving, 4.9–5.5 and 6.6–7.4 at its fifth, so the model errs high, now about twice;
 //!   refitted from 0.4 µs, which left out the canvas's own rasterising,
 //!   before the software drawing the larger part of a swarm's frame), 0.02 ms per obstacle with its Q* ring and
 //!   0.5 µs more per polygon vertex (with the canvas calls of a path made in JS: 256 circles with
