@@ -26,8 +26,9 @@ const r = await page.evaluate(async () => ({
   engine256: globalThis.shoalBench.engine(256, 2000),
   // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
-  frame10k: await globalThis.shoalBench.frame(10000, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
-  frame16k: await globalThis.shoalBench.frame(16384, 10, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  // (30 frames at 10,000: ten averaged too few for this machine's noise to settle, the budget's line.)
+  frame10k: await globalThis.shoalBench.frame(10000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  frame16k: await globalThis.shoalBench.frame(16384, 20, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
   // three, each after 10 ticks of warm-up.
   grid: Object.fromEntries([4, 64, 1024, 16384].flatMap((n) => [2, 20].map((m) => {
