@@ -34,7 +34,6 @@ const DIRECT_MAX: usize = 32;
 pub struct PairGrid {
     start: Vec<u32>,
     fill: Vec<u32>,
-    cell_of: Vec<u32>,
     xs: Vec<f64>,
     ys: Vec<f64>,
     ids: Vec<u32>,
@@ -107,17 +106,14 @@ impl PairGrid {
         }
         let cols = (ext.x / cell) as usize + 1;
         let rows = (ext.y / cell) as usize + 1;
-        self.cell_of.clear();
         self.cell_rc.clear();
         self.start.clear();
         self.start.resize(cols * rows + 1, 0);
         for p in positions {
             let c = (((p.x - lo.x) / cell) as usize).min(cols - 1);
             let r = (((p.y - lo.y) / cell) as usize).min(rows - 1);
-            let k = r * cols + c;
-            self.cell_of.push(k as u32);
             self.cell_rc.push((r as u32, c as u32));
-            self.start[k + 1] += 1;
+            self.start[r * cols + c + 1] += 1;
         }
         // A running total (not `start[k + 1] += start[k]`, which waits on the store before it).
         let mut total = 0;
@@ -134,13 +130,14 @@ impl PairGrid {
         self.ids.resize(n, 0);
         self.cells.clear();
         self.cells.resize(n, (0, 0));
-        for (i, &k) in self.cell_of.iter().enumerate() {
-            let slot = self.fill[k as usize] as usize;
-            self.fill[k as usize] += 1;
+        for (i, &(r, c)) in self.cell_rc.iter().enumerate() {
+            let k = r as usize * cols + c as usize;
+            let slot = self.fill[k] as usize;
+            self.fill[k] += 1;
             self.xs[slot] = positions[i].x;
             self.ys[slot] = positions[i].y;
             self.ids[slot] = i as u32;
-            self.cells[slot] = self.cell_rc[i];
+            self.cells[slot] = (r, c);
         }
         cols
     }
