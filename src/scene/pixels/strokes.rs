@@ -227,8 +227,20 @@ mod tests {
                 walked.clear();
             }
         }
-        // Each stroke was walked once and kept; the same ones again come from the store.
-        assert!(!stamped.strokes.index.is_empty());
+        // The strokes were kept: the same one again comes from the store (no cell is added) and
+        // still draws as walked.
+        let (a, d, c) = (
+            Vec2::new(20.25, 10.5),
+            Vec2::new(3.375, -1.25),
+            shades(Color::rgb(9, 9, 9)),
+        );
+        stamped.stroke(a, a + d, 1.5, &c);
+        let kept = stamped.strokes.cells.len();
+        assert!(stamped.stroke(a, a + d, 1.5, &c));
+        assert_eq!(stamped.strokes.cells.len(), kept);
+        walked.line(a, a + d, 1.5, &c);
+        walked.line(a, a + d, 1.5, &c);
+        assert_eq!(stamped.pre, walked.pre);
     }
 
     /// Long segments, and short ones far from the image, are not stamped; the store is bounded.
