@@ -148,9 +148,9 @@ const PIXELS_ABOVE: usize = 1024;
 /// its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs: a frame's hand-over
 /// 1.3–1.5 ms through one canvas, 0.2–0.4 through four (0.1–0.2 of it the write itself); with two
 /// hand-overs a frame (Compare's two views, or a probe drawing beside the page's loop) the drawing
-/// took 7.6–8.0 ms through two canvases, 4.9–5.2 through three. Three, then: a canvas is written
-/// again a frame and a half later at the most. Each is the size of the page's canvas (984 × 590
-/// device pixels, 2.3 MB, in the benchmarks).
+/// took 7.6–8.0 ms through two canvases, 4.9–5.2 through three (five runs of six; the sixth 7.2).
+/// Three, then: a canvas is written again a frame and a half later at the most. Each is the size
+/// of the page's canvas (984 × 590 device pixels, 2.3 MB, in the benchmarks).
 const TURNS: usize = 3;
 
 /// The image discs are drawn on in software and the offscreen canvases it goes through on its way
