@@ -67,7 +67,10 @@ impl PairGrid {
         let cols = self.build(positions, cut);
         let (xs, ys, ids, start) = (&self.xs, &self.ys, &self.ids, &self.start);
         let rows = (start.len() - 1) / cols;
+        // Each candidate is written to the next free slot and counts only if close: no branch on
+        // the distance, which a crowd makes unpredictable (a third of the candidates are pairs).
         let pairs = &mut self.pairs;
+        let mut len = 0;
         // The sorted AUVs in order: cell by cell in row-major order, as the runs are laid out, so
         // the empty cells cost nothing.
         for (a, &(r, c)) in self.cells.iter().enumerate() {
@@ -83,10 +86,15 @@ impl PairGrid {
             } else {
                 (0, 0)
             };
+            let room = len + (row_end - (a + 1)) + (b1 - b0);
+            if pairs.len() < room {
+                pairs.resize(room.max(2 * pairs.len()), pair(0, 0, 0.0));
+            }
             let here = (xs[a], ys[a], ids[a]);
-            scan(pairs, here, (xs, ys, ids), a + 1..row_end, cut2);
-            scan(pairs, here, (xs, ys, ids), b0..b1, cut2);
+            len = scan(pairs, len, here, (xs, ys, ids), a + 1..row_end, cut2);
+            len = scan(pairs, len, here, (xs, ys, ids), b0..b1, cut2);
         }
+        pairs.truncate(len);
     }
 
     /// Sorts `positions` into cells at least `cut` wide; returns the columns (`start` has a
@@ -143,30 +151,30 @@ impl PairGrid {
     }
 }
 
-/// The pairs of the AUV `(x, y, id)` with the sorted AUVs of `run` closer than `√cut2` (inlined
-/// by force: the size-optimised wasm build would otherwise call it for every run).
+/// Writes the pairs of the AUV `(x, y, id)` with the sorted AUVs of `run` closer than `√cut2`
+/// into `pairs` from `len` on (it has room for the whole run); returns the new length. Inlined by
+/// force: the size-optimised wasm build would otherwise call it for every run.
 #[inline(always)]
 fn scan(
-    pairs: &mut Vec<Pair>,
+    pairs: &mut [Pair],
+    len: usize,
     (xa, ya, ia): (f64, f64, u32),
     (xs, ys, ids): (&[f64], &[f64], &[u32]),
     run: std::ops::Range<usize>,
     cut2: f64,
-) {
+) -> usize {
     let xs = &xs[run.clone()];
     let (ys, ids) = (&ys[run.clone()][..xs.len()], &ids[run][..xs.len()]);
+    let out = &mut pairs[len..len + xs.len()];
+    let mut w = 0;
     for k in 0..xs.len() {
         let (xb, yb, ib) = (xs[k], ys[k], ids[k]);
         let (dx, dy) = (xa - xb, ya - yb);
         let d2 = dx * dx + dy * dy;
-        if d2 < cut2 {
-            pairs.push(if ia < ib {
-                pair(ia, ib, d2)
-            } else {
-                pair(ib, ia, d2)
-            });
-        }
+        out[w] = pair(ia.min(ib), ia.max(ib), d2);
+        w += usize::from(d2 < cut2);
     }
+    len + w
 }
 
 #[inline(always)]
