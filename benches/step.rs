@@ -113,10 +113,11 @@ fn discs(c: &mut Criterion) {
 
 /// The page's drawing of 10,000 AUVs with their trails and the virtual formation, as far as it is
 /// the core's: the view built as a scene and the swarm's items drawn on its image
-/// (`scene::Pixels::take`) and handed over, on a world 984 × 590 pixels (the page's in
+/// (`scene::Marks::take`) and handed over, on a world 984 × 590 pixels (the page's in
 /// `benches/page.mjs`). What the canvas does with the image, and the items it draws itself, are
 /// the browser's.
 fn swarm_image(c: &mut Criterion) {
+    use shoal::scene::Marks;
     let mut s = shoal::Session::new(preset("paper").expect("paper")).expect("session");
     s.set_agents("10000").expect("10,000 AUVs");
     s.resize(984.0, 590.0);

@@ -7,9 +7,9 @@ export const $ = (id) => document.getElementById(id);
 
 /**
  * The running app: the wasm module, the playground handle (side A), Compare's side B when it is on
- * (`compare.js`), the layout and limits.
+ * (`compare.js`), the swarm's rasteriser in a worker (`raster.js`), the layout and limits.
  */
-export const app = { wasm: null, pg: null, b: null, S: null, PHASES: [], OUTCOMES: [], LIMITS: {} };
+export const app = { wasm: null, pg: null, b: null, raster: null, S: null, PHASES: [], OUTCOMES: [], LIMITS: {} };
 
 export async function startEngine() {
   app.wasm = await init();

@@ -12,6 +12,7 @@
 //   compare.js  Compare: side B beside side A
 //   lessons.js  the Lessons panel (lessons.json, conditions in lesson-check.js)
 //   trials.js   the Trials panel (a batch in a Web Worker, trials-worker.js)
+//   raster.js   a large swarm's image drawn in a Web Worker (raster-worker.js)
 import { $, app, fatal, say, startEngine } from './engine.js';
 import { layout, setPlaying, startLoop } from './loop.js';
 import { showAbout, syncControls, wire } from './controls.js';
@@ -20,12 +21,15 @@ import { readShared, writeShared } from './share.js';
 import { vetted } from './budget.js';
 import { installBench } from './bench.js';
 import { startLessons } from './lessons.js';
+import { startRaster } from './raster.js';
 import { presetList, shapeList } from './pkg/shoal.js';
 
 async function main() {
   try {
     await startEngine();
     const { pg } = app;
+    app.raster = startRaster();
+    pg.setRaster(app.raster);
     const presets = presetList();
     $('preset').replaceChildren(...presets.map(([n]) => new Option(n, n)));
     $('shape').replaceChildren(...shapeList().map((n) => new Option(n, n)), new Option('custom', 'custom'));

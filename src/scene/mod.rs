@@ -17,7 +17,7 @@ mod world;
 pub use labels::{text_box, text_width, Labeller};
 pub use moving::*;
 pub use parts::*;
-pub use pixels::{DiscBench, Pixels, SWARM_LAYERS};
+pub use pixels::{DiscBench, Marks, Pixels, Tape, SWARM_LAYERS};
 pub use world::*;
 
 use crate::geometry::{Bounds, Vec2};

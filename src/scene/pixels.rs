@@ -19,7 +19,8 @@
 //!
 //! The image and its hand-over are here; `discs.rs` draws discs (stamped from cells worked out once
 //! per look), `lines.rs` thin lines (walked along each segment's major axis), `strokes.rs` short
-//! segments (stamped from cells walked once), `swarm.rs` which of a scene's items the image takes.
+//! segments (stamped from cells walked once), `swarm.rs` which of a scene's items the image takes,
+//! `tape.rs` those items recorded, to be drawn on another thread.
 //! What is worked out once (the discs' stamps, the lines' shades, the strokes) is kept from frame
 //! to frame, bounded.
 
@@ -27,8 +28,10 @@ mod discs;
 mod lines;
 mod strokes;
 mod swarm;
+mod tape;
 
-pub use swarm::SWARM_LAYERS;
+pub use swarm::{Marks, SWARM_LAYERS};
+pub use tape::Tape;
 
 use super::Color;
 use crate::geometry::Vec2;

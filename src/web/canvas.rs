@@ -1,7 +1,8 @@
 //! The Canvas 2D backend: draws a [`Scene`] on a `CanvasRenderingContext2d`.
 
+use super::swarm::{Image, Raster};
 use crate::geometry::Vec2;
-use crate::scene::{Anchor, Color, Pixels, Prim, Scene, Style};
+use crate::scene::{Anchor, Color, Prim, Scene, Style};
 use crate::svg::arrow_head;
 use wasm_bindgen::JsValue;
 use web_sys::CanvasRenderingContext2d as Ctx;
@@ -136,110 +137,6 @@ fn raster(ctx: &Ctx, min: Vec2, max: Vec2, (nx, ny): (usize, usize), cells: &[Co
     );
 }
 
-/// Past this many discs in a scene, its discs (and the swarm's lines and circles,
-/// [`crate::scene::SWARM_LAYERS`]) are drawn in software ([`Pixels`]) and blitted: the canvas's own
-/// fill of thousands of discs costs the browser's rasteriser far more (see `scene/pixels.rs`). Headless Chromium, playing 1,000 AUVs with trails and the virtual formation:
-/// frames 2.3–3.8 ms of work through the canvas, 2.2–2.3 through the image; 10,000: frames 67 ms
-/// apart through the canvas, 17 through the image.
-const PIXELS_ABOVE: usize = 1024;
-
-/// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
-/// drawn onto another until the next frame is painted, so writing that canvas again sooner copies
-/// its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs: a frame's hand-over
-/// 1.3–1.5 ms through one canvas, 0.2–0.4 through four (0.1–0.2 of it the write itself); with two
-/// hand-overs a frame (Compare's two views, or a probe drawing beside the page's loop) the drawing
-/// took 7.6–8.0 ms through two canvases, 4.9–5.2 through three (five runs of six; the sixth 7.2).
-/// Three, then: a canvas is written again a frame and a half later at the most. Each is the size
-/// of the page's canvas (984 × 590 device pixels, 2.3 MB, in the benchmarks).
-const TURNS: usize = 3;
-
-/// The image discs are drawn on in software and the offscreen canvases it goes through on its way
-/// to the page's canvas, in turn ([`TURNS`]), kept from frame to frame (one per thread; the page has
-/// one).
-struct Swarm {
-    pixels: Pixels,
-    canvases: Vec<(web_sys::HtmlCanvasElement, Ctx)>,
-    turn: usize,
-}
-
-thread_local! {
-    static SWARM: std::cell::RefCell<Option<Swarm>> = const { std::cell::RefCell::new(None) };
-}
-
-impl Swarm {
-    fn new() -> Option<Swarm> {
-        use wasm_bindgen::JsCast;
-        let doc = web_sys::window()?.document()?;
-        let mut canvases = Vec::with_capacity(TURNS);
-        for _ in 0..TURNS {
-            let canvas: web_sys::HtmlCanvasElement =
-                doc.create_element("canvas").ok()?.dyn_into().ok()?;
-            let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
-            canvases.push((canvas, ctx));
-        }
-        Some(Swarm {
-            pixels: Pixels::new(),
-            canvases,
-            turn: 0,
-        })
-    }
-
-    /// Readies an image of the size of `target`'s canvas; the device pixels to a pixel of a scene
-    /// `scene_width` wide (the caller's transform is a scale for the device pixel ratio).
-    fn fit(&mut self, target: &Ctx, scene_width: f64) -> Option<f64> {
-        let c = target.canvas()?;
-        let (w, h) = (c.width(), c.height());
-        for (canvas, _) in &self.canvases {
-            if canvas.width() != w || canvas.height() != h {
-                canvas.set_width(w);
-                canvas.set_height(h);
-            }
-        }
-        self.pixels.resize(w as usize, h as usize);
-        Some(w as f64 / scene_width.max(1.0))
-    }
-
-    /// Draws what was drawn on the image onto `target` (in device pixels, inside its clip) and clears it.
-    fn flush(&mut self, target: &Ctx) {
-        use wasm_bindgen::JsCast;
-        let (width, height) = self.pixels.size();
-        let (canvas, ctx) = &self.canvases[self.turn];
-        let mut drawn = None;
-        self.pixels.hand_over(|(x, y, w, h), words| {
-            // A view of wasm's memory, made and used before anything could grow (and detach) it:
-            // the image goes to the canvas without a copy into JS.
-            let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
-            let view = js_sys::Uint8ClampedArray::new_with_byte_offset_and_length(
-                &memory.buffer(),
-                words.as_ptr() as u32,
-                4 * words.len() as u32,
-            );
-            let (width, height) = (width as u32, height as u32);
-            let Ok(img) =
-                web_sys::ImageData::new_with_js_u8_clamped_array_and_sh(&view, width, height)
-            else {
-                return;
-            };
-            let [x, y, w, h] = [x as f64, y as f64, w as f64, h as f64];
-            let _ = ctx.put_image_data_with_dirty_x_and_dirty_y_and_dirty_width_and_dirty_height(
-                &img, 0.0, 0.0, x, y, w, h,
-            );
-            drawn = Some([x, y, w, h]);
-        });
-        let Some([x, y, w, h]) = drawn else {
-            return;
-        };
-        self.turn = (self.turn + 1) % TURNS;
-        target.save();
-        let _ = target.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
-        let _ = target
-            .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
-                canvas, x, y, w, h, x, y, w, h,
-            );
-        target.restore();
-    }
-}
-
 /// Draws `scene` with the context's current transform (the caller scales for the device pixel ratio).
 pub fn draw(ctx: &Ctx, scene: &Scene) {
     draw_layers(ctx, scene, |_| true);
@@ -247,6 +144,16 @@ pub fn draw(ctx: &Ctx, scene: &Scene) {
 
 /// Draws the scene's background and the items whose layer passes `keep`.
 pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) -> bool) {
+    draw_with(ctx, scene, keep, None);
+}
+
+/// [`draw_layers`], a large swarm's image drawn by `worker` when there is one (`swarm.rs`).
+pub fn draw_with(
+    ctx: &Ctx,
+    scene: &Scene,
+    keep: impl Fn(crate::scene::Layer) -> bool,
+    worker: Option<&Raster>,
+) {
     if let Some(bg) = scene.background {
         ctx.set_fill_style_str(&bg.css());
         ctx.fill_rect(0.0, 0.0, scene.width, scene.height);
@@ -268,16 +175,12 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
             _ => 0,
         })
         .sum();
-    // The swarm's image, and the device pixels to a scene's pixel.
-    let mut swarm = (disc_count > PIXELS_ABOVE)
-        .then(|| SWARM.with(|s| s.borrow_mut().take()).or_else(Swarm::new))
-        .flatten()
-        .and_then(|mut sw| Some((sw.fit(ctx, scene.width)?, sw)));
+    let mut swarm = Image::start(ctx, scene.width, disc_count, worker);
     for item in items {
-        if let Some((k, sw)) = swarm.as_mut() {
+        if let Some(sw) = swarm.as_mut() {
             // What the image takes it draws; anything else (or the clip's edge) flushes it first.
             let crossing = scene.clip.is_some() && item.layer.clipped() != clipped;
-            if !crossing && sw.pixels.take(item, *k) {
+            if !crossing && sw.take(item) {
                 continue;
             }
             sw.flush(ctx);
@@ -372,9 +275,8 @@ pub fn draw_layers(ctx: &Ctx, scene: &Scene, keep: impl Fn(crate::scene::Layer) 
             }
         }
     }
-    if let Some((_, mut sw)) = swarm {
-        sw.flush(ctx);
-        SWARM.with(|s| *s.borrow_mut() = Some(sw));
+    if let Some(sw) = swarm {
+        sw.finish(ctx);
     }
     if clipped {
         ctx.restore();

@@ -19,6 +19,8 @@ impl Playground {
             scene: Scene::default(),
             heat: None,
             variant: Some(v),
+            // Side B draws its swarm here: the worker draws side A's.
+            raster: None,
         })
     }
 

@@ -11,6 +11,7 @@
 mod bench;
 mod canvas;
 mod compare;
+mod swarm;
 mod trials;
 
 use crate::scene::Scene;
@@ -170,6 +171,8 @@ pub struct Playground {
     heat: Option<(HeatKey, HtmlCanvasElement, Scene)>,
     /// As a Compare mode's side B: what it changes.
     variant: Option<crate::session::Variant>,
+    /// The page's rasteriser in a Web Worker, for a large swarm's image (`swarm.rs`).
+    raster: Option<swarm::Raster>,
 }
 
 /// What the heat map depends on.
@@ -190,7 +193,14 @@ impl Playground {
             scene: Scene::default(),
             heat: None,
             variant: None,
+            raster: None,
         })
+    }
+
+    /// Draws a large swarm's image through `raster` (`www/raster.js`), or here again (`null`).
+    #[wasm_bindgen(js_name = setRaster)]
+    pub fn set_raster(&mut self, raster: Option<swarm::Raster>) {
+        self.raster = raster;
     }
 
     /// Loads a preset; on error the running scenario stays.
@@ -401,7 +411,8 @@ impl Playground {
             }
         }
         scene.background = None;
-        canvas::draw_layers(ctx, &scene, |l| l != Layer::Background);
+        let raster = self.raster.as_ref();
+        canvas::draw_with(ctx, &scene, |l| l != Layer::Background, raster);
         if let Some((_, _, legend)) = self.heat.as_ref().filter(|_| heat) {
             canvas::draw(ctx, legend);
         }

@@ -107,19 +107,18 @@ async function around(p, s, reach) {
   }, [centres, corner, reach]);
 }
 
-test('a swarm drawn in software shows every AUV where the engine has it, in its colour', async () => {
-  // Past 1,024 discs a frame the page draws them into an image of its own (scene/pixels.rs); 8 AUVs
-  // are drawn by the canvas itself, so they give the colours to expect, one of each of the
-  // palette's 8. Paused, so the AUVs stay where the log has them.
-  await play(page, false);
-  const agents = page.getByLabel('AUVs', { exact: true });
+/**
+ * The fill of each of 8 AUVs drawn by the canvas itself (one of each of the palette's 8 colours):
+ * the commonest colour of the 5 × 5 pixels about its centre (its heading's whisker and its outline
+ * take a few). Pauses the page.
+ */
+async function eightFills(p) {
+  await play(p, false);
+  const agents = p.getByLabel('AUVs', { exact: true });
   await agents.fill('8');
   await agents.press('Enter');
-  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
-  let s = await sharedScenario(page);
-  // Each AUV's fill: the commonest colour of the 5 × 5 pixels about its centre (its heading's
-  // whisker and its outline take a few).
-  const few = await around(page, s, 2);
+  await p.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+  const few = await around(p, await sharedScenario(p), 2);
   const fill = few.blocks.map((b) => {
     const n = new Map();
     for (const c of b) n.set(c, (n.get(c) || 0) + 1);
@@ -127,19 +126,92 @@ test('a swarm drawn in software shows every AUV where the engine has it, in its 
   });
   assert.equal(new Set(fill).size, 8, `eight colours: ${fill.join(' ')}`);
   assert.ok(!fill.includes(few.water));
+  return fill;
+}
+
+/**
+ * Checks that the `n` AUVs of the world shown are each drawn where the engine has it, and in its
+ * colour when `fill` (eightFills) is given.
+ */
+async function swarmShown(p, n, fill) {
+  const s = await sharedScenario(p);
+  assert.equal(s.agents, n);
+  // 2.5 px discs: their solid fill is the pixels about the centre.
+  const many = await around(p, s, 1);
+  assert.equal(many.blocks.length, n);
+  if (fill) {
+    // AUV i wears colour i mod 8: those in the last four colours (drawn over the first four where
+    // a crowd overlaps) show the very colour the canvas drew for the AUV of that number.
+    const wearing = many.blocks.map((b, i) => [b, i % 8]).filter(([, k]) => k >= 4);
+    const same = wearing.filter(([b, k]) => b.includes(fill[k])).length;
+    assert.ok(same >= 0.9 * wearing.length, `${same} of ${wearing.length} AUVs in the canvas's colours`);
+  }
+  const drawn = many.blocks.filter((b) => b.some((c) => c !== many.water)).length;
+  assert.ok(drawn >= 0.99 * n, `${drawn} of ${n} AUVs drawn (water ${many.water})`);
+}
+
+test('a swarm drawn in software shows every AUV where the engine has it, in its colour', async () => {
+  // Past 1,024 discs a frame the page draws them into an image of its own (scene/pixels.rs); 8 AUVs
+  // are drawn by the canvas itself, so they give the colours to expect. Paused, so the AUVs stay
+  // where the log has them.
+  const fill = await eightFills(page);
+  const agents = page.getByLabel('AUVs', { exact: true });
   await agents.fill('3000');
   await agents.press('Enter');
   await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
-  s = await sharedScenario(page);
-  assert.equal(s.agents, 3000);
-  // 2.5 px discs: their solid fill is the pixels about the centre.
-  const many = await around(page, s, 1);
-  assert.equal(many.blocks.length, 3000);
-  // AUV i wears colour i mod 8: those in the last four colours (drawn over the first four where a
-  // crowd overlaps) show the very colour the canvas drew for the AUV of that number.
-  const wearing = many.blocks.map((b, i) => [b, i % 8]).filter(([, k]) => k >= 4);
-  const same = wearing.filter(([b, k]) => b.includes(fill[k])).length;
-  assert.ok(same >= 0.9 * wearing.length, `${same} of ${wearing.length} AUVs in the canvas's colours`);
-  const drawn = many.blocks.filter((b) => b.some((c) => c !== many.water)).length;
-  assert.ok(drawn >= 0.99 * 3000, `${drawn} of 3000 AUVs drawn (water ${many.water})`);
+  await swarmShown(page, 3000, fill);
+});
+
+/** The world canvas's pixels after the next frame, kept in the page as `globalThis[name]`. */
+const keepPixels = (p, name) => p.evaluate(async (name) => {
+  await new Promise((r) => requestAnimationFrame(r));
+  const c = document.getElementById('world');
+  const copy = document.createElement('canvas');
+  [copy.width, copy.height] = [c.width, c.height];
+  const g = copy.getContext('2d', { willReadFrequently: true });
+  g.drawImage(c, 0, 0);
+  globalThis[name] = g.getImageData(0, 0, c.width, c.height).data;
+}, name);
+
+test('a larger swarm is drawn in a Web Worker, as the page would draw it, where the engine has it after it moved', async () => {
+  // Past 8,192 discs (10,000 AUVs and their key points) the image is drawn by the page's
+  // rasteriser in a worker (raster.js, src/web/swarm.rs) and shown a frame or two later.
+  await play(page, false);
+  const agents = page.getByLabel('AUVs', { exact: true });
+  await agents.fill('10000');
+  await agents.press('Enter');
+  await page.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+  // It moves (an image of the start would show the AUVs where they were), then stops.
+  const t0 = await tick(page);
+  await play(page, true);
+  await page.waitForFunction(async (t0) => { const { app, state } = await import('./engine.js'); return state()[app.S.TICK] > t0 + 10; }, t0);
+  await play(page, false);
+  // The worker has caught up when it has drawn nothing new for a few frames.
+  const shown = await page.evaluate(async () => {
+    const { app } = await import('./engine.js');
+    const r = app.raster;
+    const frame = () => new Promise((f) => requestAnimationFrame(f));
+    for (let still = 0, last = -1; still < 5; await frame()) {
+      still = !r.busy && r.drawn === last ? still + 1 : 0;
+      last = r.drawn;
+    }
+    return { failed: r.failed, drawn: r.drawn, shown: r.shown };
+  });
+  assert.equal(shown.failed, '');
+  assert.ok(shown.drawn > 0 && shown.shown > 0, `the worker drew ${shown.drawn} tapes, ${shown.shown} images shown`);
+  await swarmShown(page, 10000, null);
+  await keepPixels(page, 'byWorker');
+  const after = await page.evaluate(async () => (await import('./engine.js')).app.raster.shown);
+  assert.ok(after > shown.shown, 'the frames read were drawn from the worker\'s image');
+  // The same frame drawn on the page's thread: the very same pixels.
+  await page.evaluate(async () => (await import('./engine.js')).app.pg.setRaster(null));
+  await keepPixels(page, 'byPage');
+  const differ = await page.evaluate(() => {
+    let n = 0;
+    for (let i = 0; i < globalThis.byPage.length; i += 4) {
+      for (let c = 0; c < 4; c++) if (globalThis.byPage[i + c] !== globalThis.byWorker[i + c]) { n++; break; }
+    }
+    return { n, of: globalThis.byPage.length / 4 };
+  });
+  assert.equal(differ.n, 0, `${differ.n} of ${differ.of} pixels differ between the worker's image and the page's`);
 });

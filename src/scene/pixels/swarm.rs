@@ -1,9 +1,12 @@
 //! What a swarm's image takes from a scene: its discs, and the plain lines and circles of the
-//! swarm's layers. A backend walks the scene's items in order, gives each to [`Pixels::take`], and
-//! draws itself (after handing the image over) only what the image leaves.
+//! swarm's layers. A backend walks the scene's items in order, gives each to [`Marks::take`], and
+//! draws itself (after handing the image over) only what the image leaves. What takes them is a
+//! [`Marks`]: the image itself ([`Pixels`], drawn at once) or a [`super::Tape`] (recorded, to be
+//! drawn on an image elsewhere: a Web Worker).
 
 use super::Pixels;
-use crate::scene::{Item, Layer, Prim};
+use crate::geometry::Vec2;
+use crate::scene::{Color, Item, Layer, Prim};
 
 /// The layers whose plain lines and circles a swarm's image takes besides its discs (the tracked
 /// AUVs' trails, the formation's edges and the goal, the AUVs' headings): a canvas strokes them
@@ -11,14 +14,28 @@ use crate::scene::{Item, Layer, Prim};
 /// AUVs: the trails and edges were about 8 ms of a 16 ms drawing).
 pub const SWARM_LAYERS: [Layer; 3] = [Layer::Paths, Layer::Formation, Layer::Vehicles];
 
-impl Pixels {
+/// What a swarm's image is drawn with: discs and thin lines, in the image's pixels.
+pub trait Marks {
+    /// Discs of radius `r` at `centers`, filled and outlined (the outline's colour and width) as
+    /// [`Pixels::discs`] draws them.
+    fn discs(
+        &mut self,
+        centers: impl IntoIterator<Item = Vec2>,
+        r: f64,
+        fill: Option<Color>,
+        stroke: Option<(Color, f64)>,
+    );
+
+    /// Lines `width` wide in `color` along `segments`, as [`Pixels::segments`] draws them.
+    fn segments(&mut self, segments: impl IntoIterator<Item = [Vec2; 2]>, width: f64, color: Color);
+
     /// Draws `item`, scaled by `k`, if it is what a swarm's image takes: discs, and the plain lines
     /// and circles of the [`SWARM_LAYERS`]; false, and nothing drawn, for anything else (the
     /// backend draws that itself, after handing the image over).
-    pub fn take(&mut self, item: &Item, k: f64) -> bool {
+    fn take(&mut self, item: &Item, k: f64) -> bool {
         let st = &item.style;
         let plain =
-            SWARM_LAYERS.contains(&item.layer) && st.dash.is_none() && st.width <= Self::MAX_LINE;
+            SWARM_LAYERS.contains(&item.layer) && st.dash.is_none() && st.width <= Pixels::MAX_LINE;
         let stroke = st.stroke.map(|c| (c, st.width * k));
         match (&item.prim, st.stroke) {
             (Prim::Discs { centers, radius }, _) => {
@@ -49,12 +66,31 @@ impl Pixels {
     }
 }
 
+impl Marks for Pixels {
+    fn discs(
+        &mut self,
+        centers: impl IntoIterator<Item = Vec2>,
+        r: f64,
+        fill: Option<Color>,
+        stroke: Option<(Color, f64)>,
+    ) {
+        Pixels::discs(self, centers, r, fill, stroke);
+    }
+
+    fn segments(
+        &mut self,
+        segments: impl IntoIterator<Item = [Vec2; 2]>,
+        width: f64,
+        color: Color,
+    ) {
+        Pixels::segments(self, segments, width, color);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::tests::ink;
     use super::*;
-    use crate::geometry::Vec2;
-    use crate::scene::Color;
 
     /// The image takes discs anywhere and the plain lines and circles of the swarm's layers, each
     /// drawn as `Pixels` draws it at the scale given; dashed, wide, filled-path, text items and
