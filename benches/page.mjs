@@ -1,4 +1,5 @@
-// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs, frames as
+// Page benchmarks (ARCHITECTURE.md, "Budgets"), not tests: frame time at the paper's scale, with 256, 1,000 and 10,000 AUVs (the
+// swarm's image in the page's Web Worker, and at 10,000 also on the page's thread), frames as
 // played (1,000 to 16,384 AUVs at 1x and 16x), the software rasteriser for a swarm, the
 // wasm step cost (the playground's, and the engine alone in the paper's and the benchmark world at N = 4…16,384), and the gzipped size of wasm + glue. Run after `cargo xtask serve`:
 //   node benches/page.mjs [http://127.0.0.1:8000/]
@@ -28,6 +29,7 @@ const r = await page.evaluate(async () => ({
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   // (30 frames at 10,000: ten averaged too few for this machine's noise to settle, the budget's line.)
   frame10k: await globalThis.shoalBench.frame(10000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
+  frame10kHere: await globalThis.shoalBench.frame(10000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso'], true),
   frame16k: await globalThis.shoalBench.frame(16384, 20, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   // The benchmark world (`shoal bench --agents N --obstacles M`), the engine alone: the best of
   // three, each after 10 ticks of warm-up.
@@ -65,10 +67,14 @@ const parts = (f) => Object.entries(f.parts).map(([k, v]) => `${k} ${v.toFixed(2
 console.log(`frame, paper scale (4 AUVs, all overlays): ${r.frame4.total.toFixed(2)} ms (${parts(r.frame4)})`);
 console.log(`frame, 256 AUVs (all overlays): ${r.frame256.total.toFixed(2)} ms (${parts(r.frame256)})`);
 console.log(`frame, 1,000 AUVs (trails, virtual formation): ${r.frame1k.total.toFixed(2)} ms (${parts(r.frame1k)})`);
-console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)})`);
-console.log(`frame, 16,384 AUVs (trails, virtual formation): ${r.frame16k.total.toFixed(2)} ms (${parts(r.frame16k)})`);
+const worker = (f) => `; the worker drew ${f.raster.tapes} tapes in ${f.frames} frames, ${f.raster.ms.toFixed(1)} ms a tape`;
+r.frame10k.frames = 30;
+r.frame16k.frames = 20;
+console.log(`frame, 10,000 AUVs (trails, virtual formation): ${r.frame10k.total.toFixed(2)} ms (${parts(r.frame10k)}${worker(r.frame10k)})`);
+console.log(`frame, 10,000 AUVs, the swarm drawn on the page's thread: ${r.frame10kHere.total.toFixed(2)} ms (${parts(r.frame10kHere)})`);
+console.log(`frame, 16,384 AUVs (trails, virtual formation): ${r.frame16k.total.toFixed(2)} ms (${parts(r.frame16k)}${worker(r.frame16k)})`);
 for (const [key, f] of Object.entries(r.paced)) {
-  console.log(`playing, ${key} (trails, virtual formation): frames ${f.median.toFixed(1)} ms apart (median), 95th percentile ${f.p95.toFixed(1)}, longest ${f.max.toFixed(1)}; ${f.long} long tasks (longest ${f.longMax.toFixed(0)} ms)`);
+  console.log(`playing, ${key} (trails, virtual formation): frames ${f.median.toFixed(1)} ms apart (median), 95th percentile ${f.p95.toFixed(1)}, longest ${f.max.toFixed(1)}; ${f.long} long tasks (longest ${f.longMax.toFixed(0)} ms); ${f.frames} frames, ${f.tapes} tapes drawn by the worker`);
 }
 console.log(`10,000 discs drawn in software (wasm): ${r.discs.toFixed(2)} ms a frame`);
 console.log(`wasm step, paper preset, the session's: 4 AUVs ${r.step4.toFixed(1)} ns, 256 AUVs ${r.step256.toFixed(1)} ns per AUV-step`);

@@ -11,11 +11,23 @@ export function installBench() {
   globalThis.shoalBench = {
     // Average ms of one frame's work as the loop does it: one tick, the world drawn, the plot and the
     // text panels every 6th frame; with the split by part. Frames are real animation frames, so the
-    // canvas is presented between them as in use.
-    async frame(agents, frames, off = []) {
+    // canvas is presented between them as in use. A large swarm's image is drawn in the page's
+    // Web Worker (raster.js) unless `here`: `raster` says how many tapes it drew in those frames
+    // and its ms a tape (smoothed), work off the page's thread.
+    async frame(agents, frames, off = [], here = false) {
+      pg.setRaster(here ? null : app.raster);
+      const drawn0 = app.raster?.drawn ?? 0;
       pg.setAgents(String(agents));
       for (const o of OVERLAYS) pg.setOverlay(o, !off.includes(o));
       pg.step(300);
+      // Drawn a few frames first, so that a worker drawing the swarm has sent back its first image
+      // (until then the page draws it as well): what is timed is the frame as it goes on.
+      const { width, height } = canvases.world.canvas;
+      const settled = () => here || !app.raster || agents < 4096 || app.raster.fresh(width, height);
+      for (let k = 0; k < 30 && (k < 3 || !settled()); k++) {
+        await new Promise((r) => requestAnimationFrame(r));
+        pg.draw(canvases.world);
+      }
       const parts = { step: 0, world: 0, plot: 0, panels: 0 };
       let total = 0;
       for (let k = 0; k < frames; k++) {
@@ -34,10 +46,13 @@ export function installBench() {
         total += performance.now() - t0;
       }
       for (const key of Object.keys(parts)) parts[key] /= frames;
-      return { total: total / frames, parts };
+      const raster = { tapes: (app.raster?.drawn ?? 0) - drawn0, ms: app.raster?.ms ?? 0 };
+      pg.setRaster(app.raster);
+      return { total: total / frames, parts, raster };
     },
     // The page's own loop playing at `speed` for `ms`: the gaps between animation frames (what a
-    // user sees, the browser's painting included) and the long tasks (main-thread work over 50 ms).
+    // user sees, the browser's painting included), the long tasks (main-thread work over 50 ms) and
+    // the tapes the worker drew (new images of a large swarm) in the while.
     async paced(agents, ms, speed = 16, off = []) {
       pg.setAgents(String(agents));
       for (const o of OVERLAYS) pg.setOverlay(o, !off.includes(o));
@@ -49,6 +64,7 @@ export function installBench() {
       // A second to settle (the first frames measure the tick's cost), then the record.
       await new Promise((r) => setTimeout(r, 1000));
       longs.length = 0;
+      const drawn0 = app.raster?.drawn ?? 0;
       const gaps = [];
       let last = performance.now();
       const t0 = last;
@@ -60,9 +76,10 @@ export function installBench() {
       }
       po.disconnect();
       setPlaying(false);
+      const tapes = (app.raster?.drawn ?? 0) - drawn0;
       gaps.sort((a, b) => a - b);
       const q = (f) => gaps[Math.min(gaps.length - 1, Math.floor(f * gaps.length))];
-      return { frames: gaps.length, median: q(0.5), p95: q(0.95), max: gaps[gaps.length - 1], long: longs.length, longMax: Math.max(0, ...longs) };
+      return { frames: gaps.length, median: q(0.5), p95: q(0.95), max: gaps[gaps.length - 1], long: longs.length, longMax: Math.max(0, ...longs), tapes };
     },
     // ns per AUV-step of the engine alone in wasm (a world and its stepper, no session): in the
     // benchmark world with `obstacles` obstacles (`shoal bench --agents N --obstacles M` natively),

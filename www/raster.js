@@ -22,7 +22,8 @@ export function startRaster() {
   let spare = [];
   const r = {
     up: false,
-    busy: false,
+    /** Tapes posted and not yet drawn back. */
+    pending: 0,
     failed: '',
     images: [],
     width: 0,
@@ -32,12 +33,15 @@ export function startRaster() {
     shown: 0,
     ms: 0,
     ready() { return r.up && !r.failed; },
-    idle() { return r.ready() && !r.busy; },
+    // Two tapes in flight at most: the worker starts on the next as soon as it has sent one back,
+    // so a frame whose tape it finished a little late still finds a new image (a frame or two
+    // behind), and a worker slower than the frames never has a queue.
+    idle() { return r.ready() && r.pending < 2; },
     fresh(width, height) { return r.images.length > 0 && r.width === width && r.height === height; },
     post(tape, width, height) {
       // `tape` is a view of wasm's memory: the copy is what goes (its buffer moved, not copied again).
       const copy = tape.slice();
-      r.busy = true;
+      r.pending++;
       const buffers = spare;
       spare = [];
       worker.postMessage({ tape: copy, width, height, buffers }, [copy.buffer, ...buffers]);
@@ -73,7 +77,7 @@ export function startRaster() {
       return { canvas, x: im.x, y: im.y, w: im.w, h: im.h };
     });
     [r.width, r.height] = [width, height];
-    r.busy = false;
+    r.pending--;
     r.drawn++;
     r.ms = r.ms > 0 ? 0.8 * r.ms + 0.2 * data.ms : data.ms;
   };

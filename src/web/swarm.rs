@@ -44,7 +44,7 @@ extern "C" {
     /// Whether the worker is up (and has not failed).
     #[wasm_bindgen(method)]
     fn ready(this: &Raster) -> bool;
-    /// Whether the worker is up and drawing nothing.
+    /// Whether the worker is up and can take a tape now.
     #[wasm_bindgen(method)]
     fn idle(this: &Raster) -> bool;
     /// Whether the images the worker drew last are of an image `width × height`.

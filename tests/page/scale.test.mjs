@@ -192,7 +192,7 @@ test('a larger swarm is drawn in a Web Worker, as the page would draw it, where 
     const r = app.raster;
     const frame = () => new Promise((f) => requestAnimationFrame(f));
     for (let still = 0, last = -1; still < 5; await frame()) {
-      still = !r.busy && r.drawn === last ? still + 1 : 0;
+      still = r.pending === 0 && r.drawn === last ? still + 1 : 0;
       last = r.drawn;
     }
     return { failed: r.failed, drawn: r.drawn, shown: r.shown };
