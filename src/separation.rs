@@ -166,13 +166,13 @@ impl Separation {
             n,
             "Separation::compute(before) comes first"
         );
-        pairs.extend(
-            self.grid
-                .pairs
-                .iter()
-                .filter(|q| q.d2 < cut2)
-                .map(|q| (q.i, q.j)),
-        );
+        // (A plain loop: the size-optimised wasm build called the filter's and the map's closures
+        // for every pair.)
+        for q in &self.grid.pairs {
+            if q.d2 < cut2 {
+                pairs.push((q.i, q.j));
+            }
+        }
         for &(i, j) in &pairs {
             let (i, j) = (i as usize, j as usize);
             let d = before[i].distance(before[j]);
@@ -331,6 +331,8 @@ impl Separation {
 /// Whether AUVs `i` and `j`, both moving straight over the tick from `before` to `after`, came
 /// closer than `two_r` on the way (hulls touching between ticks, both ends apart: two long steps
 /// that cross). The gap `d(t) = d0 + t·(v_i − v_j)` is smallest at `t* = −d0·Δv / |Δv|²` in [0, 1].
+/// Inlined by force: the size-optimised wasm build called it for every pair of the exact pass.
+#[inline(always)]
 fn crossed(before: &[Vec2], after: &[Vec2], i: usize, j: usize, two_r: f64) -> bool {
     let d0 = before[i] - before[j];
     let dv = (after[i] - before[i]) - (after[j] - before[j]);
