@@ -22,7 +22,7 @@ onmessage = async ({ data }) => {
   if (!raster) return;
   try {
     const t0 = performance.now();
-    const { tape, width, height, buffers } = data;
+    const { tape, width, height, buffers, generation } = data;
     spare = buffers.concat(spare).slice(0, 4);
     const images = [];
     // A copy of each image (the view is of wasm's memory, and the next image overwrites it), into a
@@ -34,7 +34,7 @@ onmessage = async ({ data }) => {
       images[k] = { data: copy, x, y, w, h };
     });
     const moved = images.filter(Boolean).map((im) => im.data.buffer);
-    postMessage({ images, width, height, ms: performance.now() - t0 }, moved);
+    postMessage({ images, width, height, generation, ms: performance.now() - t0 }, moved);
   } catch (e) {
     postMessage({ error: String(e.message || e) });
   }

@@ -24,6 +24,8 @@ export function startRaster() {
     up: false,
     /** Tapes posted and not yet drawn back. */
     pending: 0,
+    /** Bumped by forget(): images of tapes posted before are stale when they come. */
+    generation: 0,
     failed: '',
     images: [],
     width: 0,
@@ -44,7 +46,7 @@ export function startRaster() {
       r.pending++;
       const buffers = spare;
       spare = [];
-      worker.postMessage({ tape: copy, width, height, buffers }, [copy.buffer, ...buffers]);
+      worker.postMessage({ tape: copy, width, height, buffers, generation: r.generation }, [copy.buffer, ...buffers]);
     },
     show(ctx, k) {
       const im = r.images[k];
@@ -55,7 +57,10 @@ export function startRaster() {
       ctx.restore();
       r.shown++;
     },
-    forget() { r.images = []; },
+    forget() {
+      r.images = [];
+      r.generation++;
+    },
   };
   worker.onmessage = ({ data }) => {
     if (data.up) r.up = true;
@@ -65,6 +70,11 @@ export function startRaster() {
       return;
     }
     if (!data.images) return;
+    r.pending--;
+    if (data.generation !== r.generation) {
+      for (const im of data.images) if (im) spare.push(im.data.buffer);
+      return;
+    }
     const { width, height } = data;
     const set = sets[r.drawn % SETS];
     r.images = data.images.map((im, k) => {
@@ -77,7 +87,6 @@ export function startRaster() {
       return { canvas, x: im.x, y: im.y, w: im.w, h: im.h };
     });
     [r.width, r.height] = [width, height];
-    r.pending--;
     r.drawn++;
     r.ms = r.ms > 0 ? 0.8 * r.ms + 0.2 * data.ms : data.ms;
   };
