@@ -2,12 +2,13 @@
 //! each item). Past [`PIXELS_ABOVE`] discs the swarm is drawn in software ([`Pixels`]) and blitted;
 //! past [`WORKER_ABOVE`], when the page has started its rasteriser in a Web Worker ([`Raster`],
 //! `www/raster.js`), the page's thread only records what the image would draw ([`Tape`]) and posts
-//! it, and shows the images the worker drew last: the drawing leaves the thread that runs the
-//! engine, and the image shown is at most the last tape the worker finished behind (one frame when
-//! it keeps up). The first frame at a size, before the worker has drawn one, is drawn here too.
+//! it, and shows the images the worker sent back last: the drawing leaves the thread that runs the
+//! engine, and the image shown is one or two frames behind it (two tapes may be in flight). Until
+//! the worker has sent back an image of the canvas's size, the page's thread draws it too.
 //!
-//! The worker's side is [`SwarmRaster`]: it plays a tape on its own [`Pixels`] and hands each image
-//! to the worker's script to put on an `OffscreenCanvas`.
+//! The worker's side is [`SwarmRaster`]: it plays a tape on its own [`Pixels`] (the same code, so
+//! the same pixels: a page test compares them) and hands each image to the worker's script, which
+//! sends its pixels back to the page.
 
 use crate::scene::{Item, Marks, Pixels, Tape};
 use wasm_bindgen::prelude::*;
@@ -22,9 +23,11 @@ use web_sys::CanvasRenderingContext2d as Ctx;
 /// canvas, 17 through the image.
 const PIXELS_ABOVE: usize = 1024;
 
-/// Past this many discs the image is drawn by the worker, when there is one: at 10,000 AUVs with
-/// trails and the virtual formation the drawing is about 4.5 ms of the page's thread, at 3,000
-/// about 1.5 (with their key points, 6,000 discs), where a frame's lag is not worth it.
+/// Past this many discs the image is drawn by the worker, when there is one. Headless Chromium, the
+/// sixth stop's machine, trails and the virtual formation drawn, the swarm drawn on the page's
+/// thread: at 10,000 AUVs (20,000 discs with their key points) the frame's work was 9.2–12.1 ms, the
+/// drawing 5.6–7.6 of it; at 3,000 (6,000 discs) the frame 4.3–4.6 ms, within its budget without
+/// the worker's frame or two of lag.
 const WORKER_ABOVE: usize = 8192;
 
 /// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
