@@ -15,8 +15,13 @@ const SETS = 3;
 
 /** The handle the engine draws through (`Raster` in swarm.rs: see its methods there). */
 export function startRaster() {
-  if (typeof Worker === 'undefined') return null;
-  const worker = new Worker(new globalThis.URL('./raster-worker.js', import.meta.url), { type: 'module' });
+  let worker;
+  try {
+    worker = new Worker(new globalThis.URL('./raster-worker.js', import.meta.url), { type: 'module' });
+  } catch {
+    // No (module) workers here: the page draws the swarm itself.
+    return null;
+  }
   const sets = Array.from({ length: SETS }, () => []);
   /** The buffers of images put, sent back with the next tape for the worker to fill again. */
   let spare = [];
