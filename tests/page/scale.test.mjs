@@ -4,7 +4,7 @@
 // Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { SHOTS, run, open, inputWait, sharedScenario, toPage } from './helpers.mjs';
+import { SHOTS, URL, run, open, inputWait, sharedScenario, toPage } from './helpers.mjs';
 
 let page;
 beforeEach(async () => { run.problems = []; page = await open(); });
@@ -214,4 +214,26 @@ test('a larger swarm is drawn in a Web Worker, as the page would draw it, where 
     return { n, of: globalThis.byPage.length / 4 };
   });
   assert.equal(differ.n, 0, `${differ.n} of ${differ.of} pixels differ between the worker's image and the page's`);
+});
+
+test('a browser that refuses the worker still draws a large swarm, on the page\'s thread', async () => {
+  const p = await run.browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') run.problems.push(`${m.type()}: ${m.text()}`); });
+  p.on('pageerror', (e) => run.problems.push(`pageerror: ${e.message}`));
+  // Before the page's scripts: every Worker refused, as where module workers are not allowed.
+  await p.addInitScript(() => { globalThis.Worker = function Worker() { throw new Error('no workers here'); }; });
+  await p.goto(URL);
+  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
+  try {
+    assert.equal(await p.evaluate(async () => (await import('./engine.js')).app.raster), null);
+    await play(p, false);
+    const agents = p.getByLabel('AUVs', { exact: true });
+    await agents.fill('10000');
+    await agents.press('Enter');
+    await p.waitForFunction(() => document.getElementById('agents-error').textContent === '');
+    assert.equal(await p.locator('#fatal').isHidden(), true);
+    await swarmShown(p, 10000, null);
+  } finally {
+    await p.close();
+  }
 });
