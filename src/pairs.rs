@@ -40,28 +40,37 @@ pub struct PairGrid {
     /// The cell (row, column) of each AUV, then of each sorted AUV.
     cell_rc: Vec<(u32, u32)>,
     cells: Vec<(u32, u32)>,
-    /// The pairs closer than the cut-off of the last [`PairGrid::find`], in a fixed order.
-    pub pairs: Vec<Pair>,
+    /// The pairs of the last [`PairGrid::find`] are `found[..len]`; the rest is room the scan
+    /// writes candidates into (kept at its length, so no tick fills it again).
+    found: Vec<Pair>,
+    len: usize,
 }
 
 impl PairGrid {
+    /// The pairs closer than the cut-off of the last [`PairGrid::find`], in a fixed order.
+    pub fn pairs(&self) -> &[Pair] {
+        &self.found[..self.len]
+    }
+
     /// Finds every pair of `positions` closer than `cut` (strictly), into [`PairGrid::pairs`].
     pub fn find(&mut self, positions: &[Vec2], cut: f64) {
-        self.pairs.clear();
+        self.len = 0;
         let n = positions.len();
         if n < 2 {
             return;
         }
         let cut2 = cut * cut;
         if n <= DIRECT_MAX {
+            self.found.clear();
             for i in 0..n {
                 for j in i + 1..n {
                     let d2 = positions[i].distance_squared(positions[j]);
                     if d2 < cut2 {
-                        self.pairs.push(pair(i as u32, j as u32, d2));
+                        self.found.push(pair(i as u32, j as u32, d2));
                     }
                 }
             }
+            self.len = self.found.len();
             return;
         }
         let cols = self.build(positions, cut);
@@ -69,7 +78,7 @@ impl PairGrid {
         let rows = (start.len() - 1) / cols;
         // Each candidate is written to the next free slot and counts only if close: no branch on
         // the distance, which a crowd makes unpredictable (a third of the candidates are pairs).
-        let pairs = &mut self.pairs;
+        let pairs = &mut self.found;
         let mut len = 0;
         // The sorted AUVs in order: cell by cell in row-major order, as the runs are laid out, so
         // the empty cells cost nothing.
@@ -94,7 +103,7 @@ impl PairGrid {
             len = scan(pairs, len, here, (xs, ys, ids), a + 1..row_end, cut2);
             len = scan(pairs, len, here, (xs, ys, ids), b0..b1, cut2);
         }
-        pairs.truncate(len);
+        self.len = len;
     }
 
     /// Sorts `positions` into cells at least `cut` wide; returns the columns (`start` has a
@@ -210,7 +219,7 @@ mod tests {
             let cut = [0.5, 1.0, 2.0][case % 3];
             g.find(&pts, cut);
             let mut found: Vec<(u32, u32, f64)> =
-                g.pairs.iter().map(|p| (p.i, p.j, p.d2)).collect();
+                g.pairs().iter().map(|p| (p.i, p.j, p.d2)).collect();
             found.sort_by_key(|a| (a.0, a.1));
             let mut want = Vec::new();
             for i in 0..pts.len() {

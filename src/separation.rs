@@ -102,7 +102,7 @@ impl Separation {
         let two_r = 2.0 * p.auv_radius;
         let cut = two_r + p.sep_range;
         let cut2 = cut * cut;
-        for &Pair { i, j, d2 } in &self.grid.pairs {
+        for &Pair { i, j, d2 } in self.grid.pairs() {
             if d2 >= cut2 {
                 continue;
             }
@@ -168,7 +168,7 @@ impl Separation {
         );
         // (A plain loop: the size-optimised wasm build called the filter's and the map's closures
         // for every pair.)
-        for q in &self.grid.pairs {
+        for q in self.grid.pairs() {
             if q.d2 < cut2 {
                 pairs.push((q.i, q.j));
             }
@@ -375,7 +375,7 @@ impl Separation {
         let sure = self.cut - 2.0 * step2.sqrt();
         let best2 = self
             .grid
-            .pairs
+            .pairs()
             .iter()
             .map(|q| positions[q.i as usize].distance_squared(positions[q.j as usize]))
             .fold(f64::INFINITY, f64::min);
@@ -400,7 +400,7 @@ impl Separation {
         } else {
             self.cut = 0.0;
             self.grid.find(positions, two_r);
-            for q in &self.grid.pairs {
+            for q in self.grid.pairs() {
                 hit[q.i as usize] = 1.0;
                 hit[q.j as usize] = 1.0;
             }
