@@ -69,28 +69,6 @@ impl Tape {
         self.open = self.words.len();
         true
     }
-
-    /// How many images the tape `words` ends, as [`Pixels::play`] would hand them over.
-    pub fn images(words: &[f64]) -> usize {
-        let mut n = 0;
-        play(words, &mut Count, |_| n += 1);
-        n
-    }
-}
-
-/// A [`Marks`] that draws nothing (to count a tape's images).
-struct Count;
-
-impl Marks for Count {
-    fn discs(
-        &mut self,
-        _: impl IntoIterator<Item = Vec2>,
-        _: f64,
-        _: Option<Color>,
-        _: Option<(Color, f64)>,
-    ) {
-    }
-    fn segments(&mut self, _: impl IntoIterator<Item = [Vec2; 2]>, _: f64, _: Color) {}
 }
 
 impl Marks for Tape {
@@ -207,6 +185,27 @@ mod tests {
         }
     }
 
+    /// A [`Marks`] that draws nothing: counts a tape's images as [`Pixels::play`] ends them.
+    struct Count;
+
+    impl Marks for Count {
+        fn discs(
+            &mut self,
+            _: impl IntoIterator<Item = Vec2>,
+            _: f64,
+            _: Option<Color>,
+            _: Option<(Color, f64)>,
+        ) {
+        }
+        fn segments(&mut self, _: impl IntoIterator<Item = [Vec2; 2]>, _: f64, _: Color) {}
+    }
+
+    fn count_images(words: &[f64]) -> usize {
+        let mut n = 0;
+        play(words, &mut Count, |_| n += 1);
+        n
+    }
+
     /// Each image handed over, as (its number, its box, its straight pixels).
     type Images = Vec<(usize, (usize, usize, usize, usize), Vec<u32>)>;
 
@@ -231,7 +230,7 @@ mod tests {
                 assert_eq!(tape.flush(), drawing, "case {case}, part {part}");
                 images += usize::from(drawing);
             }
-            assert_eq!(Tape::images(tape.words()), images);
+            assert_eq!(count_images(tape.words()), images);
             let mut later = Pixels::new();
             later.resize(80, 60);
             let mut got: Images = Vec::new();
@@ -268,7 +267,7 @@ mod tests {
             w[k] = *bad;
             let mut n = 0;
             px.play(&w, |_, _, _| n += 1);
-            assert!(n <= 2 + usize::from(*bad == FLUSH), "word {k} as {bad}");
+            assert!(n <= 2, "word {k} as {bad}");
         }
     }
 }
