@@ -35,7 +35,8 @@ export function startRaster() {
     images: [],
     width: 0,
     height: 0,
-    /** Tapes the worker drew, images shown from them, and the worker's ms a tape (smoothed). */
+    /** Tapes posted, tapes the worker drew, images shown from them, and the worker's ms a tape (smoothed). */
+    posted: 0,
     drawn: 0,
     shown: 0,
     ms: 0,
@@ -49,6 +50,7 @@ export function startRaster() {
       // `tape` is a view of wasm's memory: the copy is what goes (its buffer moved, not copied again).
       const copy = tape.slice();
       r.pending++;
+      r.posted++;
       const buffers = spare;
       spare = [];
       worker.postMessage({ tape: copy, width, height, buffers, generation: r.generation }, [copy.buffer, ...buffers]);

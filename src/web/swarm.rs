@@ -183,17 +183,18 @@ impl<'a> Image<'a> {
         discs: usize,
         raster: Option<&'a Raster>,
     ) -> Option<Image<'a>> {
+        let later = raster.filter(|r| discs > WORKER_ABOVE && r.ready());
+        if let (Some(r), None) = (raster, later) {
+            // The worker's images are of a swarm no longer shown (whatever its size now): the
+            // frame the worker takes over again draws here too, and posts its tape.
+            r.forget();
+        }
         if discs <= PIXELS_ABOVE {
             return None;
         }
         let c = target.canvas()?;
         let size = (c.width(), c.height());
         let mut swarm = SWARM.with(|s| s.borrow_mut().take()).or_else(Swarm::new)?;
-        let later = raster.filter(|r| discs > WORKER_ABOVE && r.ready());
-        if let (Some(r), None) = (raster, later) {
-            r.forget();
-            swarm.posted.clear();
-        }
         let now = later.is_none_or(|r| !r.fresh(size.0, size.1));
         swarm.fit(size);
         swarm.tape.clear();
