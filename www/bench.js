@@ -16,18 +16,22 @@ export function installBench() {
     // and its ms a tape (smoothed), work off the page's thread.
     async frame(agents, frames, off = [], here = false) {
       pg.setRaster(here ? null : app.raster);
-      const drawn0 = app.raster?.drawn ?? 0;
       pg.setAgents(String(agents));
       for (const o of OVERLAYS) pg.setOverlay(o, !off.includes(o));
       pg.step(300);
       // Drawn a few frames first, so that a worker drawing the swarm has sent back its first image
       // (until then the page draws it as well): what is timed is the frame as it goes on.
       const { width, height } = canvases.world.canvas;
-      const settled = () => here || !app.raster || agents < 4096 || app.raster.fresh(width, height);
+      const r0 = app.raster && { posted: app.raster.posted, drawn: app.raster.drawn };
+      // Settled: no tape posted (the swarm is drawn here), or the worker's images fit and come
+      // from this world (two tapes posted before may still have been in flight).
+      const settled = () => here || !r0 || app.raster.posted === r0.posted
+        || (app.raster.drawn >= r0.drawn + 3 && app.raster.fresh(width, height));
       for (let k = 0; k < 30 && (k < 3 || !settled()); k++) {
         await new Promise((r) => requestAnimationFrame(r));
         pg.draw(canvases.world);
       }
+      const drawn0 = app.raster?.drawn ?? 0;
       const parts = { step: 0, world: 0, plot: 0, panels: 0 };
       let total = 0;
       for (let k = 0; k < frames; k++) {
