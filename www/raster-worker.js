@@ -1,7 +1,7 @@
 // The swarm's rasteriser (raster.js): plays each tape the page posts on the engine's own software
 // image (SwarmRaster, src/web/swarm.rs) and sends each image back (its pixels moved, not copied),
 // with the rectangle it covers. (Put on an OffscreenCanvas here and sent as an ImageBitmap, an
-// image of 10,000 AUVs took 4-15 ms a put in headless Chromium, against 0.2-0.4 on the page's
+// image of 10,000 AUVs took 4-17 ms a put in headless Chromium, against 0.2-0.4 on the page's
 // canvases.)
 import init, { SwarmRaster } from './pkg/shoal.js';
 

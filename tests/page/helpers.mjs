@@ -21,10 +21,12 @@ before(async () => {
 });
 after(async () => { await run.browser?.close(); });
 
-export async function open(url = URL, viewport = { width: 1400, height: 1000 }) {
+export async function open(url = URL, viewport = { width: 1400, height: 1000 }, before = null) {
   const p = await run.browser.newPage({ viewport });
   p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') run.problems.push(`${m.type()}: ${m.text()}`); });
   p.on('pageerror', (e) => run.problems.push(`pageerror: ${e.message}`));
+  // A script to run in the page before its own (a browser without some feature, say).
+  if (before) await p.addInitScript(before);
   await p.goto(url);
   await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
   return p;

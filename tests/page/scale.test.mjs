@@ -4,7 +4,7 @@
 // Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { SHOTS, URL, run, open, inputWait, sharedScenario, toPage } from './helpers.mjs';
+import { SHOTS, URL, open, inputWait, run, sharedScenario, toPage } from './helpers.mjs';
 
 let page;
 beforeEach(async () => { run.problems = []; page = await open(); });
@@ -217,13 +217,8 @@ test('a larger swarm is drawn in a Web Worker, as the page would draw it, where 
 });
 
 test('a browser that refuses the worker still draws a large swarm, on the page\'s thread', async () => {
-  const p = await run.browser.newPage({ viewport: { width: 1400, height: 1000 } });
-  p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') run.problems.push(`${m.type()}: ${m.text()}`); });
-  p.on('pageerror', (e) => run.problems.push(`pageerror: ${e.message}`));
   // Before the page's scripts: every Worker refused, as where module workers are not allowed.
-  await p.addInitScript(() => { globalThis.Worker = function Worker() { throw new Error('no workers here'); }; });
-  await p.goto(URL);
-  await p.waitForFunction(() => document.getElementById('banner').dataset.phase !== 'loading');
+  const p = await open(URL, undefined, () => { globalThis.Worker = function Worker() { throw new Error('no workers here'); }; });
   try {
     assert.equal(await p.evaluate(async () => (await import('./engine.js')).app.raster), null);
     await play(p, false);
