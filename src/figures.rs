@@ -76,7 +76,7 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
     ];
     for (shape, t) in stops {
         let k = key_points_at(&shape, s.agents, p.spacing, along(t), heading);
-        scene::push_formation(&mut sc, &view, &shape, &k);
+        scene::push_formation(&mut sc, &view, &shape.edges(k.len(), p.spacing), &k);
     }
     scene::push_vehicles(&mut sc, &view, w.positions(), None, p.auv_radius, true);
     scene::push_goal(&mut sc, &view, b);
@@ -112,7 +112,7 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
         view.ox += x0;
         view.oy += 20.0;
         let kp = key_points_at(shape, s.agents, p.spacing, Vec2::ZERO, 0.0);
-        scene::push_formation(&mut sc, &view, shape, &kp);
+        scene::push_formation(&mut sc, &view, &shape.edges(kp.len(), p.spacing), &kp);
         scene::push_vehicles(&mut sc, &view, &kp, None, p.auv_radius, true);
         sc.text(
             Vec2::new(x0 + (W - 40.0) / 6.0 - 15.0, 262.0),
@@ -164,7 +164,12 @@ pub fn fig3_scene(s: &Scenario) -> Result<Scene, Error> {
     scene::push_paths(&mut sc, &view, w.history(), usize::MAX);
     let mut labels = Vec::new();
     for e in w.phase_changes() {
-        scene::push_formation(&mut sc, &view, &e.shape, &e.key_points);
+        scene::push_formation(
+            &mut sc,
+            &view,
+            &e.shape.edges(e.key_points.len(), p.spacing),
+            &e.key_points,
+        );
         scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);
         if let Some(lead) = e.positions.first() {
             labels.push((view.px(*lead), format!("{} (t={})", e.phase.name(), e.tick)));

@@ -3,19 +3,29 @@
 //!
 //! A shape is a list of offsets `o_k` (+x ahead, +y to the left); key point 0 is the leader's and
 //! sits at the origin. Key point k is at `Tar_k = Tar_0 + R(psi)·o_k`. Every shape is built from one
-//! length, the `spacing` s. The rules, per shape, for N key points:
+//! length, the `spacing` s. Each shape is a family over N: up to its outline's size
+//! ([`Shape::outline_size`]) the rule below; past it the shape **fills**, as the part of a hexagonal
+//! lattice of spacing s that its outline, grown about the leader, holds first (`fill.rs`, and the
+//! outlines in `filled.rs`), so its extent grows as √N: no key point lies farther than 1.5·s·√N from
+//! the centroid (`tests/formations.rs`, every N to the engine's limit). The hexagonal lattice, not a
+//! square one: it packs 15 % more AUVs in an area at the same spacing, every site has six neighbours
+//! exactly s away, and its cells are triangles, so a filled shape's dashed lines are a rigid
+//! framework as the paper's quadrilateral with its diagonal is.
 //!
-//! | shape | rule |
-//! | --- | --- |
-//! | `rigid` | The paper's rigid framework, generalised as a triangle strip: key point k ≥ 1 sits in column `⌈k/2⌉` behind the leader (x = −⌈k/2⌉·s), odd k on the left (y = +0.8·s), even k on the right (y = −0.8·s). Edges join k to k+1 and k+2: 2N−3 edges, the smallest rigid framework (Henneberg). For N = 4 this is the paper's quadrilateral with one diagonal, five dashed lines. |
-//! | `triangle` | The outline of an equilateral triangle, apex at the leader, side m·s with m = ⌈N/3⌉, on 3m lattice points s apart. The corners come first, then the base from its middle outwards, then the sides from the back forwards. For N = 4: apex, two base corners, base middle (the paper's Fig. 5). |
-//! | `line` | A column behind the leader: o_k = (−k·s, 0). |
-//! | `wedge` | A V with the leader at its tip: arms at ±45° behind it, odd k left, even k right, neighbours s apart along each arm. |
-//! | `diamond` | The outline of a square turned 45° (a rhombus), front vertex at the leader, side m·s with m = ⌈N/4⌉, on 4m lattice points; corners first (front, left, right, back), then edge points from the back forwards. |
-//! | `square` | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). |
-//! | `echelon` | A diagonal behind and to the right: o_k = (−k, −k)·s/√2. |
-//! | `ring` | N points on a circle of radius max(s, N·s/2π) that passes through the leader, the circle's centre straight behind it. |
-//! | `custom` | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the rest extend a line behind the rearmost offset, s apart. |
+//! | shape | outline size | rule up to it |
+//! | --- | --- | --- |
+//! | `rigid` | 6 | The paper's rigid framework, generalised as a triangle strip: key point k ≥ 1 sits in column `⌈k/2⌉` behind the leader (x = −⌈k/2⌉·s), odd k on the left (y = +0.8·s), even k on the right (y = −0.8·s). Edges join k to k+1 and k+2: 2N−3 edges, the smallest rigid framework (Henneberg). For N = 4 this is the paper's quadrilateral with one diagonal, five dashed lines. |
+//! | `triangle` | 6 | The outline of an equilateral triangle, apex at the leader, side m·s with m = ⌈N/3⌉, on 3m lattice points s apart. The corners come first, then the base from its middle outwards, then the sides from the back forwards. For N = 4: apex, two base corners, base middle (the paper's Fig. 5). |
+//! | `line` | any N | A column behind the leader: o_k = (−k·s, 0). The shape that passes a gap; it never fills. |
+//! | `wedge` | 7 | A V with the leader at its tip: arms at ±45° behind it, odd k left, even k right, neighbours s apart along each arm. |
+//! | `diamond` | 8 | The outline of a square turned 45° (a rhombus), front vertex at the leader, side m·s with m = ⌈N/4⌉, on 4m lattice points; corners first (front, left, right, back), then edge points from the back forwards. |
+//! | `square` | any N | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). Already filled. |
+//! | `echelon` | 5 | A diagonal behind and to the right: o_k = (−k, −k)·s/√2. |
+//! | `ring` | 12 | N points on a circle of radius max(s, N·s/2π) that passes through the leader, the circle's centre straight behind it. Filled: concentric rings. |
+//! | `custom` | its offsets | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the lattice grows round them. |
+
+mod fill;
+mod filled;
 
 use crate::error::Error;
 use crate::geometry::Planar;
@@ -53,8 +63,8 @@ pub const SHAPE_NAMES: &[&str] = &[
     "rigid", "triangle", "line", "wedge", "diamond", "square", "echelon", "ring",
 ];
 
-/// Largest number of key points a shape is designed and tested for.
-pub const MAX_SHAPE_POINTS: usize = 64;
+/// Most offsets a custom shape may give (more AUVs than offsets fill around them).
+pub const MAX_CUSTOM_OFFSETS: usize = 64;
 
 const RIGID_HALF_WIDTH: f64 = 0.8;
 
@@ -100,10 +110,13 @@ impl Shape {
     /// Checks custom offsets.
     pub fn validate(&self) -> Result<(), Error> {
         if let Shape::Custom(o) = self {
-            if o.is_empty() || o.len() > MAX_SHAPE_POINTS {
+            if o.is_empty() || o.len() > MAX_CUSTOM_OFFSETS {
                 return Err(Error::field(
                     "shape.custom",
-                    format!("must have 1 to {MAX_SHAPE_POINTS} offsets, got {}", o.len()),
+                    format!(
+                        "must have 1 to {MAX_CUSTOM_OFFSETS} offsets, got {}",
+                        o.len()
+                    ),
                 ));
             }
             for (i, p) in o.iter().enumerate() {
@@ -121,9 +134,31 @@ impl Shape {
         Ok(())
     }
 
+    /// The most key points for which the shape is its outline (the table above); past it, it fills.
+    pub fn outline_size(&self) -> usize {
+        match self {
+            Shape::Rigid | Shape::Triangle => 6,
+            Shape::Wedge => 7,
+            Shape::Diamond => 8,
+            Shape::Echelon => 5,
+            Shape::Ring => 12,
+            Shape::Custom(o) => o.len(),
+            Shape::Line | Shape::Square => usize::MAX,
+        }
+    }
+
+    /// Whether `n` key points of this shape fill it (more than its outline holds).
+    pub fn fills(&self, n: usize) -> bool {
+        n > self.outline_size()
+    }
+
     /// Writes the `n` offsets of this shape for `spacing` into `out` (cleared first).
     pub fn offsets_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) {
         out.clear();
+        if self.fills(n) {
+            out.extend(filled::layout(self, n, spacing).offsets);
+            return;
+        }
         let s = spacing;
         match self {
             Shape::Rigid => {
@@ -217,8 +252,12 @@ impl Shape {
         }
     }
 
-    /// The dashed lines drawn between key points (pairs of slots).
-    pub fn edges(&self, n: usize) -> Vec<(usize, usize)> {
+    /// The dashed lines drawn between `n` key points at `spacing` (pairs of slots, the smaller
+    /// first). Only custom offsets filled round depend on the spacing.
+    pub fn edges(&self, n: usize, spacing: f64) -> Vec<(usize, usize)> {
+        if self.fills(n) {
+            return filled::layout(self, n, spacing).edges;
+        }
         let mut e = Vec::new();
         match self {
             Shape::Rigid => {
@@ -385,7 +424,7 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(Shape::Square.edges(n), want, "{n} key points");
+            assert_eq!(Shape::Square.edges(n, 4.0), want, "{n} key points");
         }
     }
 
@@ -400,7 +439,7 @@ mod tests {
             Vec2::new(-3.0, 1.0),
         ]));
         for shape in &shapes {
-            for n in 1..=MAX_SHAPE_POINTS {
+            for n in 1..=2 * MAX_CUSTOM_OFFSETS {
                 let o = offs(shape, n);
                 assert_eq!(o.len(), n, "{shape:?} n={n}");
                 assert_eq!(o[0], Vec2::ZERO, "{shape:?} n={n}");
@@ -412,7 +451,7 @@ mod tests {
                         );
                     }
                 }
-                for (a, b) in shape.edges(n) {
+                for (a, b) in shape.edges(n, 4.0) {
                     assert!(a < n && b < n && a != b, "{shape:?} n={n}");
                 }
             }
@@ -421,11 +460,11 @@ mod tests {
 
     #[test]
     fn rigid_four_is_the_papers_quadrilateral_with_one_diagonal() {
-        let e = Shape::Rigid.edges(4);
+        let e = Shape::Rigid.edges(4, 4.0);
         assert_eq!(e.len(), 5);
-        // 2N − 3 edges for every N: minimally rigid.
-        for n in 2..=64 {
-            assert_eq!(Shape::Rigid.edges(n).len(), 2 * n - 3);
+        // 2N − 3 edges for every N of the strip: minimally rigid (the filled ones: tests/formations.rs).
+        for n in 2..=Shape::Rigid.outline_size() {
+            assert_eq!(Shape::Rigid.edges(n, 4.0).len(), 2 * n - 3);
         }
     }
 

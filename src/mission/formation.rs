@@ -9,6 +9,7 @@ use crate::geometry::{smoothstep, Planar, Vec2};
 use crate::params::{Assignment, Params};
 use crate::scenario::Scenario;
 use crate::scenario::MAX_OPTIMAL_AGENTS;
+use std::sync::Arc;
 
 /// Most points of the leader key point's path kept for the `trail` option.
 const TRAIL_CAPACITY: usize = 8192;
@@ -30,6 +31,9 @@ pub(super) struct Formation {
     pub targets: Vec<Vec2>,
     /// The offsets the formation is heading for, by slot.
     pub offsets_to: Vec<Vec2>,
+    /// The dashed lines of the shape now (pairs of slots), kept (a filled shape's take a sort) and
+    /// shared by the world's copies (the timeline's snapshots).
+    pub edges: Arc<[(usize, usize)]>,
     /// The offsets a morph started from.
     pub offsets_from: Vec<Vec2>,
     /// The tick the last morph began.
@@ -61,6 +65,7 @@ impl Formation {
             targets: vec![Vec2::ZERO; n],
             offsets_from: offsets_to.clone(),
             offsets_to,
+            edges: s.shape.edges(n, p.spacing).into(),
             morph_start: 0,
             past_dir: (s.goal - s.start.leader).unit_or_zero(),
             trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
@@ -90,6 +95,7 @@ impl Formation {
         self.shape_now.offsets_into(n, spacing, &mut o);
         self.offsets_from.clone_from(&o);
         self.offsets_to = o;
+        self.edges = self.shape_now.edges(n, spacing).into();
     }
 
     /// Line followers on the leader key point's past path, slot k at arc length k·spacing.
@@ -263,6 +269,7 @@ impl World {
             f.slot_of[i] = n + k;
         }
         f.offsets_to.clone_from(&st.offsets);
+        f.edges = shape.edges(n, p.spacing).into();
         f.morph_start = self.tick;
         f.shape_now = shape;
         self.converged_run = 0;

@@ -332,6 +332,11 @@ impl World {
         &self.formation.shape_now
     }
 
+    /// The dashed lines of the shape now, as pairs of slots (indices into [`World::key_points`]).
+    pub fn formation_edges(&self) -> &[(usize, usize)] {
+        &self.formation.edges
+    }
+
     /// The goal of the leader key point.
     pub fn goal(&self) -> Vec2 {
         self.setup.goal

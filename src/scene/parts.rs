@@ -2,7 +2,6 @@
 //! vehicles, thinned paths, axes in metres, the goal.
 
 use super::{palette, Anchor, Color, Labeller, Layer, Prim, Scene, Style, View};
-use crate::formation::Shape;
 use crate::geometry::{Planar, Vec2};
 use crate::metrics::History;
 use crate::obstacle::{Obstacle, Prepared};
@@ -191,15 +190,21 @@ pub fn push_ring(scene: &mut Scene, view: &View, ring: &[Vec2]) {
     }
 }
 
-/// Adds a virtual formation: its dashed edges between `key_points` and the key points themselves.
-pub fn push_formation(scene: &mut Scene, view: &View, shape: &Shape, key_points: &[Vec2]) {
+/// Adds a virtual formation: its dashed `edges` (pairs of slots) between `key_points` and the key
+/// points themselves.
+pub fn push_formation(
+    scene: &mut Scene,
+    view: &View,
+    edges: &[(usize, usize)],
+    key_points: &[Vec2],
+) {
     let n = key_points.len();
     // What lies wholly outside the visible part is left out (a swarm's formation can reach far
     // beyond the world: 10,000 AUVs in the rigid shape make a column kilometres long).
     let [lo, hi] = scene.visible();
     let (lo, hi) = (lo - Vec2::splat(3.0), hi + Vec2::splat(3.0));
     let mut seg = Vec::new();
-    for (a, b) in shape.edges(n) {
+    for &(a, b) in edges.iter().filter(|(a, b)| *a.max(b) < n) {
         let (pa, pb) = (view.px(key_points[a]), view.px(key_points[b]));
         let (smin, smax) = (pa.min(pb), pa.max(pb));
         if smax.x >= lo.x && smax.y >= lo.y && smin.x <= hi.x && smin.y <= hi.y {

@@ -136,7 +136,7 @@ pub fn draw_world(
         push_paths(scene, view, world.history(), usize::MAX);
     }
     if ov.formation {
-        push_formation(scene, view, world.shape_now(), world.key_points());
+        push_formation(scene, view, world.formation_edges(), world.key_points());
     }
     push_goal(scene, view, world.goal());
     // The leader's route and the detours of AUVs left behind, from where each is to its corners.

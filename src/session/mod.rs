@@ -30,7 +30,7 @@ pub use pointer::Pick;
 pub use state::{layout, slot, LAYOUT};
 
 use crate::error::Error;
-use crate::formation::{Shape, MAX_SHAPE_POINTS};
+use crate::formation::{Shape, MAX_CUSTOM_OFFSETS};
 use crate::geometry::{Planar, Vec2};
 use crate::mission::{Edit, Stepper, World};
 use crate::obstacle::MAX_POLYGON_VERTICES;
@@ -49,7 +49,7 @@ pub fn limits() -> serde_json::Value {
         "optimal_agents": MAX_OPTIMAL_AGENTS,
         "obstacles": MAX_OBSTACLES,
         "polygon_vertices": MAX_POLYGON_VERTICES,
-        "shape_points": MAX_SHAPE_POINTS,
+        "shape_points": MAX_CUSTOM_OFFSETS,
     })
 }
 

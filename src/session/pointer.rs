@@ -6,7 +6,7 @@
 use super::handles::Handle;
 use super::Session;
 use crate::error::Error;
-use crate::formation::MAX_SHAPE_POINTS;
+use crate::formation::MAX_CUSTOM_OFFSETS;
 use crate::geometry::Vec2;
 use crate::mission::Edit;
 use crate::obstacle::Obstacle;
@@ -110,7 +110,7 @@ impl Session {
     pub fn pointer_down(&mut self, px: Vec2) -> String {
         let at = self.view().world(px);
         if let Some(pts) = &mut self.placing {
-            if pts.len() < MAX_SHAPE_POINTS {
+            if pts.len() < MAX_CUSTOM_OFFSETS {
                 pts.push(at);
             }
             return format!("key point {} placed", pts.len());
