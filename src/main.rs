@@ -62,7 +62,7 @@ mod cli {
         Presets,
         /// List every parameter: name, symbol, default, allowed values, unit, what it is.
         Params,
-        /// Write the paper's Figs. 1–5 as SVG files.
+        /// Write the paper's Figs. 1–5 and each shape's family (4, 16, 100, 1,000 AUVs) as SVG files.
         Figures {
             /// Output folder (created if missing).
             #[arg(long, default_value = "figures")]
@@ -70,6 +70,9 @@ mod cli {
             /// Seed for the runs.
             #[arg(long, default_value_t = 1)]
             seed: u64,
+            /// Only the shape families (docs/shapes/ holds them as written).
+            #[arg(long)]
+            shapes: bool,
         },
         /// Run many seeds and print the statistics.
         Trials {
@@ -363,10 +366,21 @@ mod cli {
                     w(&mut out, &line);
                 }
             }
-            Command::Figures { out: dir, seed } => {
+            Command::Figures {
+                out: dir,
+                seed,
+                shapes,
+            } => {
                 std::fs::create_dir_all(&dir)
                     .map_err(|e| Error::input(format!("cannot create {}: {e}", dir.display())))?;
-                for (name, svg) in shoal::figures::all(seed)? {
+                let paper = if shapes {
+                    Vec::new()
+                } else {
+                    shoal::figures::all(seed)?
+                };
+                let paper = paper.into_iter().map(|(name, svg)| (name.to_string(), svg));
+                let spacing = shoal::Params::default().spacing;
+                for (name, svg) in paper.chain(shoal::figures::families(spacing)) {
                     let path = dir.join(name);
                     std::fs::write(&path, svg).map_err(|e| {
                         Error::input(format!("cannot write {}: {e}", path.display()))

@@ -216,3 +216,17 @@ fn the_papers_shapes_are_unchanged_at_four() {
         .iter()
         .all(|p| (p.x == 0.0) || (p.x + 0.866_025_403_784_438_6 * 8.0).abs() < 1e-9));
 }
+
+/// The pictures in docs/shapes/ are what `shoal figures --shapes` writes today.
+#[test]
+fn the_shape_pictures_in_the_docs_are_current() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/shapes");
+    let spacing = shoal::Params::default().spacing;
+    for (name, svg) in shoal::figures::families(spacing) {
+        let kept = std::fs::read_to_string(dir.join(&name)).unwrap_or_default();
+        assert!(
+            kept == svg,
+            "docs/shapes/{name} is not current: run `cargo run --release -- figures --shapes --out docs/shapes`"
+        );
+    }
+}

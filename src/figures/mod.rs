@@ -8,6 +8,10 @@
 //! - `fig4-som-errors.svg`: Fig. 4 — SOM tracking error per AUV against iteration on the rigid shape.
 //! - `fig5-pso-errors.svg`: Fig. 5 — improved-PSO tracking error per AUV on the triangle.
 
+mod shapes;
+
+pub use shapes::{families, family, FAMILY_SIZES};
+
 use crate::error::Error;
 use crate::formation::Shape;
 use crate::geometry::Planar;

@@ -11,7 +11,7 @@
 //! | `wedge` | a chevron: two arms at ±45° behind the leader, each as thick (straight back) as 0.4 of its length |
 //! | `diamond` | the square turned 45°, front corner at the leader |
 //! | `echelon` | the wedge's right arm alone, 0.5 of its length thick |
-//! | `ring` | concentric rings at radii s, 2s, …, K·s about a centre K·s behind the leader, ring k holding ⌊2πk⌋ AUVs; the inner rings full, the outer one (the leader's) holding the rest, evenly spread |
+//! | `ring` | concentric rings at radii s, 2s, …, K·s about a centre K·s behind the leader, ring k holding ⌊2πk⌋ AUVs; filled from the outer ring (the leader's) in, the innermost one used holding the rest, evenly spread |
 //! | `custom` | the given offsets, then the lattice sites (anchored at the leader) nearest the offsets' centroid that are at least one spacing from every offset |
 
 use super::fill::{lattice_edges, lattice_fill, Piece, Site, ROW};
@@ -111,18 +111,20 @@ fn ring(n: usize) -> Layout {
     }
     let outer = rings as f64;
     let centre = Vec2::new(-outer, 0.0);
+    // Filled from the outside in: the outer rings full, the innermost one used holding the rest.
+    let mut count = vec![0; rings + 1];
+    let mut left = n;
+    for k in (1..=rings).rev() {
+        count[k] = ring_capacity(k).min(left);
+        left -= count[k];
+    }
     // (point, ring, place on the ring, points on the ring)
     let mut points: Vec<(Vec2, usize, usize, usize)> = Vec::with_capacity(n);
-    for k in 1..=rings {
-        let count = if k < rings {
-            ring_capacity(k)
-        } else {
-            n - points.len()
-        };
-        for j in 0..count {
-            let a = std::f64::consts::TAU * j as f64 / count as f64;
+    for (k, &on_ring) in count.iter().enumerate().skip(1) {
+        for j in 0..on_ring {
+            let a = std::f64::consts::TAU * j as f64 / on_ring as f64;
             let p = centre + Vec2::from_heading(a) * k as f64;
-            points.push((p, k, j, count));
+            points.push((p, k, j, on_ring));
         }
     }
     // The leader's point on the outer ring is the origin but for cos/sin round-off.
@@ -138,7 +140,7 @@ fn ring(n: usize) -> Layout {
     // Slot of (ring, place): rings are stored one after another.
     let mut first = vec![0; rings + 2];
     for k in 1..=rings {
-        first[k + 1] = first[k] + if k < rings { ring_capacity(k) } else { 0 };
+        first[k + 1] = first[k] + count[k];
     }
     let mut slot = vec![0; n];
     for (i, p) in points.iter().enumerate() {
