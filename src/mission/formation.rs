@@ -2,6 +2,7 @@
 //! point and the filtered heading, the offsets in force (at once, or blended by the smooth morph),
 //! which AUV tracks which key point, the switch between shapes, and the `trail` option's path.
 
+use super::passage::Passage;
 use super::step::Stepper;
 use super::world::World;
 use crate::formation::Shape;
@@ -40,8 +41,12 @@ pub(super) struct Formation {
     pub morph_start: u64,
     /// The goal direction fixed when the line began: "past the obstacles" is measured along it.
     pub past_dir: Vec2,
-    /// The leader key point's recent path (`trail` option).
+    /// The leader key point's recent path (the `trail` option's followers, and the passage's lane).
     pub trail: Trail,
+    /// AUVs filing through the passage after a restore (`passage.rs`).
+    pub passage: Passage,
+    /// How many key points were moved out of obstacles last tick (`clear.rs`).
+    pub cleared: usize,
     /// The AUV that leads (tracks slot 0): AUV 0 until it fails.
     pub leader: usize,
     /// The AUVs still working: slots `0..live` are the shape's key points; a failed AUV's slot
@@ -69,6 +74,8 @@ impl Formation {
             morph_start: 0,
             past_dir: (s.goal - s.start.leader).unit_or_zero(),
             trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
+            passage: Passage::default(),
+            cleared: 0,
             leader: 0,
             live: n,
         }
@@ -162,17 +169,14 @@ impl Trail {
     }
 
     /// The points, newest first.
-    fn newest_first(&self) -> impl Iterator<Item = Vec2> + '_ {
+    pub(super) fn newest_first(&self) -> impl Iterator<Item = Vec2> + '_ {
         let len = self.points.len();
         (0..len).map(move |step| self.points[(self.head + len - 1 - step) % len])
     }
 }
 
-/// The trail's length in points: enough for N·spacing of path at `step_len` a tick (1 when off).
+/// The trail's length in points: enough for N·spacing of path at `step_len` a tick, and more.
 fn trail_need(n: usize, p: &Params) -> usize {
-    if !p.trail {
-        return 1;
-    }
     let need = (n as f64 * p.spacing / p.step_len.max(1e-3)) as usize + 16;
     need.max(16)
 }
@@ -192,13 +196,18 @@ impl World {
         if p.trail && f.shape_now == Shape::Line && !morphing {
             f.trail_key_points(p.spacing);
         }
+        let route = p.route;
+        let f = &mut self.formation;
         for (i, _) in self.swarm.failed.iter().enumerate().filter(|f| *f.1) {
             f.key_points[f.slot_of[i]] = self.swarm.positions[i];
         }
         for (i, t) in f.targets.iter_mut().enumerate() {
             *t = f.key_points[f.slot_of[i]];
         }
-        if p.route {
+        if !f.passage.is_empty() {
+            self.passage_targets();
+        }
+        if route {
             self.apply_detours();
         }
     }

@@ -30,6 +30,9 @@ pub struct Stepper {
     /// `pressed[i]`: a moving obstacle is close to AUV i (empty when none moves).
     pressed: Vec<bool>,
     pub(super) points: Vec<Vec2>,
+    /// Key points moved out of obstacles this tick, and those near an obstacle (`clear.rs`).
+    pub(super) moved: Vec<usize>,
+    pub(super) near_keys: Vec<usize>,
     pub(super) hungarian: Hungarian,
     som: SomScratch,
     grid: SeparationGrid,
@@ -43,6 +46,10 @@ pub struct Stepper {
     separation: Separation,
     pub(super) planner: Planner,
 }
+
+/// An error between eps and this many times eps neither counts towards convergence nor restarts
+/// its count.
+pub const CONVERGE_HYSTERESIS: f64 = 1.5;
 
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
 
@@ -288,9 +295,7 @@ impl World {
             if turn.abs() < std::f64::consts::FRAC_PI_2 {
                 f.heading = wrap_angle(f.heading + p.heading_gain * turn);
             }
-            if p.trail {
-                f.trail.push(next);
-            }
+            f.trail.push(next);
         }
         self.nearest = apf::nearest(&self.slots, f.leader_key, p, nearest_limit(p));
         for o in &mut self.slots {
@@ -390,9 +395,12 @@ impl World {
         }
         r.min_clearance = r.min_clearance.min(min_c);
         r.min_separation = r.min_separation.min(sep);
+        // Convergence with hysteresis (ours): below eps a tick counts; between eps and
+        // CONVERGE_HYSTERESIS·eps it pauses the count (an AUV jittering about eps, pressed by a
+        // neighbour or a wall), above it the count starts again.
         if max_e < p.eps() {
             self.converged_run = self.converged_run.saturating_add(1);
-        } else {
+        } else if max_e >= CONVERGE_HYSTERESIS * p.eps() {
             self.converged_run = 0;
         }
         r.history

@@ -17,7 +17,8 @@ impl World {
         // first (below), the leader holding at the goal meanwhile.
         let in_own_shape = self.formation.shape_now == self.setup.shape;
         let settled = !matches!(self.phase, Phase::Forming | Phase::Restoring);
-        if at_goal && in_own_shape && self.converged() && settled {
+        let passed = self.formation.passage.is_empty();
+        if at_goal && in_own_shape && self.converged() && settled && passed {
             let reason = Reason::Arrived {
                 tolerance: p.goal_tolerance,
                 eps,
@@ -65,7 +66,7 @@ impl World {
                         return;
                     }
                 }
-                if self.phase == Phase::Restoring && self.converged() {
+                if self.phase == Phase::Restoring && self.converged() && passed {
                     let reason = converged(self, Progress::Restored);
                     self.record_event(Phase::Tracking, true, reason);
                 }
@@ -99,6 +100,7 @@ impl World {
                             shape: shape.name(),
                         }
                     };
+                    self.open_passage();
                     self.slots.iter_mut().for_each(|s| s.set_met(false));
                     self.switch_shape(st, shape);
                     self.record_event(Phase::Restoring, true, reason);
