@@ -197,6 +197,7 @@ impl World {
             f.trail_key_points(p.spacing);
         }
         let route = p.route;
+        self.clear_key_points(&mut st.clear);
         let f = &mut self.formation;
         for (i, _) in self.swarm.failed.iter().enumerate().filter(|f| *f.1) {
             f.key_points[f.slot_of[i]] = self.swarm.positions[i];

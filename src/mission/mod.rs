@@ -37,6 +37,7 @@
 //! happened), and beyond the paper `moving` (moving obstacles and the current each tick) and
 //! `failure` (an AUV that fails, a new leader).
 
+mod clear;
 mod edit;
 mod escape;
 mod failure;

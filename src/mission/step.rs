@@ -2,6 +2,7 @@
 //! tracker (the improved PSO, or SOM), the measurements, the phase switches, the stall monitor.
 //! [`Stepper`] owns only scratch buffers: a fresh one mid-run changes nothing.
 
+use super::clear::ClearScratch;
 use super::obstacles::{dry_run, Slot};
 use super::world::{nearest_limit, World, FNV_OFFSET};
 use crate::apf::{self, FieldObstacle, LeaderField};
@@ -30,9 +31,8 @@ pub struct Stepper {
     /// `pressed[i]`: a moving obstacle is close to AUV i (empty when none moves).
     pressed: Vec<bool>,
     pub(super) points: Vec<Vec2>,
-    /// Key points moved out of obstacles this tick, and those near an obstacle (`clear.rs`).
-    pub(super) moved: Vec<usize>,
-    pub(super) near_keys: Vec<usize>,
+    /// Key points moved out of obstacles this tick (`clear.rs`).
+    pub(super) clear: ClearScratch,
     pub(super) hungarian: Hungarian,
     som: SomScratch,
     grid: SeparationGrid,

@@ -221,6 +221,18 @@ pub enum Reason {
         /// The hull radius no route kept clear, m.
         hull: f64,
     },
+    /// Key points that the shape put inside an obstacle, or too close to one for an AUV to settle,
+    /// were moved out (a note, when an episode of moved points begins).
+    KeyPointsMoved {
+        /// The obstacle that moved the most of them.
+        obstacle: usize,
+        /// Its kind.
+        obstacle_kind: &'static str,
+        /// How many key points were moved.
+        moved: usize,
+        /// The clearance they keep from every obstacle, m.
+        clearance: f64,
+    },
     /// An AUV cannot reach its key point at the goal: tries in a row brought it no closer (the run
     /// ends `stalled`).
     LeftBehind {
@@ -306,7 +318,7 @@ pub enum Reason {
 
 impl Reason {
     /// Every kind, as [`Reason::kind`] names them (a test checks each reason's kind is here).
-    pub const KINDS: [&'static str; 25] = [
+    pub const KINDS: [&'static str; 26] = [
         "start",
         "converged",
         "collapse",
@@ -323,6 +335,7 @@ impl Reason {
         "reopened",
         "detour",
         "no_detour",
+        "key_points_moved",
         "left_behind",
         "detour_done",
         "wait",
@@ -353,6 +366,7 @@ impl Reason {
             Reason::Reopened => "reopened",
             Reason::Detour { .. } => "detour",
             Reason::NoDetour { .. } => "no_detour",
+            Reason::KeyPointsMoved { .. } => "key_points_moved",
             Reason::LeftBehind { .. } => "left_behind",
             Reason::DetourDone { .. } => "detour_done",
             Reason::Wait { .. } => "wait",
@@ -504,6 +518,12 @@ mod tests {
                 auv: 3,
                 error: 20.0,
                 hull: 0.5,
+            },
+            Reason::KeyPointsMoved {
+                obstacle: 1,
+                obstacle_kind: "circle",
+                moved: 5,
+                clearance: 1.8,
             },
             Reason::LeftBehind {
                 auv: 3,

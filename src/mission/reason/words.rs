@@ -190,6 +190,15 @@ impl fmt::Display for Reason {
                 f,
                 "AUV {auv} made no progress, {error:.1} m from its key point, and no way there keeps its hull ({hull:.2} m) clear"
             ),
+            Reason::KeyPointsMoved {
+                obstacle,
+                obstacle_kind,
+                moved,
+                clearance,
+            } => write!(
+                f,
+                "{moved} key points moved out of obstacle {obstacle} ({obstacle_kind}) and its neighbours, to {clearance:.2} m from every obstacle"
+            ),
             Reason::LeftBehind { auv, error, tries } => write!(
                 f,
                 "AUV {auv} cannot reach its key point at the goal: {tries} tries in a row brought it no closer ({error:.1} m away)"
