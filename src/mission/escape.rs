@@ -20,8 +20,10 @@ const MAX_HOPS: u32 = 4;
 /// The leader's guidance beyond the field: the stall window and the escape in progress.
 #[derive(Clone, Debug)]
 pub(super) struct Guidance {
-    /// The goal distance over the last `stall_window` ticks, a ring indexed by tick.
+    /// The goal distance over the last `stall_window` ticks watched, a ring; `hist_oldest` is
+    /// where its oldest entry is once full.
     pub goal_hist: Vec<f64>,
+    pub hist_oldest: usize,
     /// Escapes begun so far.
     pub escapes: u32,
     /// Sub-goals chained in the current escape.
@@ -73,6 +75,7 @@ impl Guidance {
     pub fn new(p: &Params, agents: usize) -> Guidance {
         Guidance {
             goal_hist: Vec::with_capacity(p.stall_window as usize),
+            hist_oldest: 0,
             escapes: 0,
             hops: 0,
             sub_goal: None,
@@ -108,18 +111,23 @@ impl Guidance {
     pub fn clear_window(&mut self) {
         self.goal_hist.clear();
         self.path_hist.clear();
+        self.hist_oldest = 0;
     }
 
     /// Records this tick's goal distance (and the leader's path so far); once the window is full,
     /// returns both as they were `window` ticks ago.
-    fn push(&mut self, tick: u64, window: u32, rho: f64) -> Option<(f64, f64)> {
+    fn push(&mut self, window: u32, rho: f64) -> Option<(f64, f64)> {
         let w = window as usize;
         if self.goal_hist.len() < w {
             self.goal_hist.push(rho);
             self.path_hist.push(self.leader_path);
             return None;
         }
-        let idx = (tick as usize) % w;
+        // The ring fills in order from its start, so its oldest entry is the one after the newest
+        // (indexing it by the tick instead compared with the wrong tick whenever the window began
+        // at a tick that was no multiple of its length: a false stall in mid-stride).
+        let idx = self.hist_oldest % w;
+        self.hist_oldest = (idx + 1) % w;
         let old = (self.goal_hist[idx], self.path_hist[idx]);
         self.goal_hist[idx] = rho;
         self.path_hist[idx] = self.leader_path;
@@ -170,7 +178,7 @@ impl World {
             self.guidance.clear_window();
             return;
         }
-        let Some((before, path_then)) = self.guidance.push(self.tick, window, rho) else {
+        let Some((before, path_then)) = self.guidance.push(window, rho) else {
             return;
         };
         let stalled = rho > before - progress;
