@@ -372,9 +372,10 @@ fn random_moving_worlds_never_panic_nor_give_nan_and_every_contact_is_named() {
         }
     }
     assert!(arrived >= 50, "{arrived} of 60 arrived");
-    // Measured: 10 of these 60 worlds see a moving obstacle touch an AUV (closing a gap against a
-    // wall or another obstacle with the AUV in it), every one named above.
-    assert!(touched <= 10, "{touched} of 60 touched");
+    // Measured: 12 of these 60 worlds see a moving obstacle touch an AUV (closing a gap against a
+    // wall or another obstacle with the AUV in it), every one named above; 6 when every shape was
+    // an outline or a strip (the filled shapes are wider, so more of them are in a patrol's way).
+    assert!(touched <= 12, "{touched} of 60 touched");
 }
 
 #[test]

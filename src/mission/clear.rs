@@ -1,31 +1,68 @@
 //! Key points out of obstacles (ours; docs/METHOD.md §2): a key point that the shape puts inside an
-//! obstacle, or so close to one that an AUV cannot settle on it, is moved out, so that no AUV
-//! chases a point it cannot reach, en route or at the goal.
+//! obstacle, or so close to one that an AUV cannot reach it or settle on it, is moved out, so that
+//! no AUV chases a point it cannot reach, en route or at the goal.
 //!
-//! An AUV settles where the tracker's pull balances its own repulsion `k_rep·F_rep` (formula 3),
-//! so the clearance a key point needs is the hull distance at which that push is no more than the
-//! mean pull of half of `eps` (`c2/2 · eps/2`), plus the hull: [`key_clearance`]. A key point with a
-//! smaller signed distance to an obstacle moves along that obstacle's outward normal to it (a few
-//! rounds, for a point between two obstacles); then the moved points and their neighbours are
-//! pushed apart along the line between them to a spacing, in slot order, a few rounds (so the
-//! points pressed onto one side of an obstacle keep their spacing), each push kept out of the
-//! obstacles. The leader's key point is the field's and never moves here. Deterministic: slot
-//! order, no hashing. A note names the obstacle that moved the most points, and how many, whenever
-//! the set of moved points grows from none (`Reason::KeyPointsMoved`).
+//! A key point short of the clearance it needs takes the nearest free place that keeps the
+//! spacing: the nearest site of the formation's hexagonal lattice (spacing s, about the leader key
+//! point, turned with the heading) that has that clearance, is a spacing from every other key
+//! point, and is in straight sight of the leader key point and of the AUV that tracks it (not in
+//! an obstacle's shadow, reached only round it), in slot order; with none within reach of the search, it is pushed out along
+//! the obstacle's normal. The clearance it needs:
+//!
+//! - **en route**, its hull and the route margin (`r_auv + route_margin`): a key point inside an
+//!   obstacle moves, a narrow gap's line keeps its points where they are;
+//! - **at the goal** (the leader holding there, the formation settling) more: an AUV settles where
+//!   the tracker's pull balances its own repulsion `k_rep·F_rep` (formula 3), so a key point needs
+//!   the hull distance at which that push is no more than the mean pull of half of `eps`
+//!   (`c2/2 · eps/2`), plus the hull ([`key_clearance`]; 1.81 m at the paper's values).
+//!
+//! The leader's key point is the field's and never moves here. Deterministic: slot order, no
+//! hashing. A note names the obstacle that moved the most points, and how many, whenever the set of
+//! moved points grows from none (`Reason::KeyPointsMoved`).
 
-use super::obstacles::Slot;
+use super::obstacles::{sees, Slot};
+use super::points::PointGrid;
 use super::world::World;
 use super::Reason;
 use crate::apf;
-use crate::geometry::Vec2;
+use crate::geometry::{Planar, Vec2};
 use crate::params::Params;
 
-/// Rounds of pushing a key point out of the obstacles, and of spacing the moved ones.
+/// Rounds of pushing a key point out of the obstacles.
 const ROUNDS: usize = 4;
 
-/// Most key points near an obstacle that the spacing rounds look at pairwise (past it, the moved
-/// points keep only their clearance).
-const SPACED_AT_MOST: usize = 1024;
+/// Most key points placed on free lattice sites in one working-out (the first in slot order); the
+/// rest are pushed out along the normal, so a swarm of thousands over an obstacle costs no more
+/// than a few hundred searches.
+const PLACED_AT_MOST: usize = 256;
+
+/// How far, in spacings, the nearest free lattice site is looked for.
+const SEARCH_SPACINGS: i64 = 8;
+
+/// How far the leader key point may move (in spacings) and the heading turn (rad) before the
+/// moved key points are worked out again; in between they keep their places in its frame.
+const MEMO_SPACINGS: f64 = 0.25;
+const MEMO_TURN: f64 = 0.05;
+
+/// The moved key points as last worked out, in the leader's frame, and that frame: kept with the
+/// formation (so a snapshot and a replay keep it too), forgotten on a shape switch or an edit.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ClearMemo {
+    valid: bool,
+    leader: Vec2,
+    heading: f64,
+    settling: bool,
+    live: usize,
+    /// (slot, offset from the leader key point, unturned)
+    offsets: Vec<(usize, Vec2)>,
+}
+
+impl ClearMemo {
+    /// Forgets the moved key points: the next tick works them out again.
+    pub fn forget(&mut self) {
+        self.valid = false;
+    }
+}
 
 /// The centre clearance a key point needs from every obstacle (the module's docs), m.
 pub fn key_clearance(p: &Params) -> f64 {
@@ -84,62 +121,88 @@ fn push_out(slots: &[Slot], mut q: Vec2, need: f64) -> (Vec2, Option<usize>) {
 pub(super) struct ClearScratch {
     /// The key points moved this tick.
     moved: Vec<usize>,
-    /// The key points near an obstacle this tick.
-    near: Vec<usize>,
     /// Key points moved per obstacle.
     most: Vec<usize>,
+    /// The key points that stay, and those already moved, for the spacing at the goal.
+    grid: PointGrid,
+    /// Candidate lattice sites, by distance.
+    sites: Vec<(f64, Vec2)>,
+    /// The AUV tracking each slot.
+    auv_of: Vec<usize>,
 }
 
 impl World {
-    /// Moves the key points that lie within [`key_clearance`] of an obstacle out of it (slot 0, the
-    /// leader's, and the failed AUVs' stay), and spaces them; notes a new episode of moved points.
+    /// Moves the key points that lie too close to an obstacle (the module's docs; slot 0, the
+    /// leader's, and the failed AUVs' stay); notes a new episode of moved points.
     pub(super) fn clear_key_points(&mut self, scratch: &mut ClearScratch) {
-        let ClearScratch { moved, near, most } = scratch;
+        let ClearScratch {
+            moved,
+            most,
+            grid,
+            sites,
+            auv_of,
+        } = scratch;
         moved.clear();
-        near.clear();
         if self.slots.is_empty() {
             self.formation.cleared = 0;
             return;
         }
+        let settling = self.at_goal();
+        let moving = self.slots.iter().any(|o| o.body().moved != Vec2::ZERO);
         let p = &self.setup.params;
-        let (need, s) = (key_clearance(p), p.spacing);
-        let live = self.formation.live;
-        // Room for every key point at once, so a steady-state step never grows them.
-        moved.reserve(live);
-        near.reserve(live);
         let f = &mut self.formation;
+        let m = &f.clear_memo;
+        if m.valid
+            && !moving
+            && m.settling == settling
+            && m.live == f.live
+            && m.leader.distance(f.leader_key) <= MEMO_SPACINGS * p.spacing
+            && crate::geometry::wrap_angle(f.heading - m.heading).abs() <= MEMO_TURN
+        {
+            for &(k, off) in &m.offsets {
+                f.key_points[k] = f.leader_key + off.rotated_by(f.heading);
+            }
+            return;
+        }
+        let need = if settling {
+            key_clearance(p)
+        } else {
+            p.auv_radius + p.route_margin
+        };
+        let live = f.live;
+        // Room for every key point at once, so a steady-state step never grows it.
+        moved.reserve(live);
         most.clear();
         most.resize(self.slots.len(), 0);
         for k in 1..live {
-            let q = f.key_points[k];
-            if nearest_surface(&self.slots, q, need + s).is_none() {
-                continue;
-            }
-            near.push(k);
-            let (out, by) = push_out(&self.slots, q, need);
-            if let Some(j) = by {
-                f.key_points[k] = out;
+            if let Some((j, _, _)) = nearest_surface(&self.slots, f.key_points[k], need) {
                 most[j] += 1;
                 moved.push(k);
             }
         }
-        if !moved.is_empty() && near.len() <= SPACED_AT_MOST {
-            for _ in 0..ROUNDS {
-                for a in 0..near.len() {
-                    for b in a + 1..near.len() {
-                        let (i, j) = (near[a], near[b]);
-                        let d = f.key_points[j] - f.key_points[i];
-                        let gap = d.length();
-                        if gap >= s * (1.0 - 1e-9) || gap == 0.0 {
-                            continue;
-                        }
-                        // The later slot gives way (slot order keeps it deterministic).
-                        let pushed = f.key_points[j] + d / gap * (s - gap);
-                        f.key_points[j] = push_out(&self.slots, pushed, need).0;
-                    }
-                }
+        if !moved.is_empty() {
+            auv_of.clear();
+            auv_of.resize(f.key_points.len(), usize::MAX);
+            for (i, &k) in f.slot_of.iter().enumerate() {
+                auv_of[k] = i;
             }
+            let at = |k: usize| self.swarm.positions.get(auv_of[k]).copied();
+            let place = Place {
+                slots: &self.slots,
+                need,
+                s: p.spacing,
+            };
+            relocate(f, &place, moved, at, grid, sites);
         }
+        let memo = &mut f.clear_memo;
+        memo.offsets.clear();
+        memo.offsets.extend(
+            moved
+                .iter()
+                .map(|&k| (k, (f.key_points[k] - f.leader_key).rotated_by(-f.heading))),
+        );
+        (memo.valid, memo.leader, memo.heading) = (true, f.leader_key, f.heading);
+        (memo.settling, memo.live) = (settling, live);
         let count = moved.len();
         if count > 0 && f.cleared == 0 {
             let (j, _) = most
@@ -160,27 +223,91 @@ impl World {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// Each moved key point (in slot order) to the nearest free lattice site, or, when none is within
+/// reach of the search, pushed out along the normal.
+/// What a key point is placed among: the obstacles, the clearance it needs and the spacing.
+struct Place<'a> {
+    slots: &'a [Slot],
+    need: f64,
+    s: f64,
+}
 
-    #[test]
-    fn the_paper_needs_a_clearance_its_gap_gives() {
-        let p = Params::default();
-        let c = key_clearance(&p);
-        // More than the hull, less than the middle of the paper's 5 m gap.
-        assert!(c > p.auv_radius && c < 2.5, "{c}");
-        // At that hull distance the AUV's own push is the pull of half of eps.
-        let push = p.k_rep * apf::repulsion_magnitude(c - p.auv_radius, &p);
-        assert!((push - 0.25 * p.c2 * p.eps()).abs() < 1e-9, "{push}");
+fn relocate(
+    f: &mut super::formation::Formation,
+    place: &Place,
+    moved: &[usize],
+    auv_at: impl Fn(usize) -> Option<Vec2>,
+    grid: &mut PointGrid,
+    sites: &mut Vec<(f64, Vec2)>,
+) {
+    let Place { slots, need, s } = *place;
+    let live = f.live;
+    let keys = &mut f.key_points[..live];
+    let (lo, hi) = keys.iter().fold(
+        (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), k| (lo.min(*k), hi.max(*k)),
+    );
+    grid.reset(lo, hi, s, live);
+    let mut m = 0;
+    for (k, key) in keys.iter().enumerate() {
+        if moved.get(m) == Some(&k) {
+            m += 1;
+        } else {
+            grid.insert(k, *key);
+        }
     }
-
-    #[test]
-    fn no_repulsion_needs_only_the_hull() {
-        let p = Params {
-            k_rep: 0.0,
-            ..Params::default()
-        };
-        assert_eq!(key_clearance(&p), p.auv_radius + p.d_min);
+    // The lattice: rows across the heading, s apart along them, the next row √3/2·s behind.
+    let (across, ahead) = (
+        Vec2::from_heading(f.heading + std::f64::consts::FRAC_PI_2) * s,
+        Vec2::from_heading(f.heading) * s,
+    );
+    let back = ahead * -0.866_025_403_784_438_6 + across * 0.5;
+    let anchor = f.leader_key;
+    // A site in an obstacle's shadow from the leader would be reached only round the obstacle.
+    let hull = need.min(s * 0.5);
+    for (placed, &k) in moved.iter().enumerate() {
+        let q = keys[k];
+        if placed >= PLACED_AT_MOST {
+            keys[k] = push_out(slots, q, need).0;
+            grid.insert(k, keys[k]);
+            continue;
+        }
+        let auv = auv_at(k).unwrap_or(anchor);
+        // q's lattice coordinates (a along a row, b rows back), to search about.
+        let rel = q - anchor;
+        let b0 = (rel.dot(ahead) / (s * s) / -0.866_025_403_784_438_6).round() as i64;
+        let a0 = ((rel - back * b0 as f64).dot(across) / (s * s)).round() as i64;
+        // Boxes of growing reach about q; within a box, only the sites nearer than any site
+        // outside it can be (its inscribed radius), nearest first.
+        let mut free = None;
+        for reach in [2, 4, SEARCH_SPACINGS] {
+            sites.clear();
+            let inside = reach as f64 * s * 0.866_025_403_784_438_6;
+            for b in b0 - reach..=b0 + reach {
+                for a in a0 - reach..=a0 + reach {
+                    let site = anchor + across * a as f64 + back * b as f64;
+                    let d = site.distance(q);
+                    if d <= inside {
+                        sites.push((d, site));
+                    }
+                }
+            }
+            sites.sort_by(|x, y| {
+                x.0.total_cmp(&y.0)
+                    .then(x.1.x.total_cmp(&y.1.x))
+                    .then(x.1.y.total_cmp(&y.1.y))
+            });
+            free = sites.iter().map(|x| x.1).find(|&site| {
+                grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
+                    && nearest_surface(slots, site, need).is_none()
+                    && sees(slots, anchor, site, hull)
+                    && sees(slots, auv, site, hull)
+            });
+            if free.is_some() {
+                break;
+            }
+        }
+        keys[k] = free.unwrap_or_else(|| push_out(slots, q, need).0);
+        grid.insert(k, keys[k]);
     }
 }

@@ -180,6 +180,16 @@ impl World {
     /// Applies an edit (each kind checked as its method below checks it). Returns the obstacle an
     /// [`Edit::Add`] put in (its index), `None` for the other kinds.
     pub fn apply(&mut self, e: &Edit) -> Result<Option<usize>, Error> {
+        let out = self.apply_checked(e);
+        if out.is_ok() {
+            // An edit made may change where the key points must move out of the obstacles (a
+            // refused one changes nothing, and a recording holds only the edits made).
+            self.formation.clear_memo.forget();
+        }
+        out
+    }
+
+    fn apply_checked(&mut self, e: &Edit) -> Result<Option<usize>, Error> {
         match e {
             Edit::Obstacle { index, obstacle } => self.set_obstacle(*index, obstacle.clone()),
             Edit::Add { obstacle } => return self.add_obstacle(obstacle.clone()).map(Some),

@@ -295,13 +295,17 @@ mod tests {
             stall_window: 10,
             ..Params::default()
         };
+        // A window begun at any tick, 7 here (no multiple of its length): each push once full
+        // returns the distance exactly a window before it.
         let mut g = Guidance::new(&p, 4);
-        for t in 1..=10u64 {
-            assert_eq!(g.push(t, 10, 100.0 - t as f64), None);
+        let rho = |t: u64| 100.0 - t as f64;
+        for t in 7..17u64 {
+            assert_eq!(g.push(10, rho(t)), None);
         }
-        // Tick 11 overwrites the slot of tick 1 (index 11 % 10 = 1, which held tick 2's value).
-        assert_eq!(g.push(11, 10, 89.0), Some((98.0, 0.0)));
+        for t in 17..60u64 {
+            assert_eq!(g.push(10, rho(t)), Some((rho(t - 10), 0.0)), "tick {t}");
+        }
         g.restart_window(10);
-        assert_eq!(g.push(12, 10, 88.0), None);
+        assert_eq!(g.push(10, 88.0), None);
     }
 }

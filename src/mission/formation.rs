@@ -2,6 +2,7 @@
 //! point and the filtered heading, the offsets in force (at once, or blended by the smooth morph),
 //! which AUV tracks which key point, the switch between shapes, and the `trail` option's path.
 
+use super::clear::ClearMemo;
 use super::passage::Passage;
 use super::step::Stepper;
 use super::world::World;
@@ -45,8 +46,9 @@ pub(super) struct Formation {
     pub trail: Trail,
     /// AUVs filing through the passage after a restore (`passage.rs`).
     pub passage: Passage,
-    /// How many key points were moved out of obstacles last tick (`clear.rs`).
+    /// How many key points were moved out of obstacles last tick, and where (`clear.rs`).
     pub cleared: usize,
+    pub clear_memo: ClearMemo,
     /// The AUV that leads (tracks slot 0): AUV 0 until it fails.
     pub leader: usize,
     /// The AUVs still working: slots `0..live` are the shape's key points; a failed AUV's slot
@@ -76,6 +78,7 @@ impl Formation {
             trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
             passage: Passage::default(),
             cleared: 0,
+            clear_memo: ClearMemo::default(),
             leader: 0,
             live: n,
         }
@@ -103,6 +106,7 @@ impl Formation {
         self.offsets_from.clone_from(&o);
         self.offsets_to = o;
         self.edges = self.shape_now.edges(n, spacing).into();
+        self.clear_memo.forget();
     }
 
     /// Line followers on the leader key point's past path, slot k at arc length k·spacing.
@@ -280,6 +284,7 @@ impl World {
         }
         f.offsets_to.clone_from(&st.offsets);
         f.edges = shape.edges(n, p.spacing).into();
+        f.clear_memo.forget();
         f.morph_start = self.tick;
         f.shape_now = shape;
         self.converged_run = 0;

@@ -3,9 +3,11 @@
 //! those AUVs do not head straight for their restored key points, through the obstacles. They
 //! file through along the leader key point's own path, which passed: the first of them targets the
 //! gate (the first point of that path half a spacing past the obstacles, hull included), the next
-//! one spacing behind it along the path, and so on; each AUV past the obstacles leaves the file
-//! for its key point, and the file moves up. The phase cannot end, nor the run arrive, while
-//! anyone is in the file.
+//! one spacing behind it along the path, and so on. An AUV past the obstacles that sees its key
+//! point (a straight way clear by its hull) leaves the file for it; one that does not walks on
+//! along the path, a spacing ahead of where it is, until it does or reaches the leader key point.
+//! The file moves up as they leave. The phase cannot end, nor the run arrive, while anyone is in
+//! the passage.
 //!
 //! Only a leader key point itself past the obstacles opens a passage (a goal in an obstacle's
 //! shadow leaves none: the shape forms at the goal as it can, as before).
@@ -13,6 +15,7 @@
 //! "Past" is measured as the line episode measures it: along the goal direction fixed when the
 //! line began, the AUV's hull beyond the farthest extent of every obstacle the leader met.
 
+use super::obstacles::sees;
 use super::world::World;
 use crate::geometry::{Planar, Vec2};
 
@@ -21,8 +24,13 @@ use crate::geometry::{Planar, Vec2};
 pub(super) struct Passage {
     /// The AUVs not yet past, in the order they file (the line's order).
     pub waiting: Vec<usize>,
-    /// The path they file along, from the gate backwards, and the arc length at each point.
+    /// The AUVs past the obstacles that do not see their key point yet: they walk on along the
+    /// leader's path towards the leader key point until they do.
+    walking: Vec<usize>,
+    /// The leader key point's path back from it, with the arc length at each point, and the
+    /// gate's arc length.
     lane: Vec<(Vec2, f64)>,
+    gate: f64,
     /// The direction "past" is measured along, and the obstacles' farthest extent along it.
     dir: Vec2,
     support: f64,
@@ -36,17 +44,31 @@ impl Passage {
 
     /// Whether anyone is still filing through.
     pub fn is_empty(&self) -> bool {
-        self.waiting.is_empty()
+        self.waiting.is_empty() && self.walking.is_empty()
     }
 
-    /// The point `arc` metres behind the gate along the lane (straight on past its end).
+    /// The arc length of the point of `lane` nearest to `x`.
+    fn arc_near_in(lane: &[(Vec2, f64)], x: Vec2) -> f64 {
+        lane.iter()
+            .fold((f64::INFINITY, 0.0), |best, &(p, a)| {
+                let d = p.distance_squared(x);
+                if d < best.0 {
+                    (d, a)
+                } else {
+                    best
+                }
+            })
+            .1
+    }
+
+    /// The point `arc` metres behind the leader key point along the lane (straight on past its end).
     fn at(&self, arc: f64) -> Vec2 {
-        let Some(&(gate, _)) = self.lane.first() else {
+        let Some(&(lead, _)) = self.lane.first() else {
             return Vec2::ZERO;
         };
         let k = self.lane.partition_point(|(_, a)| *a < arc);
         if k == 0 {
-            return gate;
+            return lead;
         }
         let (a, sa) = self.lane[k - 1];
         if let Some(&(b, sb)) = self.lane.get(k) {
@@ -76,10 +98,9 @@ impl World {
             .map(|o| o.body().support(dir))
             .fold(f64::NEG_INFINITY, f64::max);
         let mut passage = Passage {
-            waiting: Vec::new(),
-            lane: Vec::new(),
             dir,
             support,
+            ..Passage::default()
         };
         // Only a leader past the obstacles leaves a path to file along (with the goal in an
         // obstacle's shadow nobody can be past it, and the shape forms at the goal as it can).
@@ -98,14 +119,16 @@ impl World {
                 .chain(self.formation.trail.newest_first())
                 .collect();
             let gate = path.iter().take_while(|p| clear(**p)).count().max(1) - 1;
-            let need = (passage.waiting.len() + 1) as f64 * s;
             let mut arc = 0.0;
-            let mut last = path[gate];
-            for &p in &path[gate..] {
+            let mut last = path[0];
+            for (k, &p) in path.iter().enumerate() {
                 arc += p.distance(last);
                 last = p;
                 passage.lane.push((p, arc));
-                if arc > need {
+                if k == gate {
+                    passage.gate = arc;
+                }
+                if k > gate && arc > passage.gate + (passage.waiting.len() + 1) as f64 * s {
                     break;
                 }
             }
@@ -113,18 +136,43 @@ impl World {
         self.formation.passage = passage;
     }
 
-    /// This tick's targets of the AUVs in the passage (after the key points' own).
+    /// This tick's targets of the AUVs in the passage (after the key points' own): those not past
+    /// file behind the gate; one past that sees its key point (a straight way clear by its hull)
+    /// leaves for it; one past that does not walks on along the lane, a spacing ahead of where it
+    /// is, until it does or reaches the leader key point.
     pub(super) fn passage_targets(&mut self) {
         let r = self.params().auv_radius;
         let s = self.params().spacing;
         let (positions, failed) = (&self.swarm.positions, &self.swarm.failed);
+        let slots = &self.slots;
         let f = &mut self.formation;
-        let (dir, support) = (f.passage.dir, f.passage.support);
-        f.passage.waiting.retain(|&i| {
-            !failed.get(i).copied().unwrap_or(false) && positions[i].dot(dir) - r <= support
-        });
+        let pass = &mut f.passage;
+        let (dir, support) = (pass.dir, pass.support);
+        let targets = &f.targets;
+        let live = |i: usize| !failed.get(i).copied().unwrap_or(false);
+        let sees_key = |i: usize| sees(slots, positions[i], targets[i], r);
+        let mut k = 0;
+        while k < pass.waiting.len() {
+            let i = pass.waiting[k];
+            if !live(i) || positions[i].dot(dir) - r > support {
+                pass.waiting.remove(k);
+                if live(i) && !sees_key(i) {
+                    pass.walking.push(i);
+                }
+            } else {
+                k += 1;
+            }
+        }
+        let lane = &pass.lane;
+        let arc_of = |i: usize| Passage::arc_near_in(lane, positions[i]);
+        pass.walking
+            .retain(|&i| live(i) && !sees_key(i) && arc_of(i) > 0.5 * s);
         for (j, &i) in f.passage.waiting.iter().enumerate() {
-            f.targets[i] = f.passage.at(j as f64 * s);
+            f.targets[i] = f.passage.at(f.passage.gate + j as f64 * s);
+        }
+        for &i in &f.passage.walking {
+            let ahead = (Passage::arc_near_in(&f.passage.lane, positions[i]) - s).max(0.0);
+            f.targets[i] = f.passage.at(ahead);
         }
     }
 }

@@ -7,10 +7,10 @@ pub const PINNED: &[(&str, u64)] = &[
     ("triangle", 0x70a3fdac9ceeb318),
     ("som-failure", 0xfd345e4a6f320e0c),
     ("local-minimum", 0x3b6954eec72b8497),
-    ("slalom", 0x987953abcce9cab6),
+    ("slalom", 0x0fda9afca5007d13),
     ("gnron", 0x054d986ae1365a26),
     ("sandbox", 0xf134ce1939490951),
     ("ocean-current", 0x296442c2e055045c),
-    ("moving-obstacles", 0xf2e53f981ced1ac6),
-    ("leader-failure", 0xecbcc493676246b3),
+    ("moving-obstacles", 0xd9d8d8cf3b4bfe85),
+    ("leader-failure", 0x669233dfd1d5a014),
 ];

@@ -197,7 +197,7 @@ impl fmt::Display for Reason {
                 clearance,
             } => write!(
                 f,
-                "{moved} key points moved out of obstacle {obstacle} ({obstacle_kind}) and its neighbours, to {clearance:.2} m from every obstacle"
+                "{moved} key points moved out of obstacle {obstacle} ({obstacle_kind}) and the others' way, to {clearance:.2} m from every obstacle"
             ),
             Reason::LeftBehind { auv, error, tries } => write!(
                 f,
