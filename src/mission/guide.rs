@@ -173,9 +173,16 @@ impl World {
         let q = self.formation.leader_key;
         let g = &mut self.guidance;
         let corner = g.route[g.route_next];
-        let reach = (0.5 * p.spacing)
-            .max(2.0 * p.step_len)
-            .max(p.goal_tolerance);
+        // The route's last corner at the goal is reached only at the goal: handed back to the
+        // field short of it, the leader can be held off it by an obstacle near the goal.
+        let at_goal = g.route_next + 1 == g.route.len() && corner == self.setup.goal;
+        let reach = if at_goal {
+            p.goal_tolerance
+        } else {
+            (0.5 * p.spacing)
+                .max(2.0 * p.step_len)
+                .max(p.goal_tolerance)
+        };
         if q.distance(corner) <= reach || g.route_next + 1 == g.route.len() && corner == q {
             g.route_next += 1;
             g.sub_goal_since = self.tick;

@@ -272,6 +272,12 @@ impl World {
     fn advance_leader(&mut self) {
         let target = self.current_goal();
         let p = &self.setup.params;
+        // The leader holds at the goal (ours): once within tolerance of it with an obstacle in
+        // range, a step along the field would only push it off again (the goal near an obstacle).
+        let in_range = self.nearest.is_some_and(|(_, d)| d <= p.influence_distance);
+        if in_range && self.at_goal() {
+            return;
+        }
         let f = &mut self.formation;
         let q = f.leader_key;
         let (mut next, field) = leader_step(&mut self.slots, q, target, p, self.nearest);
