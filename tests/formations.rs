@@ -57,6 +57,14 @@ fn closest(o: &[Vec2]) -> f64 {
 fn check(shape: &Shape, n: usize) {
     let o = offsets(shape, n);
     let name = shape.name();
+    let mut laid = Vec::new();
+    if n % 7 == 0 || n > 500 {
+        let edges = shape.layout_into(n, S, &mut laid);
+        assert!(
+            laid == o && edges == shape.edges(n, S),
+            "{name} n={n}: layout_into"
+        );
+    }
     assert_eq!(o.len(), n, "{name} n={n}");
     assert_eq!(o[0], Vec2::ZERO, "{name} n={n}: the leader's key point");
     // Today's ring of 7 to 12 has chords of 0.967 s; every filled shape keeps a whole spacing.

@@ -152,6 +152,19 @@ impl Shape {
         n > self.outline_size()
     }
 
+    /// [`Shape::offsets_into`] and [`Shape::edges`] at once: a filled shape's lattice is worked out
+    /// once for both.
+    pub fn layout_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) -> Vec<(usize, usize)> {
+        if self.fills(n) {
+            let layout = filled::layout(self, n, spacing);
+            out.clear();
+            out.extend(layout.offsets);
+            return layout.edges;
+        }
+        self.offsets_into(n, spacing, out);
+        self.edges(n, spacing)
+    }
+
     /// Writes the `n` offsets of this shape for `spacing` into `out` (cleared first).
     pub fn offsets_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) {
         out.clear();

@@ -62,7 +62,7 @@ impl Formation {
         let n = s.agents;
         let p = &s.params;
         let mut offsets_to = Vec::with_capacity(n);
-        s.shape.offsets_into(n, p.spacing, &mut offsets_to);
+        let edges = s.shape.layout_into(n, p.spacing, &mut offsets_to);
         Formation {
             leader_key: s.start.leader,
             heading: s.initial_heading(),
@@ -72,7 +72,7 @@ impl Formation {
             targets: vec![Vec2::ZERO; n],
             offsets_from: offsets_to.clone(),
             offsets_to,
-            edges: s.shape.edges(n, p.spacing).into(),
+            edges: edges.into(),
             morph_start: 0,
             past_dir: (s.goal - s.start.leader).unit_or_zero(),
             trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
@@ -102,10 +102,9 @@ impl Formation {
     pub fn respace(&mut self, spacing: f64) {
         let n = self.live;
         let mut o = Vec::with_capacity(n);
-        self.shape_now.offsets_into(n, spacing, &mut o);
+        self.edges = self.shape_now.layout_into(n, spacing, &mut o).into();
         self.offsets_from.clone_from(&o);
         self.offsets_to = o;
-        self.edges = self.shape_now.edges(n, spacing).into();
         self.clear_memo.forget();
     }
 
@@ -234,7 +233,7 @@ impl World {
         let is_live = |i: usize| !failed.get(i).copied().unwrap_or(false);
         f.offsets_now(self.tick, p.morph_ticks, &mut st.points);
         f.offsets_from.clone_from(&st.points);
-        shape.offsets_into(n, p.spacing, &mut st.offsets);
+        let edges = shape.layout_into(n, p.spacing, &mut st.offsets);
         // The followers: every live AUV but the leader, by index.
         st.order.clear();
         st.order
@@ -283,7 +282,7 @@ impl World {
             f.slot_of[i] = n + k;
         }
         f.offsets_to.clone_from(&st.offsets);
-        f.edges = shape.edges(n, p.spacing).into();
+        f.edges = edges.into();
         f.clear_memo.forget();
         f.morph_start = self.tick;
         f.shape_now = shape;
