@@ -4,7 +4,7 @@
 //   cargo xtask build --names && cargo xtask serve --port 8123   (in another shell)
 //   node benches/wasm-profile.mjs [N/M] [http://127.0.0.1:8123/]     (default 1024/2)
 // Without --names the wasm functions show as wasm-function[k]. (This is how the size-optimised
-// build's un-inlined closures and iterator adapters were found: README, "Performance".)
+// build's un-inlined closures and iterator adapters were found: docs/PERFORMANCE.md.)
 import { chromium } from 'playwright-core';
 
 const args = process.argv.slice(2);

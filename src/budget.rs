@@ -36,7 +36,7 @@
 use crate::obstacle::Obstacle;
 use crate::scenario::{Scenario, Tracker};
 
-/// The wasm step over the native one, measured in headless Chromium (README, "Performance").
+/// The wasm step over the native one, measured in headless Chromium (docs/PERFORMANCE.md).
 const WASM_FACTOR: f64 = 2.0;
 /// What the page allows a frame's tick and drawing (ms) without asking: a frame at 60 Hz.
 pub const TICK_BUDGET_MS: f64 = 16.0;

@@ -403,7 +403,7 @@ fn an_eddy_turns_the_way_its_circulation_says() {
 }
 
 /// Prints the random moving worlds that did not arrive or were touched, with why (for measuring
-/// the numbers in the README: `cargo test --release --test moving_world print -- --ignored
+/// the numbers in docs/GUIDE.md: `cargo test --release --test moving_world print -- --ignored
 /// --nocapture`).
 #[test]
 #[ignore]

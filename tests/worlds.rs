@@ -9,7 +9,7 @@ use shoal::{Obstacle, Vec2};
 
 #[test]
 fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
-    // Seeds apart from those the defaults were tuned on (1–500, README).
+    // Seeds apart from those the defaults were tuned on (1–500, docs/GUIDE.md).
     let (first, count) = (10_001, 500);
     let trials = run_many(
         first,

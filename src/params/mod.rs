@@ -2,7 +2,7 @@
 //!
 //! Units: metres, and ticks (one PSO iteration and one key-point update, formula 4). The defaults were
 //! chosen by measurement (`shoal trials` over 1,000 seeds of the `paper` preset; the table is in the
-//! README). Each field says which formula it belongs to. What each may take, its symbol and words live
+//! guide, docs/GUIDE.md). Each field says which formula it belongs to. What each may take, its symbol and words live
 //! in one place, [`TABLE`]: validation, `--param`, the page's controls and the property tests all read
 //! it.
 

@@ -212,7 +212,7 @@ pub fn push_formation(
         }
     }
     // Dashes cost the rasteriser per dash: a swarm's mesh of edges is drawn solid and fainter
-    // (10,000 key points: 5–7 ms a frame dashed in headless Chromium).
+    // (docs/PERFORMANCE.md has what dashing it cost).
     let style = if n > BATCH_TRAILS_ABOVE {
         Style::stroke(palette::KEY.alpha(110), 1.0)
     } else {
@@ -315,8 +315,8 @@ pub fn push_open_path(
 pub const MAX_PATH_POINTS: usize = 512;
 
 /// A path's points closer than this (pixels) to the point kept before are left out: at a swarm's
-/// scale a pixel holds many ticks of a trail (10,000 AUVs' view: the 64 tracked trails were 3 ms of
-/// a frame's drawing as steps of a fraction of a pixel each).
+/// scale a pixel holds many ticks of a trail, and steps of a fraction of a pixel each cost drawing
+/// time and show nothing.
 pub const MIN_PIXELS_APART: f64 = 1.0;
 
 /// Most trail points a frame draws in all: a swarm's trails are thinned so that 10,000 of them cost

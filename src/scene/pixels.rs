@@ -1,11 +1,9 @@
 //! Discs and thin lines rasterised in software, for a canvas backend drawing a swarm.
 //!
 //! Why: the browser's 2D canvas records each path and fills it later, and a path of many discs is
-//! filled as one shape whose every sub-path joins one scan conversion. In headless Chromium
-//! without a GPU, 10,000 discs of 3 px filled as one path held the main thread 37 ms a frame,
-//! stroked and filled 46 ms (the same discs as 10,000 separate paths: 17 ms filled, 37 ms with
-//! their outlines); written into an RGBA image and drawn as one picture, 16,384 of them kept
-//! 60 frames a second. So a backend with many discs to draw asks a [`Pixels`] for them and blits it;
+//! filled as one shape whose every sub-path joins one scan conversion: with thousands of discs
+//! that is far slower than writing them into an RGBA image and drawing it as one picture
+//! (docs/PERFORMANCE.md has the figures). So a backend with many discs to draw asks a [`Pixels`] for them and blits it;
 //! the swarm's lines (trails, the formation's edges, headings: tens of thousands of segments) go
 //! into the same image, so that it is blitted once.
 //!

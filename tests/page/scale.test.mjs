@@ -52,7 +52,7 @@ test('the most AUVs the core allows run in the page, slower than real time, and 
   await page.waitForFunction(() => /slower than real time: [0-9.]+×/.test(document.getElementById('speed-note').textContent), null, { timeout: 20000 });
   // The page keeps answering: at this size the tick is 7–9 ms in wasm, the engine gets 16 ms of a
   // frame at 16× and the swarm's drawing 12, and input measured 40–62 ms here (three rounds of 40
-  // probes; 100–203 before the swarm was drawn in software, README "Performance"). 200 ms is
+  // probes; 100–203 before the swarm was drawn in software, docs/PERFORMANCE.md). 200 ms is
   // "answers", with room for a slow machine.
   const wait = await inputWait(page);
   assert.ok(wait < 200, `input answered within 200 ms while ${limit} AUVs run (${wait.toFixed(0)} ms)`);

@@ -10,8 +10,8 @@ use crate::scene::{Color, Item, Layer, Prim};
 
 /// The layers whose plain lines and circles a swarm's image takes besides its discs (the tracked
 /// AUVs' trails, the formation's edges and the goal, the AUVs' headings): a canvas strokes them
-/// slowly at that size, and drawing them in the image saves flushing it between the discs (10,000
-/// AUVs: the trails and edges were about 8 ms of a 16 ms drawing).
+/// slowly at that size, and drawing them in the image saves flushing it between the discs
+/// (docs/PERFORMANCE.md, "Drawing a swarm").
 pub const SWARM_LAYERS: [Layer; 3] = [Layer::Paths, Layer::Formation, Layer::Vehicles];
 
 /// What a swarm's image is drawn with: discs and thin lines, in the image's pixels.
