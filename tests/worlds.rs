@@ -182,8 +182,8 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
             .unwrap();
         assert_eq!(t.outcome, Outcome::Arrived, "world {seed}");
     }
-    // World 1250: an AUV has no way to its key point at the goal; the run stops, naming it.
-    let mut w = World::new(shoal::worlds::random_world(1250)).unwrap();
+    // World 215: an AUV has no way to its key point at the goal; the run stops, naming it.
+    let mut w = World::new(shoal::worlds::random_world(215)).unwrap();
     Stepper::new().run_to_end(&mut w);
     assert_eq!(w.outcome(), Outcome::Stalled);
     let Reason::LeftBehind { auv, error, tries } = w.events().last().unwrap().reason else {

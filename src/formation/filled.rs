@@ -83,7 +83,7 @@ pub(super) fn layout(shape: &Shape, n: usize, spacing: f64) -> Layout {
         Shape::Diamond => DIAMOND,
         Shape::Echelon => ECHELON,
         // These never fill: their rule holds for any N.
-        Shape::Line | Shape::Square => TRIANGLE,
+        Shape::Line | Shape::Column(_) | Shape::Square => TRIANGLE,
     };
     let sites = lattice_fill(pieces, n);
     Layout {

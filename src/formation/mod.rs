@@ -17,6 +17,7 @@
 //! | `rigid` | 6 | The paper's rigid framework, generalised as a triangle strip: key point k ≥ 1 sits in column `⌈k/2⌉` behind the leader (x = −⌈k/2⌉·s), odd k on the left (y = +0.8·s), even k on the right (y = −0.8·s). Edges join k to k+1 and k+2: 2N−3 edges, the smallest rigid framework (Henneberg). For N = 4 this is the paper's quadrilateral with one diagonal, five dashed lines. |
 //! | `triangle` | 6 | The outline of an equilateral triangle, apex at the leader, side m·s with m = ⌈N/3⌉, on 3m lattice points s apart. The corners come first, then the base from its middle outwards, then the sides from the back forwards. For N = 4: apex, two base corners, base middle (the paper's Fig. 5). |
 //! | `line` | any N | A column behind the leader: o_k = (−k·s, 0). The shape that passes a gap; it never fills. |
+//! | `column` | any N | k lanes s apart behind the leader, rows s apart (`column.rs`): the shape that passes a gap wider than the line needs. One lane is the line. Not on the menu: the mission picks k from the gap. |
 //! | `wedge` | 7 | A V with the leader at its tip: arms at ±45° behind it, odd k left, even k right, neighbours s apart along each arm. |
 //! | `diamond` | 8 | The outline of a square turned 45° (a rhombus), front vertex at the leader, side m·s with m = ⌈N/4⌉, on 4m lattice points; corners first (front, left, right, back), then edge points from the back forwards. |
 //! | `square` | any N | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). Already filled. |
@@ -24,8 +25,11 @@
 //! | `ring` | 12 | N points on a circle of radius max(s, N·s/2π) that passes through the leader, the circle's centre straight behind it. Filled: concentric rings. |
 //! | `custom` | its offsets | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the lattice grows round them. |
 
+mod column;
 mod fill;
 mod filled;
+
+pub use column::{lanes_for, needed_width};
 
 use crate::error::Error;
 use crate::geometry::Planar;
@@ -44,6 +48,9 @@ pub enum Shape {
     Triangle,
     /// A column behind the leader: the shape that passes a narrow gap.
     Line,
+    /// A column of this many lanes behind the leader (`column.rs`): the shape that passes a gap
+    /// wider than the line needs. One lane is the line.
+    Column(usize),
     /// V with the leader at the tip.
     Wedge,
     /// Rhombus outline.
@@ -62,6 +69,9 @@ pub enum Shape {
 pub const SHAPE_NAMES: &[&str] = &[
     "rigid", "triangle", "line", "wedge", "diamond", "square", "echelon", "ring",
 ];
+
+/// Most lanes a column may have.
+pub const MAX_LANES: usize = 128;
 
 /// Most offsets a custom shape may give (more AUVs than offsets fill around them).
 pub const MAX_CUSTOM_OFFSETS: usize = 64;
@@ -98,6 +108,7 @@ impl Shape {
             Shape::Rigid => "rigid",
             Shape::Triangle => "triangle",
             Shape::Line => "line",
+            Shape::Column(_) => "column",
             Shape::Wedge => "wedge",
             Shape::Diamond => "diamond",
             Shape::Square => "square",
@@ -107,8 +118,16 @@ impl Shape {
         }
     }
 
-    /// Checks custom offsets.
+    /// Checks custom offsets and a column's lanes.
     pub fn validate(&self) -> Result<(), Error> {
+        if let Shape::Column(k) = self {
+            if !(1..=MAX_LANES).contains(k) {
+                return Err(Error::field(
+                    "shape.column",
+                    format!("must have 1 to {MAX_LANES} lanes, got {k}"),
+                ));
+            }
+        }
         if let Shape::Custom(o) = self {
             if o.is_empty() || o.len() > MAX_CUSTOM_OFFSETS {
                 return Err(Error::field(
@@ -143,7 +162,30 @@ impl Shape {
             Shape::Echelon => 5,
             Shape::Ring => 12,
             Shape::Custom(o) => o.len(),
-            Shape::Line | Shape::Square => usize::MAX,
+            Shape::Line | Shape::Column(_) | Shape::Square => usize::MAX,
+        }
+    }
+
+    /// Whether this is a shape that passes gaps: the line or a column of lanes.
+    pub fn is_column(&self) -> bool {
+        matches!(self, Shape::Line | Shape::Column(_))
+    }
+
+    /// The column's lanes: 1 for the line, 0 for a shape that is not a column.
+    pub fn lanes(&self) -> usize {
+        match self {
+            Shape::Line => 1,
+            Shape::Column(k) => *k,
+            _ => 0,
+        }
+    }
+
+    /// The passing shape of `lanes` lanes: the line for one.
+    pub fn column(lanes: usize) -> Shape {
+        if lanes <= 1 {
+            Shape::Line
+        } else {
+            Shape::Column(lanes)
         }
     }
 
@@ -184,6 +226,7 @@ impl Shape {
                     out.push(Vec2::new(-(k as f64) * s, 0.0));
                 }
             }
+            Shape::Column(lanes) => column::offsets_into(n, *lanes, s, out),
             Shape::Wedge => {
                 let d = s * std::f64::consts::FRAC_1_SQRT_2;
                 for k in 0..n {
@@ -282,6 +325,7 @@ impl Shape {
                     }
                 }
             }
+            Shape::Column(lanes) => e = column::edges(n, *lanes),
             Shape::Line | Shape::Echelon | Shape::Custom(_) => {
                 for k in 1..n {
                     e.push((k - 1, k));

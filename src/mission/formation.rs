@@ -49,6 +49,10 @@ pub(super) struct Formation {
     /// How many key points were moved out of obstacles last tick, and where (`clear.rs`).
     pub cleared: usize,
     pub clear_memo: ClearMemo,
+    /// How far the wings of the shape that last collapsed reach to either side of the leader's track
+    /// (with the hull), m, if farther than Q*: the obstacles within it and Q* of the leader key point
+    /// are met (`all_past`) as the column passes. 0 for a shape the leader's Q* covers.
+    pub wing: f64,
     /// The AUV that leads (tracks slot 0): AUV 0 until it fails.
     pub leader: usize,
     /// The AUVs still working: slots `0..live` are the shape's key points; a failed AUV's slot
@@ -79,6 +83,7 @@ impl Formation {
             passage: Passage::default(),
             cleared: 0,
             clear_memo: ClearMemo::default(),
+            wing: 0.0,
             leader: 0,
             live: n,
         }
@@ -98,6 +103,14 @@ impl Formation {
         }
     }
 
+    /// How far the key points in force reach to either side of the leader's track, with the hull `r`.
+    pub fn reach_across(&self, r: f64) -> f64 {
+        self.offsets_to
+            .iter()
+            .fold(0.0, |m: f64, o| m.max(o.y.abs()))
+            + r
+    }
+
     /// Re-scales the offsets for a new spacing (a parameter edit mid-run).
     pub fn respace(&mut self, spacing: f64) {
         let n = self.live;
@@ -108,10 +121,12 @@ impl Formation {
         self.clear_memo.forget();
     }
 
-    /// Line followers on the leader key point's past path, slot k at arc length k·spacing.
-    fn trail_key_points(&mut self, spacing: f64) {
-        let n = self.live;
-        let s = spacing;
+    /// Column followers on the leader key point's past path: slot k at the arc length its row is
+    /// behind (k·spacing in the line), its lane across the path there.
+    fn trail_key_points(&mut self) {
+        let n = self.live.min(self.offsets_to.len());
+        let arc = |k: usize| -self.offsets_to[k].x;
+        let across = |k: usize| self.offsets_to[k].y;
         let mut k = 1;
         let mut walked = 0.0;
         let mut cur = self.leader_key;
@@ -121,13 +136,14 @@ impl Formation {
                 break;
             }
             let seg = cur.distance(prev);
-            while k < n && walked + seg >= k as f64 * s {
+            let dir = if seg > 0.0 { (prev - cur) / seg } else { back };
+            while k < n && walked + seg >= arc(k) {
                 let t = if seg > 0.0 {
-                    (k as f64 * s - walked) / seg
+                    (arc(k) - walked) / seg
                 } else {
                     0.0
                 };
-                self.key_points[k] = cur.lerp_monotonic(prev, t);
+                self.key_points[k] = beside(cur.lerp_monotonic(prev, t), dir, across(k));
                 k += 1;
             }
             if seg > 0.0 {
@@ -137,9 +153,18 @@ impl Formation {
             cur = prev;
         }
         while k < n {
-            self.key_points[k] = cur + back * (k as f64 * s - walked);
+            self.key_points[k] = beside(cur + back * (arc(k) - walked), back, across(k));
             k += 1;
         }
+    }
+}
+
+/// The point `across` to the left of `on` (the track running back along `back`).
+fn beside(on: Vec2, back: Vec2, across: f64) -> Vec2 {
+    if across == 0.0 {
+        on
+    } else {
+        on - back.perp() * across
     }
 }
 
@@ -196,8 +221,8 @@ impl World {
             f.key_points[k] = f.leader_key + o.rotate_cs(c, s);
         }
         let morphing = p.morph_ticks as u64 + f.morph_start > self.tick;
-        if p.trail && f.shape_now == Shape::Line && !morphing {
-            f.trail_key_points(p.spacing);
+        if p.trail && f.shape_now.is_column() && !morphing {
+            f.trail_key_points();
         }
         let route = p.route;
         self.clear_key_points(&mut st.clear);
@@ -260,8 +285,9 @@ impl World {
                 f.slot_of[i] = slot + 1;
             }
             st.assigned = slots;
-        } else if shape == Shape::Line && f.offsets_to.len() == n {
-            // Followers ordered by how far back their slot was.
+        } else if shape.is_column() && f.offsets_to.len() == n {
+            // Followers ordered by how far back their slot was (formula 4's order along the track),
+            // then each row of the column from left to right, so no two cross.
             let from = &f.offsets_to;
             let slot_of = &f.slot_of;
             st.order.sort_by(|&a, &b| {
@@ -270,6 +296,14 @@ impl World {
                     .total_cmp(&from[slot_of[a]].x)
                     .then(slot_of[a].cmp(&slot_of[b]))
             });
+            for row in st.order.chunks_mut(shape.lanes().max(1)) {
+                row.sort_by(|&a, &b| {
+                    from[slot_of[b]]
+                        .y
+                        .total_cmp(&from[slot_of[a]].y)
+                        .then(slot_of[a].cmp(&slot_of[b]))
+                });
+            }
             for (rank, &i) in st.order.iter().enumerate() {
                 f.slot_of[i] = rank + 1;
             }
@@ -318,7 +352,9 @@ mod tests {
         for k in 0..=10 {
             f.trail.push(Vec2::new(k as f64, 0.0));
         }
-        f.trail_key_points(4.0);
+        f.shape_now = Shape::Line;
+        Shape::Line.offsets_into(4, 4.0, &mut f.offsets_to);
+        f.trail_key_points();
         assert_eq!(f.key_points[1], Vec2::new(6.0, 0.0));
         assert_eq!(f.key_points[2], Vec2::new(2.0, 0.0));
         // Past the kept path, straight back along the last direction.

@@ -3,7 +3,7 @@
 
 use super::obstacles::Slot;
 use super::points::PointGrid;
-use crate::geometry::Vec2;
+use crate::geometry::{Planar, Vec2};
 use crate::rng::SimRng;
 use crate::scenario::Scenario;
 
@@ -50,4 +50,76 @@ pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> V
         out.push(pick);
     }
     out
+}
+
+/// From this many AUVs on (past every shape's outline, [`crate::formation::Shape::outline_size`]),
+/// random starts are numbered to suit the slots ([`match_to_slots`]); fewer take the order they
+/// were drawn in (the paper's: AUV i from the i-th start).
+pub(super) const MATCHED_FROM: usize = 13;
+
+/// Renumbers `starts` so that start i lies towards slot i's place at `offsets` (the leader's frame,
+/// heading `heading` from `leader`): the slots and the starts are both cut, front to back, into
+/// ⌈√N⌉ bands of the same sizes, and within a band paired left to right. The AUVs are alike, so this
+/// only names them; it keeps fixed assignment's paths from crossing the whole swarm (a random
+/// numbering sends each AUV through the crowd to a random slot, and the crowd jams).
+pub(super) fn match_to_slots(starts: &mut [Vec2], offsets: &[Vec2], leader: Vec2, heading: f64) {
+    let n = starts.len().min(offsets.len());
+    if n < 2 {
+        return;
+    }
+    let (c, s) = (libm::cos(heading), libm::sin(heading));
+    // A start in the leader's frame.
+    let local = |p: Vec2| (p - leader).rotate_cs(c, -s);
+    let frame: Vec<Vec2> = starts[..n].iter().map(|p| local(*p)).collect();
+    let mut slots: Vec<usize> = (0..n).collect();
+    let mut from: Vec<usize> = (0..n).collect();
+    let front_first =
+        |pts: &[Vec2], a: &usize, b: &usize| pts[*b].x.total_cmp(&pts[*a].x).then(a.cmp(b));
+    slots.sort_by(|a, b| front_first(offsets, a, b));
+    from.sort_by(|a, b| front_first(&frame, a, b));
+    let bands = (1..=n).find(|k| k * k >= n).unwrap_or(1);
+    let size = n.div_ceil(bands);
+    let left_first =
+        |pts: &[Vec2], a: &usize, b: &usize| pts[*b].y.total_cmp(&pts[*a].y).then(a.cmp(b));
+    let mut renumbered = starts[..n].to_vec();
+    for (band_slots, band_from) in slots.chunks_mut(size).zip(from.chunks_mut(size)) {
+        band_slots.sort_by(|a, b| left_first(offsets, a, b));
+        band_from.sort_by(|a, b| left_first(&frame, a, b));
+        for (&slot, &start) in band_slots.iter().zip(band_from.iter()) {
+            renumbered[slot] = starts[start];
+        }
+    }
+    starts[..n].copy_from_slice(&renumbered);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matched_starts_are_a_renumbering_that_shortens_the_paths() {
+        let mut rng = SimRng::new(7);
+        for n in [13, 50, 200, 1000] {
+            let offsets: Vec<Vec2> = (0..n)
+                .map(|k| Vec2::new(-((k / 10) as f64) * 3.0, (k % 10) as f64 * 3.0))
+                .collect();
+            let starts: Vec<Vec2> = (0..n)
+                .map(|_| Vec2::new(rng.range(-3.0 * (n / 10) as f64, 0.0), rng.range(0.0, 27.0)))
+                .collect();
+            let mut matched = starts.clone();
+            match_to_slots(&mut matched, &offsets, Vec2::ZERO, 0.0);
+            let key = |v: &[Vec2]| {
+                let mut k: Vec<(u64, u64)> =
+                    v.iter().map(|p| (p.x.to_bits(), p.y.to_bits())).collect();
+                k.sort_unstable();
+                k
+            };
+            assert_eq!(key(&matched), key(&starts), "a permutation");
+            let total =
+                |v: &[Vec2]| -> f64 { v.iter().zip(&offsets).map(|(a, b)| a.distance(*b)).sum() };
+            let ratio = total(&matched) / total(&starts);
+            // The bands pair near with near: the paths shrink the more, the larger the swarm.
+            assert!(ratio < if n < 50 { 0.8 } else { 0.5 }, "n {n}: {ratio:.2}");
+        }
+    }
 }

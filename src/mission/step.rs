@@ -304,8 +304,16 @@ impl World {
             f.trail.push(next);
         }
         self.nearest = apf::nearest(&self.slots, f.leader_key, p, nearest_limit(p));
+        // A column of a shape wider than Q* meets what its wings and the look ahead could reach.
+        let reach = if f.shape_now.is_column() && f.wing > 0.0 {
+            f.wing + p.influence_distance
+        } else {
+            0.0
+        };
         for o in &mut self.slots {
-            if !o.met() && apf::hull_probe(o.body(), f.leader_key, p).is_some() {
+            let met = apf::hull_probe(o.body(), f.leader_key, p).is_some()
+                || (reach > 0.0 && o.body().distance(f.leader_key) <= reach);
+            if !o.met() && met {
                 o.set_met(true);
             }
         }

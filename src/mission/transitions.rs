@@ -7,6 +7,10 @@ use super::{Corridor, Phase, Progress, Reason};
 use crate::formation::{self, Shape};
 use crate::geometry::{Planar, Vec2};
 
+/// How far ahead a collapse looks for the narrowest part of the corridor: in quarters of Q* (three
+/// Q*, so a gap as long as two Q* beyond the obstacle that triggered it is measured whole).
+const LOOK_QUARTERS: usize = 12;
+
 impl World {
     pub(super) fn transitions(&mut self, st: &mut Stepper) {
         let p = &self.setup.params;
@@ -31,7 +35,10 @@ impl World {
         let in_range = near_d <= p.influence_distance;
         let converged = |w: &World, what: Progress| Reason::Converged {
             what,
-            shape: w.setup.shape.name(),
+            shape: match what {
+                Progress::LineFormed => w.formation.shape_now.name(),
+                _ => w.setup.shape.name(),
+            },
             max_error: w.record.sample.max_error,
             eps,
             ticks: k,
@@ -45,24 +52,18 @@ impl World {
             }
             Phase::Tracking | Phase::Restoring => {
                 // At the goal the formation stays as it is (it may have just restored there).
-                if in_range && !at_goal && self.formation.shape_now != Shape::Line {
-                    let corridor = p.width_aware.then(|| self.corridor_need(st));
+                let own = !self.formation.shape_now.is_column();
+                if (in_range || self.wings_meet().is_some()) && !at_goal && own {
+                    let corridor = if in_range {
+                        p.width_aware.then(|| self.corridor_need(st))
+                    } else {
+                        self.wings_meet()
+                    };
                     if corridor.is_none_or(|c| c.too_narrow()) {
-                        let reason = Reason::Collapse {
-                            obstacle: near_j,
-                            obstacle_kind: self
-                                .slots
-                                .get(near_j)
-                                .map_or("", |s| s.obstacle().kind()),
-                            distance: near_d,
-                            q_star: p.influence_distance,
-                            corridor,
-                        };
                         let q = self.formation.leader_key;
                         self.formation.past_dir = (self.setup.goal - q).unit_or_zero();
                         self.clear_run = 0;
-                        self.switch_shape(st, Shape::Line);
-                        self.record_event(Phase::Transforming, true, reason);
+                        self.collapse(st, (near_j, near_d), corridor);
                         return;
                     }
                 }
@@ -106,6 +107,16 @@ impl World {
                     self.record_event(Phase::Restoring, true, reason);
                     return;
                 }
+                // A narrower part of the corridor ahead than the column was sized for: fewer lanes.
+                let lanes = self.formation.shape_now.lanes();
+                if lanes > 1 && near_d <= p.influence_distance && !at_goal {
+                    let cap = p.influence_distance.max(self.formation.wing);
+                    let width = self.narrowest_ahead(4, cap);
+                    if self.lanes_for(width) < lanes {
+                        self.collapse(st, (near_j, near_d), None);
+                        return;
+                    }
+                }
                 if self.phase == Phase::Transforming && self.converged() {
                     let reason = converged(self, Progress::LineFormed);
                     self.record_event(Phase::Line, true, reason);
@@ -113,6 +124,36 @@ impl World {
             }
             Phase::Arrived | Phase::Stalled | Phase::Unreachable => {}
         }
+    }
+
+    /// Switches to the widest column that fits the corridor ahead (the line if one lane), for the
+    /// obstacle `near` (index, hull distance) in range.
+    fn collapse(&mut self, st: &mut Stepper, near: (usize, f64), corridor: Option<Corridor>) {
+        let (q_star, r) = (self.params().influence_distance, self.params().auv_radius);
+        if !self.formation.shape_now.is_column() {
+            let wing = self.formation.reach_across(r);
+            self.formation.wing = if wing > q_star { wing } else { 0.0 };
+        }
+        let cap = q_star.max(self.formation.wing);
+        let width = self.narrowest_ahead(LOOK_QUARTERS, cap);
+        let lanes = self.lanes_for(width);
+        let reason = Reason::Collapse {
+            obstacle: near.0,
+            obstacle_kind: self.slots.get(near.0).map_or("", |s| s.obstacle().kind()),
+            distance: near.1,
+            q_star,
+            corridor,
+            width,
+            lanes,
+        };
+        self.switch_shape(st, Shape::column(lanes));
+        self.record_event(Phase::Transforming, true, reason);
+    }
+
+    /// The most lanes of the live AUVs that fit a free `width` (`formation::lanes_for`).
+    fn lanes_for(&self, width: f64) -> usize {
+        let p = self.params();
+        formation::lanes_for(self.live(), width, p.spacing, p.auv_radius, p.width_margin)
     }
 
     /// The corridor ahead against the width the scenario's shape needs (width-aware switch).
@@ -150,13 +191,38 @@ impl World {
     /// The free width of the corridor ahead of the leader: the smallest left + right free distance
     /// (ray-marched through the signed distances) at five points from 0 to Q* ahead, capped at Q*.
     pub fn corridor_width(&self) -> f64 {
+        self.narrowest_ahead(4, self.params().influence_distance)
+    }
+
+    /// A formation wider than the leader's Q* reaches (its wings beyond Q* to a side) against the
+    /// corridor ahead, measured as far to each side as the wings reach and the margin: `Some` when
+    /// the corridor is narrower than the formation (it must collapse though the leader is clear).
+    /// The formation's width here is twice its reach to the farther side of the leader's track (an
+    /// echelon, all to one side, needs its reach on that side whichever side it is).
+    fn wings_meet(&self) -> Option<Corridor> {
         let p = self.params();
-        let cap = p.influence_distance;
+        let f = &self.formation;
+        let wing = f.reach_across(p.auv_radius);
+        if wing <= p.influence_distance || self.slots.is_empty() {
+            return None;
+        }
+        let corridor = Corridor {
+            width: self.narrowest_ahead(4, wing + p.width_margin),
+            formation: 2.0 * wing,
+            margin: p.width_margin,
+        };
+        corridor.too_narrow().then_some(corridor)
+    }
+
+    /// The narrowest free width across the leader's heading at `quarters + 1` points a quarter of
+    /// Q* apart from the leader key point on (each side capped at `cap`); `2·cap` where none is free.
+    fn narrowest_ahead(&self, quarters: usize, cap: f64) -> f64 {
+        let p = self.params();
         let ahead = Vec2::from_heading(self.formation.heading);
         let side = ahead.perp();
         let mut width = f64::INFINITY;
-        for k in 0..5 {
-            let o = self.formation.leader_key + ahead * (cap * k as f64 / 4.0);
+        for k in 0..=quarters {
+            let o = self.formation.leader_key + ahead * (p.influence_distance * k as f64 / 4.0);
             if clearance_at(&self.slots, o) <= 0.0 {
                 continue;
             }

@@ -5,7 +5,7 @@
 use super::escape::Guidance;
 use super::formation::Formation;
 use super::obstacles::Slot;
-use super::starts::random_starts;
+use super::starts::{match_to_slots, random_starts, MATCHED_FROM};
 use super::{Outcome, Phase, Reason};
 use crate::apf::{self, LeaderField};
 use crate::error::Error;
@@ -179,11 +179,18 @@ impl World {
         }
         let n = scenario.agents;
         let mut rng = SimRng::new(scenario.seed);
+        let formation = Formation::new(&scenario);
         let positions = match &scenario.start.positions {
             Some(ps) => ps.clone(),
-            None => random_starts(&scenario, &slots, &mut rng),
+            None => {
+                let mut starts = random_starts(&scenario, &slots, &mut rng);
+                if n >= MATCHED_FROM {
+                    let f = &formation;
+                    match_to_slots(&mut starts, &f.offsets_to, f.leader_key, f.heading);
+                }
+                starts
+            }
         };
-        let formation = Formation::new(&scenario);
         let p = &scenario.params;
         let guidance = Guidance::new(p, n);
         let mut w = World {

@@ -117,7 +117,7 @@ test('the paper preset at top speed goes through line and back', async () => {
   assert.ok(seen.indexOf('restoring', i) > i, `no restoring after the line in ${seen}`);
   assert.equal(seen[seen.length - 1], 'arrived', `${seen}`);
   const log = await page.locator('#log').textContent();
-  assert.match(log, /≤ Q\* = 8 m → line/);
+  assert.match(log, /≤ Q\* = 8 m; free width [\d.]+ m ahead → line/);
   // The shipped build (optimised for size) gives the native trajectory, bit for bit.
   const pinned = readFileSync(new globalThis.URL('../common/pinned.rs', import.meta.url), 'utf8');
   const want = pinned.match(/\("paper", 0x([0-9a-f]{16})\)/)[1];

@@ -94,7 +94,8 @@ pub enum Reason {
         /// K, ticks.
         ticks: u32,
     },
-    /// The leader came within Q* of an obstacle: the formation becomes the line.
+    /// The leader came within Q* of an obstacle: the formation becomes the widest column that fits
+    /// the corridor ahead (the line, if one lane); in a column, a narrower part ahead takes fewer lanes.
     Collapse {
         /// The obstacle's index.
         obstacle: usize,
@@ -106,6 +107,10 @@ pub enum Reason {
         q_star: f64,
         /// With the width-aware switch: the corridor that was too narrow.
         corridor: Option<Corridor>,
+        /// The free width of the corridor ahead, m (`World::corridor_width`).
+        width: f64,
+        /// The lanes of the column that fits it (1: the line).
+        lanes: usize,
     },
     /// The leader stayed clear of the obstacles for K ticks and every AUV is past them.
     Restore {
@@ -401,6 +406,8 @@ mod tests {
                 formation: 7.4,
                 margin: 1.0,
             }),
+            width: 5.0,
+            lanes: 1,
         };
         assert_eq!(
             r.to_string(),

@@ -40,7 +40,7 @@ impl fmt::Display for Reason {
                 )?;
                 match what {
                     Progress::Formed => write!(f, "the {shape} shape has formed"),
-                    Progress::LineFormed => f.write_str("the line has formed"),
+                    Progress::LineFormed => write!(f, "the {shape} has formed"),
                     Progress::Restored => write!(f, "the {shape} shape is restored"),
                 }
             }
@@ -50,11 +50,17 @@ impl fmt::Display for Reason {
                 distance,
                 q_star,
                 corridor,
+                width,
+                lanes,
             } => {
                 write!(
                     f,
-                    "leader {distance:.1} m from obstacle {obstacle} ({obstacle_kind}) ≤ Q* = {q_star} m"
+                    "leader {distance:.1} m from obstacle {obstacle} ({obstacle_kind}) {} Q* = {q_star} m",
+                    if distance <= q_star { "≤" } else { ">" }
                 )?;
+                if corridor.is_none() {
+                    write!(f, "; free width {width:.1} m ahead")?;
+                }
                 if let Some(c) = corridor {
                     write!(
                         f,
@@ -65,7 +71,10 @@ impl fmt::Display for Reason {
                         c.margin
                     )?;
                 }
-                f.write_str(" → line")
+                match lanes {
+                    0 | 1 => f.write_str(" → line"),
+                    k => write!(f, " → column of {k} lanes"),
+                }
             }
             Reason::Restore {
                 distance,
