@@ -287,6 +287,29 @@ pub fn guard_step<O: AsRef<Prepared>>(
     guard_near(obstacles, &near, x, v, p, 0.0)
 }
 
+/// The step `v` from `x`, guarded ([`guard_step`]), that also keeps the centre `inside` (the world's
+/// rectangle less a hull: its edge is a wall): a step that would leave it slides along the edge,
+/// guarded again, and if that still leaves it (an obstacle by the edge pushes out), the AUV holds.
+pub fn guard_inside<O: AsRef<Prepared>>(
+    obstacles: &[O],
+    among: Option<&[u32]>,
+    x: Vec2,
+    v: Vec2,
+    p: &Params,
+    inside: crate::geometry::Bounds,
+) -> Vec2 {
+    if inside.contains(x + v) {
+        return v;
+    }
+    let slid = inside.clamp(x + v) - x;
+    let (v, _) = guard_step(obstacles, among, x, slid, p);
+    if inside.contains(x + v) {
+        v
+    } else {
+        Vec2::ZERO
+    }
+}
+
 fn guard_near<O: AsRef<Prepared>>(
     obstacles: &[O],
     near: &Near,

@@ -112,6 +112,21 @@ impl Bounds {
     pub fn contains(&self, p: Vec2) -> bool {
         p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
     }
+
+    /// The rectangle shrunk by `by` on every side (to its centre line where it is narrower than
+    /// `2·by`).
+    pub fn shrunk(&self, by: f64) -> Bounds {
+        let c = (self.min + self.max) * 0.5;
+        Bounds {
+            min: (self.min + Vec2::splat(by)).min(c),
+            max: (self.max - Vec2::splat(by)).max(c),
+        }
+    }
+
+    /// The nearest point of the rectangle to `p` (`p` itself inside).
+    pub fn clamp(&self, p: Vec2) -> Vec2 {
+        p.max(self.min).min(self.max)
+    }
 }
 
 #[cfg(test)]

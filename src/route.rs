@@ -31,9 +31,6 @@ use std::collections::BinaryHeap;
 const MAX_CELLS: usize = 160_000;
 /// Most cells one search expands: the work of a plan is bounded for any input.
 const MAX_EXPANSIONS: usize = 160_000;
-/// Margin around the world's rectangle the grid covers, m (a route may go round an obstacle that
-/// touches the edge).
-const BORDER: f64 = 10.0;
 
 /// Why no route was found.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,8 +97,9 @@ impl Planner {
     }
 
     fn setup(&mut self, bounds: Bounds, from: Vec2, to: Vec2, need: f64) {
-        let lo = bounds.min.min(from).min(to) - Vec2::splat(BORDER);
-        let hi = bounds.max.max(from).max(to) + Vec2::splat(BORDER);
+        // The grid covers the world's rectangle only: its edge is a wall.
+        let lo = bounds.min.min(from).min(to);
+        let hi = bounds.max.max(from).max(to);
         let ext = hi - lo;
         let mut h = (0.5 * need).clamp(0.2, 2.0);
         while (ext.x / h + 1.0) * (ext.y / h + 1.0) > MAX_CELLS as f64 {
@@ -129,6 +127,14 @@ impl Planner {
         r * self.cols + c
     }
 
+    /// How far `q` is from the edge of the grid's rectangle (the world's): a wall like any other.
+    fn to_edge(&self, q: Vec2) -> f64 {
+        let far = self.origin + Vec2::new((self.cols - 1) as f64, (self.rows - 1) as f64) * self.h;
+        let lo = q - self.origin;
+        let hi = far - q;
+        lo.x.min(lo.y).min(hi.x).min(hi.y)
+    }
+
     fn centre(&self, k: usize) -> Vec2 {
         self.origin + Vec2::new((k % self.cols) as f64, (k / self.cols) as f64) * self.h
     }
@@ -144,7 +150,7 @@ impl Planner {
                 .any(|e| e.distance(q) <= 2.0 * need + 3.0 * self.h);
             let slack = if self.tight { 0.0 } else { 0.71 * self.h };
             let want = if near_end { 0.5 * need } else { need } + slack;
-            let c = clearance(obstacles, q, want);
+            let c = clearance(obstacles, q, want).min(self.to_edge(q));
             self.state[k] = if c >= want { 1 } else { 2 };
         }
         self.state[k] == 1
@@ -302,9 +308,23 @@ fn from_key(k: u64) -> f64 {
     f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k })
 }
 
-/// The widest way from `from` to `to`: the largest clearance a path can keep all along (so a mover
-/// of radius below it passes), the point where it is narrowest, and the two obstacles nearest that
-/// point. `None` when there is nothing in the way (or no obstacle). Explores at most the grid of
+/// The narrowest place of the widest way ([`widest_gap`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gap {
+    /// The clearance kept all along the way, m (half the gap's width).
+    pub half: f64,
+    /// Where the way is narrowest.
+    pub at: Vec2,
+    /// The two obstacles nearest that point (the same one twice if only one is near).
+    pub obstacles: (usize, usize),
+    /// Whether the world's edge, not a second obstacle, is the gap's other side (then
+    /// `obstacles.1 == obstacles.0`).
+    pub edge: bool,
+}
+
+/// The widest way from `from` to `to` within the world (its edge a wall): the largest clearance a
+/// path can keep all along (so a mover of radius below it passes), the point where it is narrowest,
+/// and what makes it there. `None` when there is no obstacle. Explores at most the grid of
 /// [`Planner`]'s size.
 pub fn widest_gap<O: AsRef<Prepared>>(
     obstacles: &[O],
@@ -312,7 +332,7 @@ pub fn widest_gap<O: AsRef<Prepared>>(
     from: Vec2,
     to: Vec2,
     cell: f64,
-) -> Option<(f64, Vec2, (usize, usize))> {
+) -> Option<Gap> {
     if obstacles.is_empty() {
         return None;
     }
@@ -321,7 +341,10 @@ pub fn widest_gap<O: AsRef<Prepared>>(
     let n = pl.cols * pl.rows;
     let (s, t) = (pl.cell_of(from), pl.cell_of(to));
     let cap = 1e3;
-    let clear = |k: usize, pl: &Planner| clearance(obstacles, pl.centre(k), cap).min(cap);
+    let clear = |k: usize, pl: &Planner| {
+        let q = pl.centre(k);
+        clearance(obstacles, q, cap).min(pl.to_edge(q)).min(cap)
+    };
     // Maximin search: pop the cell with the widest way to it so far.
     let mut best = vec![f64::NEG_INFINITY; n];
     let mut narrow = vec![s; n];
@@ -344,8 +367,18 @@ pub fn widest_gap<O: AsRef<Prepared>>(
                 .map(|(j, o)| (o.as_ref().distance(at), j))
                 .collect();
             near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            let pair = (near[0].1, near.get(1).map_or(near[0].1, |x| x.1));
-            return Some((from_key(w), at, pair));
+            let second = near.get(1).map_or(f64::INFINITY, |x| x.0);
+            let edge = pl.to_edge(at) < second;
+            let pair = match near.get(1) {
+                Some(x) if !edge => (near[0].1, x.1),
+                _ => (near[0].1, near[0].1),
+            };
+            return Some(Gap {
+                half: from_key(w),
+                at,
+                obstacles: pair,
+                edge,
+            });
         }
         let (c, r) = ((k % pl.cols) as isize, (k / pl.cols) as isize);
         for (dc, dr) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
@@ -367,7 +400,12 @@ pub fn widest_gap<O: AsRef<Prepared>>(
             }
         }
     }
-    Some((0.0, from, (0, 0)))
+    Some(Gap {
+        half: 0.0,
+        at: from,
+        obstacles: (0, 0),
+        edge: false,
+    })
 }
 
 #[cfg(test)]
@@ -446,13 +484,34 @@ mod tests {
             ),
             Err(NoRoute::Blocked)
         );
-        let (w, at, pair) = widest_gap(&obs, world(), a, b, 0.25).unwrap();
-        assert!((w - 0.5).abs() < 0.2, "half-gap {w}");
+        let g = widest_gap(&obs, world(), a, b, 0.25).unwrap();
+        assert!((g.half - 0.5).abs() < 0.2, "half-gap {}", g.half);
         assert!(
-            (at.x - 50.0).abs() < 1.5 && (at.y - 30.0).abs() < 1.0,
-            "{at:?}"
+            (g.at.x - 50.0).abs() < 1.5 && (g.at.y - 30.0).abs() < 1.0,
+            "{:?}",
+            g.at
         );
-        assert_eq!(pair, (0, 1));
+        assert_eq!((g.obstacles, g.edge), ((0, 1), false));
         assert!(pl.plan(&obs, world(), a, b, 0.3, &mut route).is_ok());
+    }
+
+    #[test]
+    fn the_worlds_edge_is_a_wall() {
+        // A wall from the top edge to 0.6 m short of the bottom one: the way round its end is the
+        // only one, and it is the gap between the wall and the edge.
+        let obs = [wall(50.0, 0.6, 70.0)];
+        let (a, b) = (Vec2::new(20.0, 30.0), Vec2::new(80.0, 30.0));
+        let mut pl = Planner::new();
+        let mut route = Vec::new();
+        assert_eq!(
+            pl.plan(&obs, world(), a, b, 0.75, &mut route),
+            Err(NoRoute::Blocked)
+        );
+        let g = widest_gap(&obs, world(), a, b, 0.1).unwrap();
+        assert!(g.edge && g.obstacles == (0, 0), "{g:?}");
+        assert!((2.0 * g.half - 0.6).abs() < 0.25, "gap {}", 2.0 * g.half);
+        // A narrower mover takes it (need at the cells' centres), inside the world.
+        pl.plan_tight(&obs, world(), a, b, 0.2, &mut route).unwrap();
+        assert!(route.iter().all(|c| world().contains(*c)), "{route:?}");
     }
 }

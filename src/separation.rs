@@ -28,7 +28,7 @@
 //! Pairs come from one uniform grid a tick (`pairs.rs`), at the larger of the two cut-offs: the work is
 //! O(N) for any spread-out layout and the order (hence every sum) is fixed.
 
-use crate::geometry::{Planar, Vec2};
+use crate::geometry::{Bounds, Planar, Vec2};
 use crate::obstacle::{ObstacleGrid, Prepared};
 use crate::pairs::{Pair, PairGrid};
 use crate::params::Params;
@@ -57,6 +57,9 @@ pub struct Separation {
     frontier: Vec<u32>,
     /// Whether `pairs` holds the last guard's candidates (for [`Separation::contacts`]).
     fresh: bool,
+    /// Where AUV centres may be (the world's rectangle less a hull; `None`: anywhere): a step the
+    /// guard corrects is kept inside it, and the exact pass only shortens steps, so it stays.
+    pub inside: Option<Bounds>,
 }
 
 /// The centre distance below which a pair is close enough to matter this tick: to the separation
@@ -215,7 +218,10 @@ impl Separation {
             if self.scale[i] < 1.0 {
                 let v = (positions[i] - before[i]).clamp_norm(p.v_max);
                 let among = near.and_then(|g| g.near(before[i], crate::apf::near_reach(p, 0.0)));
-                let (v, _) = crate::apf::guard_step(obstacles, among, before[i], v, p);
+                let (mut v, _) = crate::apf::guard_step(obstacles, among, before[i], v, p);
+                if let Some(inside) = self.inside {
+                    v = crate::apf::guard_inside(obstacles, among, before[i], v, p, inside);
+                }
                 positions[i] = before[i] + v;
                 velocities[i] = v;
             }

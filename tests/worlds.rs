@@ -132,7 +132,9 @@ fn any_world_walled_off_is_unreachable_at_once_and_names_the_wall() {
     let mut checked = 0;
     for seed in 20_001..20_021u64 {
         let mut s = shoal::worlds::random_world(seed);
-        // A wall across the whole world, midway between start and goal.
+        // A wall across the whole world (as it grows for the formation), midway between start
+        // and goal.
+        s.grow_for_formation();
         let x = 0.5 * (s.start.leader.x + s.goal.x);
         let h = s.bounds.max.y - s.bounds.min.y;
         let wall = Obstacle::Rectangle {
@@ -182,8 +184,8 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
             .unwrap();
         assert_eq!(t.outcome, Outcome::Arrived, "world {seed}");
     }
-    // World 215: an AUV has no way to its key point at the goal; the run stops, naming it.
-    let mut w = World::new(shoal::worlds::random_world(215)).unwrap();
+    // World 1250: an AUV has no way to its key point at the goal; the run stops, naming it.
+    let mut w = World::new(shoal::worlds::random_world(1250)).unwrap();
     Stepper::new().run_to_end(&mut w);
     assert_eq!(w.outcome(), Outcome::Stalled);
     let Reason::LeftBehind { auv, error, tries } = w.events().last().unwrap().reason else {
@@ -202,6 +204,7 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
 #[test]
 fn a_larger_swarm_gets_a_start_box_that_holds_it() {
     use shoal::scenario::START_CELL_RADII;
+    use shoal::Planar;
     let paper = shoal::preset("paper").unwrap();
     let cell = START_CELL_RADII * paper.params.auv_radius;
     for n in [1, 4, 64] {
@@ -229,9 +232,27 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
             4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12),
             "{n}: the box holds them"
         );
-        // The world grew only as much as the box needs, and kept all it had.
+        // The world grew to hold the box (if it had to) and the formation at the start and at the
+        // goal, and kept all it had.
         let grew = s.bounds.max - s.bounds.min != paper.bounds.max - paper.bounds.min;
-        assert_eq!(grew, 2.0 * h.x > 100.0 || 2.0 * h.y > 60.0, "{n}");
+        assert!(grew || !(2.0 * h.x > 100.0 || 2.0 * h.y > 60.0), "{n}");
+        let mut o = Vec::new();
+        s.shape.offsets_into(n, s.params.spacing, &mut o);
+        let heading = s.initial_heading();
+        for k in &o {
+            for (at, turn) in [
+                (s.start.leader, 0.0),
+                (s.goal, 0.0),
+                (s.goal, 2.0),
+                (s.goal, -2.5),
+            ] {
+                let q = at + k.rotated_by(heading + turn);
+                assert!(
+                    s.bounds.shrunk(s.params.auv_radius).contains(q),
+                    "{n}: {q} outside"
+                );
+            }
+        }
         assert!(s.bounds.min.x <= paper.bounds.min.x && s.bounds.max.x >= paper.bounds.max.x);
         assert!(s.bounds.min.y <= paper.bounds.min.y && s.bounds.max.y >= paper.bounds.max.y);
         assert_eq!(s.goal, paper.goal);

@@ -239,6 +239,16 @@ impl World {
         if route {
             self.apply_detours();
         }
+        // The world's edge is a wall: an AUV whose target lies outside the world waits where it is
+        // until the formation brings its key point in (a column longer than the room behind the
+        // leader, a shape turning by the edge).
+        let inside = self.setup.bounds.shrunk(self.setup.params.auv_radius);
+        let s = &self.swarm;
+        for (t, x) in self.formation.targets.iter_mut().zip(&s.positions) {
+            if !inside.contains(*t) {
+                *t = inside.clamp(*x);
+            }
+        }
     }
 
     /// Changes the virtual formation to `shape`: assignment, offsets (at once or by morph), and a

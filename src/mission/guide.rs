@@ -64,9 +64,14 @@ impl World {
         let need = self.line_need();
         let (from, to) = (self.formation.leader_key, self.setup.goal);
         let mut corners = std::mem::take(&mut self.guidance.route);
-        let plan = st
-            .planner
-            .plan(&self.slots, self.setup.bounds, from, to, need, &mut corners);
+        let plan = plan_or_tight(
+            &mut st.planner,
+            &self.slots,
+            self.setup.bounds,
+            (from, to),
+            need,
+            &mut corners,
+        );
         let g = &mut self.guidance;
         g.replan = false;
         match plan {
@@ -111,13 +116,18 @@ impl World {
         let need = self.line_need();
         let (from, to) = (self.formation.leader_key, self.setup.goal);
         let h = (0.25 * need).max(0.1);
-        let (half, at, obstacles) =
-            widest_gap(&self.slots, self.setup.bounds, from, to, h).unwrap_or((0.0, from, (0, 0)));
+        let gap = widest_gap(&self.slots, self.setup.bounds, from, to, h).unwrap_or(route::Gap {
+            half: 0.0,
+            at: from,
+            obstacles: (0, 0),
+            edge: false,
+        });
         let reason = Reason::Unreachable {
             need: 2.0 * need,
-            gap: 2.0 * half.max(0.0),
-            at,
-            obstacles,
+            gap: 2.0 * gap.half.max(0.0),
+            at: gap.at,
+            obstacles: gap.obstacles,
+            edge: gap.edge,
         };
         self.guidance.resume = Some(self.phase);
         self.record_event(Phase::Unreachable, true, reason);
@@ -146,11 +156,11 @@ impl World {
             .iter()
             .filter(|s| s.mover().is_none() && s.wreck().is_none())
             .collect();
-        let plan = st.planner.plan(
+        let plan = plan_or_tight(
+            &mut st.planner,
             &still,
             self.setup.bounds,
-            from,
-            self.setup.goal,
+            (from, self.setup.goal),
             need,
             &mut scratch,
         );
@@ -408,5 +418,23 @@ impl World {
                 self.swarm.errors[i] = self.swarm.positions[i].distance(key);
             }
         }
+    }
+}
+
+/// A route for the line ([`route::Planner::plan`]); where the grid finds none, one with `need` at the
+/// cells' centres ([`route::Planner::plan_tight`]): a gap as wide as the line needs but narrower than
+/// the grid's slack on top is still a way (the widest way names it so, and the guard keeps the hulls
+/// clear in it).
+fn plan_or_tight<O: AsRef<crate::obstacle::Prepared>>(
+    planner: &mut route::Planner,
+    obstacles: &[O],
+    bounds: crate::geometry::Bounds,
+    (from, to): (Vec2, Vec2),
+    need: f64,
+    out: &mut Vec<Vec2>,
+) -> Result<(), NoRoute> {
+    match planner.plan(obstacles, bounds, from, to, need, out) {
+        Err(NoRoute::Blocked) => planner.plan_tight(obstacles, bounds, from, to, need, out),
+        other => other,
     }
 }

@@ -7,14 +7,20 @@ use crate::geometry::{Planar, Vec2};
 use crate::rng::SimRng;
 use crate::scenario::Scenario;
 
-/// Random starts in the scenario's start box: each at least 2.5·r_auv from the others and 2·r_auv
+/// Random starts in the scenario's start box (the part of it inside the world): each at least 2.5·r_auv from the others and 2·r_auv
 /// clear of obstacles when that can be found in 64 tries; when not, the try farthest from the
 /// others (clear of obstacles if any was). The others are found through a grid of the box, so the
 /// check holds for any N in a box with room for them.
 pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> Vec<Vec2> {
     let r = s.params.auv_radius;
     let apart = 2.5 * r;
-    let (c, h) = (s.start.area_center, s.start.area_half);
+    // The box, within the world (its edge is a wall) by a hull.
+    let inside = s.bounds.shrunk(r);
+    let (lo, hi) = (
+        inside.clamp(s.start.area_center - s.start.area_half),
+        inside.clamp(s.start.area_center + s.start.area_half),
+    );
+    let (c, h) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
     let mut out: Vec<Vec2> = Vec::with_capacity(s.agents);
     let mut grid = PointGrid::new(c - h, c + h, apart, s.agents);
     // A box with no room for them all apart (a file's point or line of starts) is the file's

@@ -30,6 +30,8 @@ pub struct Stepper {
     covered: Vec<bool>,
     /// `pressed[i]`: a moving obstacle is close to AUV i (empty when none moves).
     pressed: Vec<bool>,
+    /// The AUVs the world's edge held back this tick.
+    walled: Vec<usize>,
     pub(super) points: Vec<Vec2>,
     /// Key points moved out of obstacles this tick (`clear.rs`).
     pub(super) clear: ClearScratch,
@@ -208,6 +210,21 @@ impl Stepper {
                 })
             }));
         }
+        // The world's edge is a wall: no hull leaves the world's rectangle (before the pair guard,
+        // which keeps the steps it corrects inside, so the pairs it settles stay settled).
+        self.walled.clear();
+        let inside = w.setup.bounds.shrunk(p.auv_radius);
+        for (i, x0) in self.previous.iter().enumerate() {
+            let x = &mut s.positions[i];
+            if !inside.contains(*x) {
+                let among = self.near.near(*x0, apf::near_reach(p, 0.0));
+                let v = apf::guard_inside(&w.slots, among, *x0, *x - *x0, p, inside);
+                *x = *x0 + v;
+                s.velocities[i] = v;
+                self.walled.push(i);
+            }
+        }
+        self.separation.inside = Some(inside);
         self.separation.guard(
             &self.previous,
             &mut s.positions,
@@ -217,7 +234,11 @@ impl Stepper {
             p,
             &self.pressed,
         );
-        for i in self.separation.shortened() {
+        for i in self
+            .separation
+            .shortened()
+            .chain(self.walled.iter().copied())
+        {
             let x = s.positions[i];
             s.errors[i] = x.distance(w.formation.targets[i]);
             let among = self.near.near(x, apf::near_reach(p, 0.0));
@@ -291,6 +312,8 @@ impl World {
                 q + to.unit_or_zero() * p.step_len
             };
         }
+        // The world's edge is a wall for the leader key point too.
+        let next = self.setup.bounds.shrunk(p.auv_radius).clamp(next);
         let moved = next - q;
         if moved.length_squared() > 0.0 && next.is_finite() {
             f.leader_key = next;

@@ -168,6 +168,10 @@ impl World {
     /// A world at tick 0 for a scenario (validated here).
     pub fn new(mut scenario: Scenario) -> Result<World, Error> {
         scenario.validate()?;
+        // The world's edge is a wall: a world too small for the formation at the start or at the
+        // goal grows to hold it (the start event says so).
+        let drawn = scenario.bounds;
+        scenario.grow_for_formation();
         let motions = std::mem::take(&mut scenario.motions);
         let mut slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
             .into_iter()
@@ -244,6 +248,7 @@ impl World {
             given: w.setup.start.positions.is_some(),
             tracker: w.setup.tracker.name(),
             shape: w.setup.shape.name(),
+            grown: (w.setup.bounds != drawn).then(|| (drawn.size(), w.setup.bounds.size())),
         };
         w.record_event(Phase::Forming, true, reason);
         Ok(w)

@@ -177,10 +177,40 @@ impl Scenario {
     /// than the paper's 100 × 60 m, and crammed into less they would overlap from the first tick and
     /// never move. The box is then moved inside the world if it sticks out. A box that holds them
     /// stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a point or a line of
-    /// starts) is the file's choice and stays too.
+    /// starts) is the file's choice and stays too. Then the world grows to hold the formation at
+    /// the start and at the goal ([`Scenario::grow_for_formation`]): set the shape first.
     pub fn set_agents(&mut self, n: usize) {
         self.agents = n;
         self.start.positions = None;
+        self.grow_start_box(n);
+        self.grow_for_formation();
+    }
+
+    /// The world grown (never shrunk) to hold the formation at the start (as it heads there) and at
+    /// the goal (turned any way), with a hull to spare: the world's edge is a
+    /// wall, and a shape that sticks out of it could neither form nor arrive.
+    pub fn grow_for_formation(&mut self) {
+        let n = self.agents;
+        let mut offsets = Vec::new();
+        self.shape
+            .offsets_into(n, self.params.spacing, &mut offsets);
+        let heading = self.initial_heading();
+        let (c, s) = (libm::cos(heading), libm::sin(heading));
+        let spare = Vec2::splat(self.params.auv_radius);
+        let b = &mut self.bounds;
+        for o in &offsets {
+            let q = self.start.leader + o.rotate_cs(c, s);
+            b.min = b.min.min(q - spare);
+            b.max = b.max.max(q + spare);
+        }
+        // The formation arrives heading whichever way the leader's path ends: room for it turned
+        // any way about the goal.
+        let reach = offsets.iter().fold(0.0, |m: f64, o| m.max(o.length()));
+        b.min = b.min.min(self.goal - spare - Vec2::splat(reach));
+        b.max = b.max.max(self.goal + spare + Vec2::splat(reach));
+    }
+
+    fn grow_start_box(&mut self, n: usize) {
         let cell = START_CELL_RADII * self.params.auv_radius;
         let h = self.start.area_half;
         let have = 4.0 * h.x * h.y;

@@ -234,6 +234,7 @@ impl Session {
     pub fn set_shape(&mut self, name: &str) -> Result<(), Error> {
         self.restart_with(|s| {
             s.shape = Shape::from_name(name)?;
+            s.grow_for_formation();
             Ok(())
         })
     }
@@ -244,6 +245,7 @@ impl Session {
             .map_err(|e| Error::field("shape.custom", format!("{e}; expected [[x, y], …]")))?;
         self.restart_with(|s| {
             s.shape = Shape::Custom(offsets);
+            s.grow_for_formation();
             Ok(())
         })
     }
@@ -506,6 +508,7 @@ impl Session {
             s.agents = offsets.len();
             s.start.positions = None;
             s.shape = Shape::Custom(offsets);
+            s.grow_for_formation();
             Ok(())
         })
     }

@@ -80,6 +80,9 @@ pub enum Reason {
         tracker: &'static str,
         /// The shape's name.
         shape: &'static str,
+        /// The world's size as drawn and as grown, m, when it grew to hold the formation at the
+        /// start or at the goal (its edge is a wall).
+        grown: Option<(Vec2, Vec2)>,
     },
     /// Every tracking error stayed below eps for K ticks.
     Converged {
@@ -202,8 +205,10 @@ pub enum Reason {
         gap: f64,
         /// Where it is, m.
         at: Vec2,
-        /// The two obstacles that make it.
+        /// The two obstacles that make it (the same one twice when one and the world's edge do).
         obstacles: (usize, usize),
+        /// Whether the world's edge is the gap's other side.
+        edge: bool,
     },
     /// An edit changed a world that was unreachable: the run goes on.
     Reopened,
@@ -435,6 +440,7 @@ mod tests {
                 given: false,
                 tracker: "pso",
                 shape: "rigid",
+                grown: Some((Vec2::new(100.0, 60.0), Vec2::new(140.0, 60.0))),
             },
             Reason::Converged {
                 what: Progress::Formed,
@@ -515,6 +521,7 @@ mod tests {
                 gap: 1.0,
                 at: Vec2::ZERO,
                 obstacles: (0, 1),
+                edge: false,
             },
             Reason::Detour {
                 auv: 3,

@@ -22,11 +22,22 @@ impl fmt::Display for Reason {
                 given,
                 tracker,
                 shape,
-            } => write!(
-                f,
-                "{agents} AUVs from {} starts; {tracker} forms the {shape} shape at the start",
-                if *given { "given" } else { "random" }
-            ),
+                grown,
+            } => {
+                write!(
+                    f,
+                    "{agents} AUVs from {} starts; {tracker} forms the {shape} shape at the start",
+                    if *given { "given" } else { "random" }
+                )?;
+                if let Some((a, b)) = grown {
+                    write!(
+                        f,
+                        "; the world grew from {:.0} × {:.0} m to {:.0} × {:.0} m to hold it at the start and the goal",
+                        a.x, a.y, b.x, b.y
+                    )?;
+                }
+                Ok(())
+            }
             Reason::Converged {
                 what,
                 shape,
@@ -174,8 +185,11 @@ impl fmt::Display for Reason {
                 gap,
                 at,
                 obstacles,
+                edge,
             } => {
-                let by = if obstacles.0 == obstacles.1 {
+                let by = if *edge {
+                    format!("between obstacle {} and the world's edge", obstacles.0)
+                } else if obstacles.0 == obstacles.1 {
                     format!("at obstacle {}", obstacles.0)
                 } else {
                     format!("between obstacles {} and {}", obstacles.0, obstacles.1)

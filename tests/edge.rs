@@ -1,0 +1,122 @@
+//! The world's edge is a wall (docs/METHOD.md §5): no AUV centre leaves the world's rectangle, in
+//! random worlds and with swarms of every size; a wall across the world with a gap too narrow for the
+//! line is unreachable, named; a world too small for the formation grows to hold it, and says so.
+
+use shoal::mission::{Reason, Stepper, World};
+use shoal::rng::SimRng;
+use shoal::scenario::preset;
+use shoal::{Obstacle, Outcome, Vec2};
+
+/// Runs `w` to its end; every tick, every AUV's hull within the world.
+fn run_inside(w: &mut World, what: &str) {
+    let mut st = Stepper::new();
+    let r = w.params().auv_radius;
+    while !w.is_done() {
+        st.step(w);
+        let b = w.bounds();
+        for (i, x) in w.positions().iter().enumerate() {
+            assert!(
+                x.x >= b.min.x + r - 1e-9
+                    && x.x <= b.max.x - r + 1e-9
+                    && x.y >= b.min.y + r - 1e-9
+                    && x.y <= b.max.y - r + 1e-9,
+                "{what}: AUV {i} at {x} outside the world at tick {}",
+                w.tick()
+            );
+        }
+    }
+}
+
+#[test]
+fn no_auv_leaves_the_world() {
+    // Random worlds (their starts and goals anywhere in them, some by the edge).
+    for seed in 30_001..30_041u64 {
+        let mut w = World::new(shoal::worlds::random_world(seed)).unwrap();
+        run_inside(&mut w, &format!("world {seed}"));
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "world {seed}");
+    }
+    // The paper's world with swarms that fill it, every shape; and the sandbox's open water.
+    let mut rng = SimRng::new(9);
+    for case in 0..12 {
+        let mut s = preset(if case % 2 == 0 { "paper" } else { "sandbox" }).unwrap();
+        let names = shoal::formation::SHAPE_NAMES;
+        s.shape = shoal::formation::Shape::from_name(names[case % names.len()]).unwrap();
+        s.set_agents(20 + (rng.uniform() * 300.0) as usize);
+        s.seed = case as u64 + 1;
+        let what = format!("{} × {} in {}", s.shape.name(), s.agents, s.name);
+        let mut w = World::new(s).unwrap();
+        run_inside(&mut w, &what);
+        assert_eq!(w.collisions(), 0, "{what}");
+    }
+}
+
+#[test]
+fn a_wall_across_the_world_with_a_narrow_gap_is_unreachable() {
+    let mut rng = SimRng::new(4);
+    for case in 0..10 {
+        let mut s = preset("sandbox").unwrap();
+        let (lo, hi) = (s.bounds.min.y, s.bounds.max.y);
+        let x = 0.5 * (s.start.leader.x + s.goal.x) + rng.range(-10.0, 10.0);
+        let gap = rng.range(0.1, 1.2);
+        let at = rng.range(lo + 5.0, hi - 5.0);
+        // From the bottom edge to the gap, and from the gap to the top edge: no way round.
+        s.obstacles = vec![
+            Obstacle::Rectangle {
+                center: Vec2::new(x, 0.5 * (lo + at - gap / 2.0)),
+                size: Vec2::new(1.0, at - gap / 2.0 - lo),
+                angle: 0.0,
+            },
+            Obstacle::Rectangle {
+                center: Vec2::new(x, 0.5 * (at + gap / 2.0 + hi)),
+                size: Vec2::new(1.0, hi - at - gap / 2.0),
+                angle: 0.0,
+            },
+        ];
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        assert_eq!(
+            w.outcome(),
+            Outcome::Unreachable,
+            "case {case}: gap {gap:.2} m"
+        );
+        let Reason::Unreachable {
+            gap: named,
+            need,
+            obstacles,
+            edge,
+            ..
+        } = w.events().last().unwrap().reason
+        else {
+            panic!("case {case}");
+        };
+        assert!(
+            named < need && !edge && obstacles.0 != obstacles.1,
+            "case {case}"
+        );
+        assert!(
+            (named - gap).abs() < 0.3,
+            "case {case}: named {named:.2} m, drawn {gap:.2} m"
+        );
+    }
+}
+
+#[test]
+fn a_world_too_small_for_the_formation_grows_and_says_so() {
+    // A file's world (no `set_agents`): 200 AUVs of the rigid shape at the paper's start stick out
+    // of its 100 × 60 m.
+    let mut s = preset("paper").unwrap();
+    s.agents = 200;
+    s.start.area_half = Vec2::new(20.0, 20.0);
+    s.start.area_center = Vec2::new(20.0, 30.0);
+    let drawn = s.bounds;
+    let w = World::new(s).unwrap();
+    assert!(w.bounds().size().x > drawn.size().x, "{:?}", w.bounds());
+    let Reason::Start { grown, .. } = w.events()[0].reason else {
+        panic!("no start event");
+    };
+    assert_eq!(grown, Some((drawn.size(), w.bounds().size())));
+    assert!(w.events()[0].reason.to_string().contains("the world grew"));
+    // The paper's own world holds its four AUVs as drawn.
+    let w = World::new(preset("paper").unwrap()).unwrap();
+    assert_eq!(w.bounds(), preset("paper").unwrap().bounds);
+}
