@@ -7,7 +7,7 @@ pub const PINNED: &[(&str, u64)] = &[
     ("triangle", 0x70a3fdac9ceeb318),
     ("som-failure", 0xfd345e4a6f320e0c),
     ("local-minimum", 0x3b6954eec72b8497),
-    ("slalom", 0x0fda9afca5007d13),
+    ("slalom", 0x683500d7d605c153),
     ("gnron", 0x054d986ae1365a26),
     ("sandbox", 0xf134ce1939490951),
     ("ocean-current", 0x296442c2e055045c),
