@@ -12,6 +12,9 @@
 //! ```
 
 #[cfg(not(target_arch = "wasm32"))]
+mod bench;
+
+#[cfg(not(target_arch = "wasm32"))]
 mod cli {
     use clap::{Args, Parser, Subcommand};
     use shoal::mission::{Stepper, World};
@@ -57,6 +60,9 @@ mod cli {
             /// Print the random world of this seed instead (the worlds of `trials --worlds random`).
             #[arg(long, value_name = "SEED", conflicts_with = "preset")]
             random_world: Option<u64>,
+            /// Print the crowded world of this seed instead (`trials --worlds crowded`).
+            #[arg(long, value_name = "SEED", conflicts_with_all = ["preset", "random_world"])]
+            crowded_world: Option<u64>,
         },
         /// List the presets.
         Presets,
@@ -87,10 +93,11 @@ mod cli {
             /// Print one JSON object instead of text.
             #[arg(long)]
             json: bool,
-            /// Run generated worlds instead of one scenario's seeds: `random` (see `worlds.rs`);
-            /// `--seed` is the first world's seed, `--count` how many; the other overrides apply
-            /// to every world.
-            #[arg(long, value_parser = ["random"])]
+            /// Run generated worlds instead of one scenario's seeds: `random` (see `worlds.rs`), or
+            /// `crowded` (the same worlds with 2 to 1,000 AUVs and clutter at the goal); `--seed`
+            /// is the first world's seed, `--count` how many; the other overrides apply to every
+            /// world.
+            #[arg(long, value_parser = ["random", "crowded"])]
             worlds: Option<String>,
             /// How many worlds (with `--worlds`).
             #[arg(long, default_value_t = 100)]
@@ -329,10 +336,12 @@ mod cli {
             Command::Scenario {
                 preset: name,
                 random_world,
+                crowded_world,
             } => {
-                let s = match random_world {
-                    Some(seed) => shoal::worlds::random_world(seed),
-                    None => preset(&name)?,
+                let s = match (random_world, crowded_world) {
+                    (Some(seed), _) => shoal::worlds::random_world(seed),
+                    (_, Some(seed)) => shoal::worlds::crowded_world(seed),
+                    _ => preset(&name)?,
                 };
                 w(&mut out, &(s.to_json() + "\n"));
             }
@@ -476,8 +485,13 @@ mod cli {
                     // (A shard of more shards than runs may have none to run.)
                     let (trials, title) = if worlds.is_some() {
                         let first = pick.seed.unwrap_or(1);
+                        let crowded = worlds.as_deref() == Some("crowded");
                         let make = |seed: u64| {
-                            let mut s = shoal::worlds::random_world(seed);
+                            let mut s = if crowded {
+                                shoal::worlds::crowded_world(seed)
+                            } else {
+                                shoal::worlds::random_world(seed)
+                            };
                             Pick {
                                 seed: None,
                                 ..pick.clone()
@@ -496,7 +510,8 @@ mod cli {
                                 make,
                             )?
                         };
-                        (trials, shoal::trials::title_of_worlds(first, count))
+                        let family = if crowded { "crowded" } else { "random" };
+                        (trials, shoal::trials::title_of_worlds(family, first, count))
                     } else {
                         let s = pick.load()?;
                         let trials = if run_count == 0 {
@@ -590,15 +605,30 @@ mod cli {
                 for _ in 0..10 {
                     stepper.step(&mut world);
                 }
-                let t0 = Instant::now();
-                for _ in 0..steps {
-                    stepper.step(&mut world);
-                }
-                let ns = t0.elapsed().as_nanos() as f64 / (steps as f64 * agents as f64);
-                w(&mut out, &format!(
-                    "{agents} AUVs, {obstacles} obstacles, {steps} steps: {ns:.2} ns per AUV-step ({} phase at the end)\n",
+                let t = crate::bench::time_by_phase(&mut world, &mut stepper, steps);
+                let n = world.live();
+                let ns = t.total.per_auv_step(n).unwrap_or(0.0);
+                let mut text = format!(
+                    "{agents} AUVs, {obstacles} obstacles, {} steps: {ns:.2} ns per AUV-step ({} phase at the end)\n",
+                    t.total.ticks,
                     world.phase().name()
-                ));
+                );
+                match t.formed_at {
+                    Some(k) => text += &format!("  formed at tick {k}\n"),
+                    None if world.phase() == shoal::Phase::Forming => {
+                        text += "  still forming at the end\n";
+                    }
+                    None => {}
+                }
+                for (name, spent) in crate::bench::PHASE_GROUPS.iter().zip(t.phases) {
+                    if let Some(ns) = spent.per_auv_step(n) {
+                        text += &format!(
+                            "  {name}: {ns:.2} ns per AUV-step over {} ticks\n",
+                            spent.ticks
+                        );
+                    }
+                }
+                w(&mut out, &text);
             }
         }
         Ok(())

@@ -81,9 +81,9 @@ pub fn title_of_seeds(s: &Scenario, first: u64, count: u64) -> String {
     )
 }
 
-/// A batch of random worlds in words: `random worlds 1..101`.
-pub fn title_of_worlds(first: u64, count: u64) -> String {
-    format!("random worlds {first}..{}", first.saturating_add(count))
+/// A batch of generated worlds of a `family` (`random`, `crowded`) in words: `random worlds 1..101`.
+pub fn title_of_worlds(family: &str, first: u64, count: u64) -> String {
+    format!("{family} worlds {first}..{}", first.saturating_add(count))
 }
 
 /// Most runs in one batch (a batch keeps one small record per run).

@@ -191,6 +191,68 @@ pub fn random_world_with(seed: u64) -> (Scenario, Layout) {
     (s, layout)
 }
 
+/// Whether obstacle `o` (prepared `p`) reaches into the box of centre `c` and half size `h`.
+fn covers_box(c: Vec2, h: Vec2, o: &Obstacle, p: &Prepared) -> bool {
+    let corners = [
+        c + Vec2::new(-h.x, -h.y),
+        c + Vec2::new(h.x, -h.y),
+        c + Vec2::new(h.x, h.y),
+        c + Vec2::new(-h.x, h.y),
+    ];
+    let inside_box = |q: Vec2| (q - c).abs().cmplt(h).all();
+    corners.iter().any(|q| p.distance(*q) < 0.0)
+        || inside_box(o.center())
+        || p.distance(c) < h.x.max(h.y)
+}
+
+/// Fewest and most AUVs of a crowded world.
+pub const CROWD_RANGE: (usize, usize) = (2, 1000);
+
+/// A crowded world (`trials --worlds crowded`): the random world of `seed` with 2 to 1,000 AUVs (as
+/// many worlds in each decade of N), its start box and world grown for them
+/// ([`Scenario::set_agents`]; the obstacles the grown box would cover left out), and 1 to 4 circles
+/// near the goal over key points of the formation there, the goal itself clear by two hulls.
+pub fn crowded_world(seed: u64) -> Scenario {
+    let mut s = random_world(seed);
+    let mut rng = SimRng::new(seed ^ 0x4352_4f57_4445_4421);
+    let (lo, hi) = (CROWD_RANGE.0 as f64, CROWD_RANGE.1 as f64);
+    let n = libm::round(lo * libm::pow(hi / lo, rng.uniform())) as usize;
+    s.set_agents(n.clamp(CROWD_RANGE.0, CROWD_RANGE.1));
+    s.name = format!("crowded-{seed}");
+    let r = s.params.auv_radius;
+    let (c, h) = (
+        s.start.area_center,
+        s.start.area_half + Vec2::splat(2.0 * r + 1.0),
+    );
+    s.obstacles
+        .retain(|o| !covers_box(c, h, o, &Prepared::new(o)));
+    let mut offsets = Vec::new();
+    s.shape
+        .offsets_into(s.agents, s.params.spacing, &mut offsets);
+    let heading = s.initial_heading();
+    for _ in 0..count(&mut rng, 1, 4) {
+        let k = count(&mut rng, 1, s.agents.max(2) - 1).min(s.agents - 1);
+        let jitter = Vec2::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5));
+        let center = s.goal + offsets[k].rotated_by(heading) + jitter;
+        let radius = rng.range(0.8, 2.5);
+        if center.distance(s.goal) - radius < 4.0 * r {
+            continue;
+        }
+        let mut next = s.clone();
+        next.obstacles.push(Obstacle::Circle { center, radius });
+        if next.validate().is_ok() {
+            s = next;
+        }
+    }
+    s.description = format!(
+        "A crowded world (seed {seed}): {} AUVs in the {} shape, {} obstacles, clutter at the goal.",
+        s.agents,
+        s.shape.name(),
+        s.obstacles.len()
+    );
+    s
+}
+
 /// Adds what `make` draws, when it keeps the start box and the goal clear and the scenario stays
 /// valid; tries at most 32 times.
 fn place(
@@ -210,19 +272,10 @@ fn place(
         let new = make(rng, s);
         let clear = new.iter().all(|o| {
             let p = Prepared::new(o);
-            let (c, h) = (s.start.area_center, box_corner);
-            // Clear of the start box (a rectangle) and of the goal.
-            let corners = [
-                c + Vec2::new(-h.x, -h.y),
-                c + Vec2::new(h.x, -h.y),
-                c + Vec2::new(h.x, h.y),
-                c + Vec2::new(-h.x, h.y),
-            ];
-            let inside_box = |q: Vec2| (q - c).abs().cmplt(h).all();
-            let box_hit = corners.iter().any(|q| p.distance(*q) < 0.0)
-                || inside_box(o.center())
-                || p.distance(c) < h.x.max(h.y);
-            !box_hit && p.distance(s.goal) > room && p.distance(s.start.leader) > 2.0 * r
+            // Clear of the start box and of the goal.
+            !covers_box(s.start.area_center, box_corner, o, &p)
+                && p.distance(s.goal) > room
+                && p.distance(s.start.leader) > 2.0 * r
         });
         if !clear {
             continue;

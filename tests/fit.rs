@@ -133,3 +133,17 @@ fn clutter_over_key_points_at_the_goal_moves_them_and_arrives() {
     );
     assert!(moved >= ran / 2, "{moved} of {ran} named the circle");
 }
+
+/// The step benchmark's world (`shoal bench`) forms its 1,024 AUVs, from random starts, in under
+/// 500 ticks, and then tracks (its shape compact, not a strip still forming).
+#[test]
+fn the_benchmark_swarm_forms_in_under_500_ticks() {
+    let s = shoal::scenario::bench_scenario(1024, 2).unwrap();
+    let mut w = World::new(s).unwrap();
+    let mut st = Stepper::new();
+    while w.phase() == shoal::Phase::Forming && w.tick() < 500 {
+        st.step(&mut w);
+    }
+    assert_eq!(w.phase(), shoal::Phase::Tracking, "tick {}", w.tick());
+    assert_eq!(w.collisions() + w.auv_contacts(), 0);
+}

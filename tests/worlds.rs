@@ -285,3 +285,40 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
     s.set_agents(500);
     assert_eq!(s.start.area_half, Vec2::ZERO);
 }
+
+/// The crowded worlds (`trials --worlds crowded`): valid and repeatable, N over every decade from 2
+/// to 1,000, clutter near the goal with the goal itself clear; the small ones run safe.
+#[test]
+fn crowded_worlds_span_the_decades_and_clutter_the_goal() {
+    use shoal::worlds::{crowded_world, CROWD_RANGE};
+    // 2–9, 10–99, 100–1,000 AUVs.
+    let mut decades = [0usize; 3];
+    let mut most = 0;
+    let (mut cluttered, mut ran) = (0, 0);
+    for seed in 1..=120u64 {
+        let s = crowded_world(seed);
+        s.validate().unwrap();
+        assert_eq!(crowded_world(seed), s, "seed {seed} is not repeatable");
+        assert!((CROWD_RANGE.0..=CROWD_RANGE.1).contains(&s.agents));
+        decades[(s.agents as f64).log10().floor().min(2.0) as usize] += 1;
+        most = most.max(s.agents);
+        let near_goal = s.obstacles.iter().filter(|o| {
+            let p = shoal::obstacle::Prepared::new(o);
+            matches!(o, Obstacle::Circle { .. }) && p.distance(s.goal) < 4.0 * s.params.spacing
+        });
+        cluttered += usize::from(near_goal.count() > 0);
+        for o in &s.obstacles {
+            assert!(shoal::obstacle::Prepared::new(o).distance(s.goal) > 2.0 * s.params.auv_radius);
+        }
+        if s.agents <= 24 && ran < 10 {
+            ran += 1;
+            let mut w = World::new(s).unwrap();
+            Stepper::new().run_to_end(&mut w);
+            assert_eq!(w.collisions(), 0, "crowded world {seed}");
+        }
+    }
+    assert!(decades.iter().all(|&d| d >= 20), "{decades:?}");
+    assert!(most >= 700, "at most {most} AUVs");
+    assert!(cluttered >= 60, "{cluttered} of 120 cluttered at the goal");
+    assert!(ran >= 5);
+}

@@ -60,7 +60,7 @@ impl TrialRunner {
         check_batch(first, count, "trials.first", "trials.count").map_err(js)?;
         let title = match &self.scenario {
             Some(s) => title_of_seeds(s, first, count),
-            None => title_of_worlds(first, count),
+            None => title_of_worlds("random", first, count),
         };
         Ok(header_line(&Header {
             title,
