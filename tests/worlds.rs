@@ -300,7 +300,11 @@ fn crowded_worlds_span_the_decades_and_clutter_the_goal() {
         s.validate().unwrap();
         assert_eq!(crowded_world(seed), s, "seed {seed} is not repeatable");
         assert!((CROWD_RANGE.0..=CROWD_RANGE.1).contains(&s.agents));
-        decades[(s.agents as f64).log10().floor().min(2.0) as usize] += 1;
+        decades[match s.agents {
+            ..=9 => 0,
+            10..=99 => 1,
+            _ => 2,
+        }] += 1;
         most = most.max(s.agents);
         let near_goal = s.obstacles.iter().filter(|o| {
             let p = shoal::obstacle::Prepared::new(o);
