@@ -8,7 +8,10 @@
 //! cargo xtask serve [--port N]   # build, then serve www/ on 127.0.0.1 and print the URL
 //! cargo xtask dist [--out DIR]   # build, then write a deployable static folder (default dist/)
 //! cargo xtask test               # every test: native, wasm in headless Chromium, page tests
+//! cargo xtask perf               # measure, and write docs/PERFORMANCE.md's generated table
 //! ```
+
+mod perf;
 
 use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
@@ -348,6 +351,7 @@ fn main() -> ExitCode {
             dist(&out)
         }
         Some("test") => test(),
+        Some("perf") => perf::perf(),
         Some("wasm-test-runner") => {
             let rest = args[1..].iter().cloned();
             wasm_bindgen_cli::wasm_bindgen_test_runner::run_cli_with_args(
@@ -356,7 +360,7 @@ fn main() -> ExitCode {
             .map_err(|e| format!("{e:#}"))
         }
         _ => Err(
-            "usage: cargo xtask build [--names] | serve [--port N] | dist [--out DIR] | test"
+            "usage: cargo xtask build [--names] | serve [--port N] | dist [--out DIR] | test | perf"
                 .into(),
         ),
     };
