@@ -129,8 +129,8 @@ fn the_papers_four_auvs_pass_the_gap_in_line() {
 }
 
 /// Swarms of 100 to 256 through random gaps: none collides; most arrive with no contact. Not yet
-/// all: of these 24, 3 squares time out at the goal with a few AUVs short of the restored shape
-/// and 4 runs have a brief contact (2 to 10 AUV-ticks); the bounds hold what was measured.
+/// all: of these 24, 3 time out with a few AUVs short of the restored shape and 4 runs have a
+/// brief contact (2 to 10 AUV-ticks); the bounds hold what was measured.
 #[test]
 fn hundreds_pass_random_gaps() {
     let (mut ran, mut late, mut touched) = (0, Vec::new(), Vec::new());

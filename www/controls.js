@@ -15,9 +15,45 @@ import { presetList, randomSeed } from './pkg/shoal.js';
 
 const EDIT_KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '=', '-', '_', 'r', 'R', 'Delete', 'Backspace'];
 
+/**
+ * The shape preview: the running shape laid out for its N (the leader ringed, ahead to the right),
+ * scaled to the little canvas; its label says the shape, N and its extent.
+ */
+function drawShapePreview() {
+  const c = $('shape-preview');
+  const ctx = c.getContext('2d');
+  const xy = app.pg.shapePreview();
+  const n = xy.length / 2;
+  let [x0, x1, y0, y1] = [0, 0, 0, 0];
+  for (let k = 0; k < n; k++) {
+    x0 = Math.min(x0, xy[2 * k]); x1 = Math.max(x1, xy[2 * k]);
+    y0 = Math.min(y0, xy[2 * k + 1]); y1 = Math.max(y1, xy[2 * k + 1]);
+  }
+  const span = Math.max(x1 - x0, y1 - y0, 1e-9);
+  const pad = 6;
+  const scale = (c.width - 2 * pad) / span;
+  const r = Math.max(0.7, Math.min(4, 0.35 * scale * 4 / Math.max(1, Math.sqrt(n) / 2)));
+  ctx.clearRect(0, 0, c.width, c.height);
+  ctx.fillStyle = '#2a6fdb';
+  // +x ahead drawn to the right, +y (left) up; centred.
+  const ox = pad + (span - (x1 - x0)) / 2 * scale - x0 * scale;
+  const oy = pad + (span - (y1 - y0)) / 2 * scale + y1 * scale;
+  for (let k = 0; k < n; k++) {
+    const px = ox + xy[2 * k] * scale;
+    const py = oy - xy[2 * k + 1] * scale;
+    ctx.fillRect(px - r / 2, py - r / 2, r, r);
+  }
+  ctx.strokeStyle = '#d33';
+  ctx.beginPath();
+  ctx.arc(ox, oy, Math.max(3, r), 0, 2 * Math.PI);
+  ctx.stroke();
+  c.setAttribute('aria-label', `The ${app.pg.shapeName()} shape for ${n} AUVs, ${(x1 - x0).toFixed(0)} × ${(y1 - y0).toFixed(0)} m`);
+}
+
 /** The scenario's fields show the running values (after a restart, or a refusal). */
 function showRunning() {
   const { pg } = app;
+  drawShapePreview();
   $('seed').value = pg.seed();
   $('shape').value = pg.shapeName();
   $('tracker').value = pg.trackerName();
@@ -206,7 +242,7 @@ export function wire() {
     // A swarm too large for the world gets a larger one (Scenario::set_agents): say so, or the
     // view's change of scale looks like a zoom.
     if (w !== w0 || h !== h0) {
-      queueMicrotask(() => say(`The world grew from ${w0.toFixed(0)} × ${h0.toFixed(0)} m to ${w.toFixed(0)} × ${h.toFixed(0)} m to hold ${agents.value.trim()} AUVs, each with a square of 3 hull radii to start in; the obstacles and the goal stay where they were.`));
+      queueMicrotask(() => say(`The world grew from ${w0.toFixed(0)} × ${h0.toFixed(0)} m to ${w.toFixed(0)} × ${h.toFixed(0)} m to hold ${agents.value.trim()} AUVs: each has a square of 3 hull radii to start in, and the formation fits at the start and, turned any way, at the goal (the edge is a wall); the obstacles and the goal stay where they were.`));
     }
   }, 'agents');
   restartOn('tracker', 'change', () => pg.setTracker($('tracker').value));

@@ -53,11 +53,16 @@ impl World {
             Phase::Tracking | Phase::Restoring => {
                 // At the goal the formation stays as it is (it may have just restored there).
                 let own = !self.formation.shape_now.is_column();
-                if (in_range || self.wings_meet().is_some()) && !at_goal && own {
+                let wings = if in_range || at_goal || !own {
+                    None
+                } else {
+                    self.wings_meet()
+                };
+                if (in_range || wings.is_some()) && !at_goal && own {
                     let corridor = if in_range {
                         p.width_aware.then(|| self.corridor_need(st))
                     } else {
-                        self.wings_meet()
+                        wings
                     };
                     if corridor.is_none_or(|c| c.too_narrow()) {
                         let q = self.formation.leader_key;

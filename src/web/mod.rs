@@ -297,6 +297,16 @@ impl Playground {
         self.s.scenario().shape.name().to_string()
     }
 
+    /// The running scenario's shape for its N, as the formation is laid out (the leader's frame,
+    /// +x ahead): `[x0, y0, x1, y1, …]`, m. The page's shape preview draws it.
+    #[wasm_bindgen(js_name = shapePreview)]
+    pub fn shape_preview(&self) -> Vec<f64> {
+        let s = self.s.scenario();
+        let mut o = Vec::new();
+        s.shape.offsets_into(s.agents, s.params.spacing, &mut o);
+        o.iter().flat_map(|p| [p.x, p.y]).collect()
+    }
+
     /// Sets the tracker (`pso`, `som`, `som-exclusive`) and restarts on the same seed.
     #[wasm_bindgen(js_name = setTracker)]
     pub fn set_tracker(&mut self, name: &str) -> Result<(), JsError> {

@@ -214,7 +214,7 @@ test('a wall across the world ends the run unreachable, and deleting it lets the
   await page.locator('#import-json').setInputFiles({ name: 'wall.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(walled)) });
   await page.getByLabel('Speed', { exact: true }).selectOption('16');
   await page.waitForFunction(() => document.getElementById('banner').dataset.phase === 'unreachable', null, { timeout: 30000 });
-  assert.match(await page.locator('#banner').textContent(), /no route to the goal even in line: .* at obstacle 0, and the line needs 1\.50 m/);
+  assert.match(await page.locator('#banner').textContent(), /no route to the goal even in line: .* between obstacle 0 and the world's edge, and the line needs 1\.50 m/);
   await page.screenshot({ path: `${SHOTS}unreachable.png` });
   await page.locator('#world').focus();
   await page.keyboard.press('Tab');

@@ -103,7 +103,7 @@ async function around(p, s, reach) {
       for (let dy = -reach; dy <= reach; dy++) for (let dx = -reach; dx <= reach; dx++) out.push(at(cx + dx, cy + dy));
       return out;
     });
-    return { blocks, water: at(Math.floor(corner[0] * k), Math.floor(corner[1] * k)) };
+    return { blocks, centres, water: at(Math.floor(corner[0] * k), Math.floor(corner[1] * k)) };
   }, [centres, corner, reach]);
 }
 
@@ -140,9 +140,17 @@ async function swarmShown(p, n, fill) {
   const many = await around(p, s, 1);
   assert.equal(many.blocks.length, n);
   if (fill) {
-    // AUV i wears colour i mod 8: those in the last four colours (drawn over the first four where
-    // a crowd overlaps) show the very colour the canvas drew for the AUV of that number.
-    const wearing = many.blocks.map((b, i) => [b, i % 8]).filter(([, k]) => k >= 4);
+    // AUV i wears colour i mod 8, and the colours are drawn in turn, 0 to 7: an AUV that no disc
+    // drawn after it covers (none of a later colour, or of its own and a later number, within 6 px:
+    // two 2.5 px discs and the block's pixel) shows the very colour the canvas drew for the AUV of
+    // that number. (Numbered to suit their slots, neighbours in a crowd have neighbouring numbers.)
+    const c = many.centres;
+    const covered = c.map(([x, y], i) => c.some(([u, v], j) => {
+      const later = j % 8 > i % 8 || (j % 8 === i % 8 && j > i);
+      return later && Math.hypot(u - x, v - y) < 6;
+    }));
+    const wearing = many.blocks.map((b, i) => [b, i % 8, covered[i]]).filter(([, , under]) => !under);
+    assert.ok(wearing.length >= 24, `${wearing.length} of ${n} AUVs uncovered`);
     const same = wearing.filter(([b, k]) => b.includes(fill[k])).length;
     assert.ok(same >= 0.9 * wearing.length, `${same} of ${wearing.length} AUVs in the canvas's colours`);
   }
@@ -230,5 +238,33 @@ test('a browser that refuses the worker still draws a large swarm, on the page\'
     await swarmShown(p, 10000, null);
   } finally {
     await p.close();
+  }
+});
+
+test('the shape preview shows the filled shape for the N typed', async () => {
+  const label = () => page.locator('#shape-preview').getAttribute('aria-label');
+  assert.match(await label(), /The rigid shape for 4 AUVs, 8 × 6 m/);
+  for (const n of [16, 256, 1000]) {
+    const agents = page.getByLabel('AUVs', { exact: true });
+    await agents.fill(String(n));
+    await agents.press('Enter');
+    await page.waitForFunction((n) => document.getElementById('shape-preview').getAttribute('aria-label').includes(`for ${n} AUVs`), n);
+    // Compact: its extent grows as √N (4 m spacing: within 2 · 1.5 · s · √N across).
+    const [, w, h] = /, (\d+) × (\d+) m/.exec(await label()).map(Number);
+    assert.ok(Math.max(w, h) <= 2 * 1.5 * 4 * Math.sqrt(n), `${n} AUVs: ${w} × ${h} m`);
+    // Drawn: the canvas is not blank.
+    const inked = await page.evaluate(() => {
+      const c = document.getElementById('shape-preview');
+      // Read through a copy (the preview is not a canvas to read back from often).
+      const copy = document.createElement('canvas');
+      [copy.width, copy.height] = [c.width, c.height];
+      const g = copy.getContext('2d', { willReadFrequently: true });
+      g.drawImage(c, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height).data;
+      let k = 0;
+      for (let i = 3; i < d.length; i += 4) if (d[i] > 0) k++;
+      return k;
+    });
+    assert.ok(inked > 20, `${n} AUVs: ${inked} pixels drawn`);
   }
 });
