@@ -258,7 +258,22 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
         assert_eq!(s.goal, paper.goal);
         assert_eq!(s.obstacles, paper.obstacles);
         s.validate().unwrap();
-        World::new(s).unwrap();
+        // No two hulls touch at the start, however full the box (near the limit of random packing).
+        let w = World::new(s).unwrap();
+        let mut x: Vec<Vec2> = w.positions().to_vec();
+        x.sort_by(|a, b| a.x.total_cmp(&b.x));
+        let two_r = 2.0 * w.params().auv_radius;
+        for i in 0..x.len() {
+            for j in i + 1..x.len() {
+                if x[j].x - x[i].x >= two_r {
+                    break;
+                }
+                assert!(
+                    x[i].distance(x[j]) > two_r,
+                    "{n}: two hulls touch at the start"
+                );
+            }
+        }
     }
     // Random worlds and sizes: the grown box is always a valid start that holds its swarm.
     for seed in 0..40 {

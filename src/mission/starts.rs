@@ -7,10 +7,17 @@ use crate::geometry::{Planar, Vec2};
 use crate::rng::SimRng;
 use crate::scenario::Scenario;
 
-/// Random starts in the scenario's start box (the part of it inside the world): each at least 2.5·r_auv from the others and 2·r_auv
-/// clear of obstacles when that can be found in 64 tries; when not, the try farthest from the
-/// others (clear of obstacles if any was). The others are found through a grid of the box, so the
-/// check holds for any N in a box with room for them.
+/// Most tries for one start.
+const MOST_TRIES: usize = 512;
+/// How far apart two hulls must be, at least, not to touch at the start, m.
+const TOUCH_GAP: f64 = 0.01;
+
+/// Random starts in the scenario's start box (the part of it inside the world): each at least
+/// 2.5·r_auv from the others and 2·r_auv clear of obstacles when that can be found in 64 tries;
+/// when not (a box filled near the limit of random packing), the first later try whose hull
+/// touches no other's, or after 512 tries the try farthest from the others (clear of obstacles if
+/// any was). The others are found through a grid of the box, so the check holds for any N in a box
+/// with room for them.
 pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> Vec<Vec2> {
     let r = s.params.auv_radius;
     let apart = 2.5 * r;
@@ -29,7 +36,12 @@ pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> V
     for _ in 0..s.agents {
         // (candidate, clear of obstacles, distance to the nearest other up to `apart`)
         let mut best: Option<(Vec2, bool, f64)> = None;
-        for _ in 0..64 {
+        for attempt in 0..MOST_TRIES {
+            // After 64 tries without `apart` (a box packed near the limit of random packing),
+            // more tries take the first clear of every hull (no contact at the start).
+            if attempt >= 64 && best.is_some_and(|(_, c, near)| c && near > 2.0 * r + TOUCH_GAP) {
+                break;
+            }
             let cand = Vec2::new(
                 rng.range(c.x - h.x, c.x + h.x),
                 rng.range(c.y - h.y, c.y + h.y),
