@@ -128,9 +128,9 @@ fn the_papers_four_auvs_pass_the_gap_in_line() {
     assert!(w.events().iter().any(|e| e.shape == Shape::Line));
 }
 
-/// Swarms of 100 to 256 through random gaps: none collides; most arrive with no contact. Not yet
-/// all: of these 24, 3 time out with a few AUVs short of the restored shape and 4 runs have a
-/// brief contact (2 to 10 AUV-ticks); the bounds hold what was measured.
+/// Swarms of 100 to 256 through random gaps: none collides, none touches, most arrive. Not yet
+/// all: of these 24, 2 time out with a few AUVs short of the restored shape; the bound holds what
+/// was measured.
 #[test]
 fn hundreds_pass_random_gaps() {
     let (mut ran, mut late, mut touched) = (0, Vec::new(), Vec::new());
@@ -153,6 +153,6 @@ fn hundreds_pass_random_gaps() {
         }
     }
     eprintln!("{ran} ran; late {late:?}; touched {touched:?}");
-    assert!(late.len() <= 3, "{late:?}");
-    assert!(touched.len() <= 4, "{touched:?}");
+    assert!(late.len() <= 2, "{late:?}");
+    assert!(touched.is_empty(), "{touched:?}");
 }
