@@ -1,4 +1,4 @@
-// A hand-written JavaScript step of Shoal's method, beside Shoal's own (issue 11): the yardstick that
+// A hand-written JavaScript step of Shoal's method, beside Shoal's own: the yardstick that
 // says whether compiled Rust earns its keep. Run after `cargo build --release`:
 //   node benches/js-step.mjs [N/M ...] [--steps S]
 // (default: N = 4, 64, 1024, 16384 with M = 2 and 20; S = 2,000 ticks, fewer for 16,384 AUVs)

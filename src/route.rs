@@ -322,6 +322,18 @@ pub struct Gap {
     pub edge: bool,
 }
 
+impl Gap {
+    /// No gap found: nothing narrows the way, as far as the search knows, at `at`.
+    pub fn none(at: Vec2) -> Gap {
+        Gap {
+            half: 0.0,
+            at,
+            obstacles: (0, 0),
+            edge: false,
+        }
+    }
+}
+
 /// The widest way from `from` to `to` within the world (its edge a wall): the largest clearance a
 /// path can keep all along (so a mover of radius below it passes), the point where it is narrowest,
 /// and what makes it there. `None` when there is no obstacle. Explores at most the grid of
@@ -400,12 +412,7 @@ pub fn widest_gap<O: AsRef<Prepared>>(
             }
         }
     }
-    Some(Gap {
-        half: 0.0,
-        at: from,
-        obstacles: (0, 0),
-        edge: false,
-    })
+    Some(Gap::none(from))
 }
 
 #[cfg(test)]

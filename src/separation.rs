@@ -231,9 +231,8 @@ impl Separation {
         //    cancelled, round after round, until none closes. Every round from the fifth on stops
         //    at least one more AUV for good (a closing pair has an AUV whose own step closes it, or
         //    both give way, and a pair of two stopped AUVs is as far apart as it began), so the
-        //    rounds end within 4 + n. (Until issue 11's fourth stop every step of the tick was
-        //    cancelled after nine rounds: a forming swarm of 1,024 stood still in 1,451 of its
-        //    first 2,010 ticks.)
+        //    rounds end within 4 + n. (Cancelling every step of the tick after a fixed number of
+        //    rounds instead held a forming swarm of 1,024 still most of the time.)
         //    Only pairs close at the start can end close (no AUV moves more than v_max): the
         //    candidates found in pass 1 are all the exact pass looks at.
         //    A pair neither of whose AUVs the last round moved is as it was then: not closing (had it

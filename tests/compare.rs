@@ -1,4 +1,4 @@
-//! Compare (issue 10): side B is side A's run with one thing changed, stepped in lockstep; each
+//! Compare: side B is side A's run with one thing changed, stepped in lockstep; each
 //! side is the plain run of its own scenario (so the CLI's `--tracker` / `--param` give its hash);
 //! B makes A's edits at A's ticks (but its own setting); a variant that changes nothing or names a
 //! bad value is refused by name.

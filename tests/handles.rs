@@ -1,4 +1,4 @@
-//! Direct manipulation (issue 10): the selected obstacle's resize handle scales it about its centre
+//! Direct manipulation: the selected obstacle's resize handle scales it about its centre
 //! by how much farther the pointer is, its rotate handle turns it by the angle the pointer swept,
 //! a polygon's vertex follows the pointer; a refused change leaves it as it was; random drags never
 //! make an invalid obstacle.

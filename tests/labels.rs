@@ -1,4 +1,4 @@
-//! Labels that never overlap (issue 10): Fig. 3's phase labels, for many seeds and worlds, meet
+//! Labels that never overlap: Fig. 3's phase labels, for many seeds and worlds, meet
 //! neither each other nor a path; the AUV numbers of a crowded swarm never overlap.
 
 use shoal::figures::fig3_scene;

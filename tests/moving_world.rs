@@ -1,4 +1,4 @@
-//! The moving world (issue 9): currents, moving obstacles, failures with a new leader, vehicles with
+//! The moving world: currents, moving obstacles, failures with a new leader, vehicles with
 //! limits, and the scenario format that carries them. Each preset's story, the failures that must
 //! be reported, and random worlds with all of it switched on.
 

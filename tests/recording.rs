@@ -1,4 +1,4 @@
-//! The run's record (issue 10): a link carries the scenario at tick 0 and every edit with its tick,
+//! The run's record: a link carries the scenario at tick 0 and every edit with its tick,
 //! and opening it makes the run again with its drags, bit for bit; a scrub back and a play forward
 //! makes the later edits again; an edit after a scrub starts a branch; a hostile recording is
 //! refused naming its field, and an edit that no longer fits is dropped with its reason.

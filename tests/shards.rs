@@ -1,4 +1,4 @@
-//! Trials beyond one machine (issue 11): four shards run as separate processes and merged give the
+//! Trials beyond one machine: four shards run as separate processes and merged give the
 //! unsharded batch's statistics bit for bit; the slices cover any batch exactly once; a merge of
 //! the wrong files is refused naming the file and line.
 

@@ -1,4 +1,4 @@
-//! The timeline (issue 10): a run taken back to any tick it reached is the run a fresh world stepped
+//! The timeline: a run taken back to any tick it reached is the run a fresh world stepped
 //! to that tick would be, bit for bit; an edit is replayed exactly; an edit after a scrub starts a
 //! branch; memory stays bounded however long the run.
 

@@ -116,12 +116,8 @@ impl World {
         let need = self.line_need();
         let (from, to) = (self.formation.leader_key, self.setup.goal);
         let h = (0.25 * need).max(0.1);
-        let gap = widest_gap(&self.slots, self.setup.bounds, from, to, h).unwrap_or(route::Gap {
-            half: 0.0,
-            at: from,
-            obstacles: (0, 0),
-            edge: false,
-        });
+        let gap = widest_gap(&self.slots, self.setup.bounds, from, to, h)
+            .unwrap_or_else(|| route::Gap::none(from));
         let reason = Reason::Unreachable {
             need: 2.0 * need,
             gap: 2.0 * gap.half.max(0.0),

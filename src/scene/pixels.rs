@@ -56,7 +56,7 @@ pub struct Pixels {
 /// rounded-up reciprocal `⌈2³² / a⌉` and a shift (`v·255 + a/2 < 2¹⁶`, so its error, under 2⁻¹⁶,
 /// never reaches the next multiple of `a`). A transparent pixel (0 for 0) and an opaque one (the
 /// division by 255 is exact) come out as they were. Inlined by force: the size-optimised wasm
-/// called it for every pixel (10,000 AUVs in headless Chromium: the hand-over 1.0 -> 0.87 ms).
+/// called it for every pixel (docs/PERFORMANCE.md, drawing a swarm).
 #[inline(always)]
 fn straight(px: u32) -> u32 {
     const INVERSE: [u64; 256] = {
@@ -142,9 +142,8 @@ impl Pixels {
         for row in y..y + h {
             let k = row * self.width;
             // Four pixels at a time, skipped when all four are clear (the water between a swarm's
-            // AUVs and trails; natively, the core's drawing of 10,000 AUVs 3.82 -> 3.58 ms), and
-            // no test for the translucent ones: a swarm's edges scatter them, and a test a pixel
-            // cost more than the multiply (natively, 10,000 discs on 864 × 518: 1.3 -> 0.87 ms).
+            // AUVs and trails), and no test for the translucent ones: a swarm's edges scatter
+            // them, and a test a pixel cost more than the multiply (docs/PERFORMANCE.md).
             let mut quads = self.pre[k + x..k + x + w].chunks_exact_mut(4);
             for q in &mut quads {
                 if q[0] | q[1] | q[2] | q[3] != 0 {
@@ -211,9 +210,8 @@ impl Cell {
     /// Lays this cell over the premultiplied pixel `px` (source-over): `px · (255 − α) / 255 +
     /// cell`, a channel at a time, two channels to one multiply (each is 16 bits of the word wide).
     /// Exact at both ends: an opaque cell gives itself, a clear one leaves `px` as it was. No branch,
-    /// for the lines, whose walk lays clear cells among the others unpredictably (10,000 AUVs in
-    /// headless Chromium: the headings and edges 0.82–0.96 ms a drawing with [`Cell::lay`]'s tests,
-    /// 0.76–0.78 without).
+    /// for the lines, whose walk lays clear cells among the others unpredictably ([`Cell::lay`]'s
+    /// tests cost the lines more than they save, measured in headless Chromium: docs/PERFORMANCE.md).
     #[inline(always)]
     fn over(self, px: &mut u32) {
         let k = 255 - (self.0 >> 24);
@@ -226,9 +224,8 @@ impl Cell {
     }
 
     /// [`Cell::over`], an opaque cell as a store and a clear one as nothing: for the discs, whose
-    /// stamps are mostly opaque inside. In headless Chromium 10,000 discs (`benchDiscs`) took
-    /// 1.90–2.04 ms a frame so, 2.16–2.27 through `over` alone (natively the reverse: criterion,
-    /// 1.99 against 1.73 ms; but the image is drawn in the browser).
+    /// stamps are mostly opaque inside: faster so where the image is drawn, in the browser
+    /// (natively the reverse; docs/PERFORMANCE.md).
     #[inline(always)]
     fn lay(self, px: &mut u32) {
         match self.0 >> 24 {

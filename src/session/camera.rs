@@ -1,4 +1,4 @@
-//! The camera (issue 10): zoom about a point, pan, follow the formation, fit the world. The view is
+//! The camera: zoom about a point, pan, follow the formation, fit the world. The view is
 //! the world fitted to the canvas, `zoom` times closer, centred on `center` (or on the formation's
 //! middle while following). Every pointer edit maps pixels through the same view, so it hits in
 //! world coordinates at any zoom; the drawing is vector, so it stays crisp.

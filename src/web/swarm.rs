@@ -24,7 +24,7 @@ use web_sys::CanvasRenderingContext2d as Ctx;
 const PIXELS_ABOVE: usize = 1024;
 
 /// Past this many discs the image is drawn by the worker, when there is one. Headless Chromium, the
-/// sixth stop's machine, trails and the virtual formation drawn, the swarm drawn on the page's
+/// Intel machine of docs/PERFORMANCE.md, trails and the virtual formation drawn, the swarm drawn on the page's
 /// thread: at 10,000 AUVs (20,000 discs with their key points) the frame's work was 9.2–12.1 ms, the
 /// drawing 5.6–7.6 of it; at 3,000 (6,000 discs) the frame 4.3–4.6 ms, within its budget without
 /// the worker's frame or two of lag.

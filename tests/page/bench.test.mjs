@@ -1,4 +1,4 @@
-// Page tests of the lab bench (issue 10): a shared link that makes a run again with its drags,
+// Page tests of the lab bench: a shared link that makes a run again with its drags,
 // Compare mode, Lessons, the obstacle's handles. Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// Page tests of scale (issue 11): a swarm at the core's limit, typed into the AUV field, gets a
+// Page tests of scale: a swarm at the core's limit, typed into the AUV field, gets a
 // world that holds it, runs, and keeps the page answering; when the engine cannot keep up with the
 // chosen speed the run goes slower than real time and the page says so beside the speed control.
 // Run by `cargo xtask test` like playground.test.mjs.
