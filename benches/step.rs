@@ -163,7 +163,7 @@ fn queue(c: &mut Criterion) {
             let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
             g.compute(&before, &p);
             let none: &[shoal::obstacle::Prepared] = &[];
-            g.guard(&before, &mut x, &mut v, none, None, &p, &[]);
+            g.guard(&before, &mut x, &mut v, none, None, &p, &[], &[]);
             x
         })
     });

@@ -16,8 +16,9 @@
 //! 1. to first order: for each pair close at the start of the tick, the part of their relative step
 //!    that would close the hull gap below `e_min` is removed, shared by how much each AUV's own step
 //!    closes it (one moving away, the front of a queue, keeps its step; the rest, sliding past each
-//!    other, is kept, so two AUVs meeting head-on go round each other instead of locking); a
-//!    corrected step goes through the obstacle guard again;
+//!    other, is kept, so two AUVs meeting head-on go round each other instead of locking; one the
+//!    guard has held [`HOLD_TICKS`] in a row also gives way to its right, so two on one line with
+//!    nothing sliding pass port to port); a corrected step goes through the obstacle guard again;
 //! 2. exactly: a pair whose hulls still end closer than `e_min`, and closer than they began, has the
 //!    steps that close it halved (from where they began), up to four times, then cancelled, round
 //!    after round until no pair closes: an AUV stopped can stop the one behind it, so a queue stops
@@ -61,6 +62,10 @@ pub struct Separation {
     /// guard corrects is kept inside it, and the exact pass only shortens steps, so it stays.
     pub inside: Option<Bounds>,
 }
+
+/// Ticks in a row the guard shortens an AUV's step before that AUV also sidesteps (see
+/// [`Separation::guard`]).
+pub const HOLD_TICKS: u16 = 20;
 
 /// The centre distance below which a pair is close enough to matter this tick: to the separation
 /// velocity (`2·r_auv + R_sep`) or to the pair guard (`2·r_auv + e_min + 2·v_max`: no two AUVs
@@ -135,10 +140,13 @@ impl Separation {
     /// `positions` and `velocities` are updated in place; [`Separation::shortened`] then lists the
     /// AUVs whose step changed. `pressed[i]` (empty: none) marks an AUV a moving obstacle is close
     /// to: in a pair with one that is not, the other gives way all of the excess (it is pushed
-    /// aside), so the pressed one is not pinned between its neighbour and the obstacle.
+    /// aside), so the pressed one is not pinned between its neighbour and the obstacle. `held[i]`
+    /// (empty: none) counts the ticks in a row the guard has shortened AUV i's step
+    /// ([`Separation::shortened`]); one held [`HOLD_TICKS`] or more gives way to its right as
+    /// well, so a lock head-on breaks.
     #[allow(
         clippy::too_many_arguments,
-        reason = "the swarm's three arrays, the obstacles and their grid, the parameters and the pressed flags are separate borrows of the world"
+        reason = "the swarm's three arrays, the obstacles and their grid, the parameters, the pressed and the held are separate borrows of the world"
     )]
     pub fn guard(
         &mut self,
@@ -149,6 +157,7 @@ impl Separation {
         near: Option<&ObstacleGrid>,
         p: &Params,
         pressed: &[bool],
+        held: &[u16],
     ) {
         let n = positions.len();
         self.scale.clear();
@@ -201,8 +210,14 @@ impl Separation {
                     _ if p_i + p_j > 0.0 => (p_i / (p_i + p_j), p_j / (p_i + p_j)),
                     _ => (0.5, 0.5),
                 };
-                positions[i] = before[i] + v_i + n_ij * (excess * s_i);
-                positions[j] = before[j] + v_j - n_ij * (excess * s_j);
+                // One the guard has held for HOLD_TICKS in a row gives way to starboard as well
+                // (the right of its closing step), by half what it gave up: two AUVs locked
+                // head-on on one line, with nothing sliding to keep, pass port to port.
+                let side = n_ij.perp() * (0.5 * excess);
+                let turn = |k: usize| held.get(k).is_some_and(|h| *h >= HOLD_TICKS);
+                let (t_i, t_j) = (f64::from(u8::from(turn(i))), f64::from(u8::from(turn(j))));
+                positions[i] = before[i] + v_i + (n_ij * excess + side * t_i) * s_i;
+                positions[j] = before[j] + v_j - (n_ij * excess + side * t_j) * s_j;
                 if s_i > 0.0 {
                     self.scale[i] = 0.5;
                 }
@@ -355,11 +370,16 @@ fn crossed(before: &[Vec2], after: &[Vec2], i: usize, j: usize, two_r: f64) -> b
 impl Separation {
     /// The AUVs whose step the last [`Separation::guard`] shortened, in index order.
     pub fn shortened(&self) -> impl Iterator<Item = usize> + '_ {
-        self.scale
-            .iter()
+        self.each_shortened()
             .enumerate()
-            .filter(|(_, s)| **s < 1.0)
+            .filter(|(_, s)| *s)
             .map(|(i, _)| i)
+    }
+
+    /// For each AUV in order, whether the last guard changed its step (nothing when the guard
+    /// did not run).
+    pub fn each_shortened(&self) -> impl Iterator<Item = bool> + '_ {
+        self.scale.iter().map(|s| *s < 1.0)
     }
 
     /// The smallest distance between two AUVs at `positions`, when this tick's close pairs settle it:
@@ -421,6 +441,18 @@ impl Separation {
 mod tests {
     use super::*;
 
+    /// The guard among no obstacles, no AUV pressed.
+    fn free(
+        g: &mut Separation,
+        before: &[Vec2],
+        x: &mut [Vec2],
+        v: &mut [Vec2],
+        p: &Params,
+        held: &[u16],
+    ) {
+        g.guard(before, x, v, &[] as &[Prepared], None, p, &[], held);
+    }
+
     fn on() -> Params {
         Params {
             k_sep: 0.05,
@@ -454,7 +486,7 @@ mod tests {
         let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
         let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
         g.compute(&before, &p);
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+        free(&mut g, &before, &mut x, &mut v, &p, &[]);
         let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
         assert!(gap >= p.sep_min_gap, "gap {gap}");
         assert_eq!(g.shortened().collect::<Vec<_>>(), [0, 1]);
@@ -468,8 +500,45 @@ mod tests {
         let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
         let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
         g.compute(&before, &p);
-        g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+        free(&mut g, &before, &mut x, &mut v, &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
+    }
+
+    /// Two AUVs head-on on one line, each bound for the other's side, with nothing sliding to keep:
+    /// the guard stops them short of each other, and once it has held them [`HOLD_TICKS`] they
+    /// give way to starboard and pass port to port, never closer than the guard allows. Without the
+    /// counts (`held` empty) they stay locked.
+    #[test]
+    fn a_pair_locked_head_on_passes_port_to_port() {
+        let p = on();
+        let limit = 2.0 * p.auv_radius + p.sep_min_gap;
+        let goal = [Vec2::new(6.0, 0.0), Vec2::new(-6.0, 0.0)];
+        for counted in [true, false] {
+            let mut g = Separation::new();
+            let mut x = vec![Vec2::new(-3.0, 0.0), Vec2::new(3.0, 0.0)];
+            let mut held: Vec<u16> = Vec::new();
+            let mut closest = f64::INFINITY;
+            for _ in 0..400 {
+                let before = x.clone();
+                let mut v: Vec<Vec2> = (0..2)
+                    .map(|k| (goal[k] - x[k]).clamp_norm(p.v_max))
+                    .collect();
+                let mut next: Vec<Vec2> = (0..2).map(|k| x[k] + v[k]).collect();
+                g.compute(&before, &p);
+                free(&mut g, &before, &mut next, &mut v, &p, &held);
+                if counted {
+                    held.resize(2, 0);
+                    for (h, s) in held.iter_mut().zip(g.each_shortened()) {
+                        *h = if s { h.saturating_add(1) } else { 0 };
+                    }
+                }
+                x = next;
+                closest = closest.min(x[0].distance(x[1]));
+            }
+            assert!(closest >= limit - 1e-9, "{closest} < {limit}");
+            let passed = x[0].distance(goal[0]) < 0.1 && x[1].distance(goal[1]) < 0.1;
+            assert_eq!(passed, counted, "counted {counted}: {x:?}");
+        }
     }
 
     /// A queue held at its front stops from the front back, link by link (twenty links and two
@@ -495,7 +564,7 @@ mod tests {
             let mut v: Vec<Vec2> = (0..=len).map(step).collect();
             let mut x: Vec<Vec2> = (0..=len).map(|k| before[k] + v[k]).collect();
             g.compute(&before, &p);
-            g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+            free(&mut g, &before, &mut x, &mut v, &p, &[]);
             assert_eq!(
                 x[len],
                 before[len] + step(len),
@@ -547,7 +616,7 @@ mod tests {
             let wanted = v.clone();
             let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
             g.compute(&before, &p);
-            g.guard(&before, &mut x, &mut v, &[] as &[Prepared], None, &p, &[]);
+            free(&mut g, &before, &mut x, &mut v, &p, &[]);
             let reach = guard_cut(&p);
             for i in 0..n {
                 assert!(x[i].is_finite());

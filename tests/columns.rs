@@ -128,12 +128,10 @@ fn the_papers_four_auvs_pass_the_gap_in_line() {
     assert!(w.events().iter().any(|e| e.shape == Shape::Line));
 }
 
-/// Swarms of 100 to 256 through random gaps: none collides, none touches, most arrive. Not yet
-/// all: of these 24, 2 time out with a few AUVs short of the restored shape; the bound holds what
-/// was measured.
+/// Swarms of 100 to 256 through random gaps: every one arrives, none collides, none touches.
 #[test]
 fn hundreds_pass_random_gaps() {
-    let (mut ran, mut late, mut touched) = (0, Vec::new(), Vec::new());
+    let (mut late, mut touched) = (Vec::new(), Vec::new());
     for case in 0..24u64 {
         let mut rng = SimRng::new(5000 + case);
         let width = rng.range(3.0, 40.0);
@@ -142,7 +140,6 @@ fn hundreds_pass_random_gaps() {
         let shape = Shape::from_name(SHAPE_NAMES[(rng.uniform() * 8.0) as usize % 8]).unwrap();
         let mut w = World::new(gap_world(width, depth, n, shape.clone(), case + 1)).unwrap();
         Stepper::new().run_to_end(&mut w);
-        ran += 1;
         let what = format!("case {case}: {} × {n}, gap {width:.1} m", shape.name());
         assert_eq!(w.collisions(), 0, "{what}");
         if w.outcome() != Outcome::Arrived {
@@ -152,7 +149,6 @@ fn hundreds_pass_random_gaps() {
             touched.push(format!("{what}: {} contacts", w.auv_contacts()));
         }
     }
-    eprintln!("{ran} ran; late {late:?}; touched {touched:?}");
-    assert!(late.len() <= 2, "{late:?}");
+    assert!(late.is_empty(), "{late:?}");
     assert!(touched.is_empty(), "{touched:?}");
 }

@@ -1,7 +1,9 @@
 //! The passage (ours): when the shape is restored while some AUVs are still behind the obstacles
 //! of the line episode (a line longer than the room past the gap, the leader already at the goal),
 //! those AUVs do not head straight for their restored key points, through the obstacles. They
-//! file through along the leader key point's own path, which passed: the first of them targets the
+//! file through along the leader key point's own path, which passed, in the order they stand (the
+//! farthest along first, sorted again each tick, so none has to pass another in the file, as a
+//! column's lanes merge into it): the first of them targets the
 //! gate (the first point of that path half a spacing past the obstacles, hull included), the next
 //! one spacing behind it along the path, and so on. An AUV past the obstacles that sees its key
 //! point (a straight way clear by its hull) leaves the file for it; one that does not walks on
@@ -167,6 +169,13 @@ impl World {
         let arc_of = |i: usize| Passage::arc_near_in(lane, positions[i]);
         pass.walking
             .retain(|&i| live(i) && !sees_key(i) && arc_of(i) > 0.5 * s);
+        // The file in the order its AUVs stand, the farthest along first (stable, so a tie keeps
+        // last tick's order): no two of them have to pass each other in it, as a column's lanes
+        // merge into one file.
+        let along = |i: usize| positions[i].dot(dir);
+        f.passage
+            .waiting
+            .sort_by(|&a, &b| along(b).total_cmp(&along(a)));
         for (j, &i) in f.passage.waiting.iter().enumerate() {
             f.targets[i] = f.passage.at(f.passage.gate + j as f64 * s);
         }

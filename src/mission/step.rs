@@ -233,7 +233,9 @@ impl Stepper {
             Some(&self.near),
             p,
             &self.pressed,
+            &s.held,
         );
+        hold_count(&mut s.held, &self.separation, s.positions.len());
         for i in self
             .separation
             .shortened()
@@ -267,6 +269,23 @@ impl Stepper {
         while !w.is_done() {
             self.step(w);
         }
+    }
+}
+
+/// Counts, for each of the `n` AUVs, the ticks in a row the pair guard has shortened its step
+/// (`held` stays empty until it first does).
+fn hold_count(held: &mut Vec<u16>, guard: &Separation, n: usize) {
+    if held.is_empty() && guard.shortened().next().is_none() {
+        return;
+    }
+    held.resize(n, 0);
+    let mut short = guard.each_shortened();
+    for h in held.iter_mut() {
+        *h = if short.next() == Some(true) {
+            h.saturating_add(1)
+        } else {
+            0
+        };
     }
 }
 

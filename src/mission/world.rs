@@ -68,6 +68,9 @@ pub(super) struct Swarm {
     pub headings: Vec<f64>,
     /// Unicycle speeds `s_i`, m/tick (empty for point masses).
     pub speeds: Vec<f64>,
+    /// `held[i]`: ticks in a row the pair guard has shortened AUV i's step (empty until it first
+    /// does; see [`crate::separation::Separation::guard`]).
+    pub held: Vec<u16>,
 }
 
 impl Swarm {
@@ -79,6 +82,7 @@ impl Swarm {
         };
         Swarm {
             failed: Vec::new(),
+            held: Vec::new(),
             headings,
             speeds,
             velocities: vec![Vec2::ZERO; n],

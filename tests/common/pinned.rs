@@ -9,7 +9,7 @@ pub const PINNED: &[(&str, u64)] = &[
     ("local-minimum", 0x3b6954eec72b8497),
     ("slalom", 0x683500d7d605c153),
     ("gnron", 0x054d986ae1365a26),
-    ("sandbox", 0xf134ce1939490951),
+    ("sandbox", 0x741fec913e969043),
     ("ocean-current", 0x296442c2e055045c),
     ("moving-obstacles", 0xd9d8d8cf3b4bfe85),
     ("leader-failure", 0x669233dfd1d5a014),
