@@ -5,7 +5,9 @@
 //! farthest along first, sorted again each tick, so none has to pass another in the file, as a
 //! column's lanes merge into it): the first of them targets the
 //! gate (the first point of that path half a spacing past the obstacles, hull included), the next
-//! one spacing behind it along the path, and so on. An AUV past the obstacles that sees its key
+//! one spacing behind it along the path, and so on. One not yet past whose key point is in straight
+//! sight, clear by its hull (a key point beside the obstacles, not behind them), leaves the file
+//! for it at once. An AUV past the obstacles that sees its key
 //! point (a straight way clear by its hull) leaves the file for it; one that does not walks on
 //! along the path, a spacing ahead of where it is, until it does or reaches the leader key point.
 //! The file moves up as they leave. The phase cannot end, nor the run arrive, while anyone is in
@@ -161,6 +163,10 @@ impl World {
                 if live(i) && !sees_key(i) {
                     pass.walking.push(i);
                 }
+            } else if sees_key(i) {
+                // Not past, but with a straight way to its key point (one beside the obstacles,
+                // not behind them): it leaves the file for it.
+                pass.waiting.remove(k);
             } else {
                 k += 1;
             }
