@@ -6,8 +6,9 @@
 //! column's lanes merge into it): the first of them targets the
 //! gate (the first point of that path half a spacing past the obstacles, hull included), the next
 //! one spacing behind it along the path, and so on. One not yet past whose key point is in straight
-//! sight, clear by its hull (a key point beside the obstacles, not behind them), leaves the file
-//! for it at once. An AUV past the obstacles that sees its key
+//! sight, clear by its hull (a key point beside the obstacles, not behind them), heads for it while
+//! it has that sight, out of the file, and takes its place in the file again when it loses it; within
+//! half a spacing of it, it is done with the passage. An AUV past the obstacles that sees its key
 //! point (a straight way clear by its hull) leaves the file for it; one that does not walks on
 //! along the path, a spacing ahead of where it is, until it does or reaches the leader key point.
 //! The file moves up as they leave. The phase cannot end, nor the run arrive, while anyone is in
@@ -163,9 +164,8 @@ impl World {
                 if live(i) && !sees_key(i) {
                     pass.walking.push(i);
                 }
-            } else if sees_key(i) {
-                // Not past, but with a straight way to its key point (one beside the obstacles,
-                // not behind them): it leaves the file for it.
+            } else if positions[i].distance(targets[i]) <= 0.5 * s && sees_key(i) {
+                // At its key point beside the obstacles: done with the passage.
                 pass.waiting.remove(k);
             } else {
                 k += 1;
@@ -182,8 +182,14 @@ impl World {
         f.passage
             .waiting
             .sort_by(|&a, &b| along(b).total_cmp(&along(a)));
-        for (j, &i) in f.passage.waiting.iter().enumerate() {
-            f.targets[i] = f.passage.at(f.passage.gate + j as f64 * s);
+        // One not past with a straight way to its key point (beside the obstacles, not behind
+        // them) heads for it while it has that way, and keeps no place in the file meanwhile.
+        let mut j = 0;
+        for &i in &f.passage.waiting {
+            if !sees(slots, positions[i], f.targets[i], r) {
+                f.targets[i] = f.passage.at(f.passage.gate + j as f64 * s);
+                j += 1;
+            }
         }
         for &i in &f.passage.walking {
             let ahead = (Passage::arc_near_in(&f.passage.lane, positions[i]) - s).max(0.0);
