@@ -168,11 +168,16 @@ fn beside(on: Vec2, back: Vec2, across: f64) -> Vec2 {
     }
 }
 
-/// A ring buffer of the leader key point's path, fixed in size when the run begins.
+/// A ring buffer of the leader key point's path, fixed in size when the run begins. A step back
+/// along the way it came (an oscillation, the leader settling at the goal) takes the path back
+/// instead of adding to it, so the path is where the formation can trail, not how far the leader
+/// has jittered.
 #[derive(Clone, Debug)]
 pub(super) struct Trail {
     points: Vec<Vec2>,
+    /// The oldest point's index, and how many are kept.
     head: usize,
+    len: usize,
     cap: usize,
 }
 
@@ -182,24 +187,56 @@ impl Trail {
         Trail {
             points: Vec::with_capacity(cap),
             head: 0,
+            len: 0,
             cap,
         }
     }
 
     /// Adds the newest point (over the oldest once full).
-    pub fn push(&mut self, p: Vec2) {
-        if self.points.len() < self.cap {
-            self.points.push(p);
+    fn push(&mut self, p: Vec2) {
+        if self.len < self.cap {
+            let at = (self.head + self.len) % self.cap;
+            if at == self.points.len() {
+                self.points.push(p);
+            } else {
+                self.points[at] = p;
+            }
+            self.len += 1;
         } else {
             self.points[self.head] = p;
             self.head = (self.head + 1) % self.cap;
         }
     }
 
+    /// The leader key point's move to `p`: while `p` is closer to the point before the newest
+    /// than the newest is, the newest is taken back; then `p` is added, unless it is on the newest
+    /// (within a nanometre).
+    pub fn step_to(&mut self, p: Vec2) {
+        loop {
+            let (a, b) = {
+                let mut back = self.newest_first();
+                (back.next(), back.next())
+            };
+            match (a, b) {
+                (Some(a), Some(b)) if p.distance_squared(b) < a.distance_squared(b) => {
+                    self.len -= 1;
+                }
+                _ => break,
+            }
+        }
+        if self
+            .newest_first()
+            .next()
+            .is_none_or(|a| a.distance_squared(p) > 1e-18)
+        {
+            self.push(p);
+        }
+    }
+
     /// The points, newest first.
     pub(super) fn newest_first(&self) -> impl Iterator<Item = Vec2> + '_ {
-        let len = self.points.len();
-        (0..len).map(move |step| self.points[(self.head + len - 1 - step) % len])
+        let (len, head, cap) = (self.len, self.head, self.cap);
+        (0..len).map(move |step| self.points[(head + len - 1 - step) % cap])
     }
 }
 
@@ -350,6 +387,38 @@ mod tests {
         }
         let xs: Vec<f64> = t.newest_first().map(|p| p.x).collect();
         assert_eq!(xs, [4.0, 3.0, 2.0]);
+    }
+
+    /// A leader key point going back and forth (random steps along a line and across it) leaves
+    /// a path no longer than its farthest reach: the followers trail where it went, not its jitter.
+    #[test]
+    fn a_trail_taken_back_and_forth_stays_as_long_as_the_way() {
+        let mut rng = crate::rng::SimRng::new(7);
+        for cap in [2, 5, 64] {
+            let mut t = Trail::new(cap);
+            let mut q = Vec2::ZERO;
+            t.step_to(q);
+            for _ in 0..2000 {
+                let back = rng.uniform() < 0.5;
+                q.x += if back { -0.1 } else { 0.1 };
+                q.x = q.x.clamp(-0.5, 0.5);
+                t.step_to(q);
+                let pts: Vec<Vec2> = t.newest_first().collect();
+                let arc: f64 = pts.windows(2).map(|w| w[0].distance(w[1])).sum();
+                assert!(
+                    arc <= 1.0 + 1e-9,
+                    "cap {cap}: {arc} m of path over 1 m of way"
+                );
+                assert!(pts[0].distance(q) < 1e-9);
+            }
+        }
+        // Straight on, every step is kept, up to the capacity.
+        let mut t = Trail::new(8);
+        for k in 0..20 {
+            t.step_to(Vec2::new(k as f64, 0.0));
+        }
+        let xs: Vec<f64> = t.newest_first().map(|p| p.x).collect();
+        assert_eq!(xs, [19.0, 18.0, 17.0, 16.0, 15.0, 14.0, 13.0, 12.0]);
     }
 
     #[test]

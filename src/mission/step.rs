@@ -343,7 +343,7 @@ impl World {
             if turn.abs() < std::f64::consts::FRAC_PI_2 {
                 f.heading = wrap_angle(f.heading + p.heading_gain * turn);
             }
-            f.trail.push(next);
+            f.trail.step_to(next);
         }
         self.nearest = apf::nearest(&self.slots, f.leader_key, p, nearest_limit(p));
         // A column of a shape wider than Q* meets what its wings and the look ahead could reach.

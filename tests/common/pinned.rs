@@ -12,5 +12,5 @@ pub const PINNED: &[(&str, u64)] = &[
     ("sandbox", 0x741fec913e969043),
     ("ocean-current", 0x296442c2e055045c),
     ("moving-obstacles", 0xd9d8d8cf3b4bfe85),
-    ("leader-failure", 0x669233dfd1d5a014),
+    ("leader-failure", 0x67ad33b6b064a8db),
 ];
