@@ -1,7 +1,7 @@
 //! Passing a gap as the widest column that fits (docs/METHOD.md §2): random walls across the paper's
 //! world with a gap of random width and depth, random shapes and swarms. Every run arrives with no
 //! collision and no contact; the column that passed the gap has the most lanes the gap holds (and no
-//! more), and the switch names the width it was decided on.
+//! more), and the switch names the width it was decided on. Hundreds and a thousand pass too.
 
 use shoal::formation::{lanes_for, needed_width, Shape, SHAPE_NAMES};
 use shoal::mission::{Reason, Stepper, World};
@@ -151,4 +151,21 @@ fn hundreds_pass_random_gaps() {
     }
     assert!(late.is_empty(), "{late:?}");
     assert!(touched.is_empty(), "{touched:?}");
+}
+
+/// A thousand AUVs through random gaps 10 to 40 m wide (a column of several lanes, several hundred
+/// metres long): each arrives, none collides, none touches.
+#[test]
+fn a_thousand_pass_random_gaps() {
+    for case in 0..2u64 {
+        let mut rng = SimRng::new(9000 + case);
+        let width = rng.range(10.0, 40.0);
+        let depth = rng.range(2.0, 20.0);
+        let shape = Shape::from_name(SHAPE_NAMES[(rng.uniform() * 8.0) as usize % 8]).unwrap();
+        let mut w = World::new(gap_world(width, depth, 1000, shape.clone(), case + 1)).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        let what = format!("case {case}: {} × 1000, gap {width:.1} m", shape.name());
+        assert_eq!(w.outcome(), Outcome::Arrived, "{what}");
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
+    }
 }
