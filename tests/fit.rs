@@ -1,5 +1,6 @@
 //! Formations that fit the world (docs/SHAPES.md, docs/METHOD.md §2 and §5): the paper's world
-//! with every N from 2 to 64 in every shape arrives with no collision and no contact between AUVs;
+//! with every N from 2 to 64, and 256 and 1,000, in every shape arrives with no collision and no
+//! contact between AUVs;
 //! swarms of hundreds and a thousand do in open water, compact.
 
 use shoal::formation::{Shape, SHAPE_NAMES};
@@ -18,10 +19,22 @@ fn run_paper(shape: &Shape, n: usize) -> World {
 
 #[test]
 fn the_papers_world_takes_every_n_to_64_in_every_shape() {
+    papers_world_takes(2..=64);
+}
+
+/// Hundreds and a thousand in the paper's world (grown to hold them): the restored shape settles
+/// at the goal round the gap's wall, its key points moved out of it to free places past the
+/// formation's edge.
+#[test]
+fn the_papers_world_takes_hundreds_and_a_thousand_in_every_shape() {
+    papers_world_takes([256, 1000]);
+}
+
+fn papers_world_takes(ns: impl IntoIterator<Item = usize> + Clone) {
     let mut failed = Vec::new();
     for name in SHAPE_NAMES {
         let shape = Shape::from_name(name).unwrap();
-        for n in 2..=64 {
+        for n in ns.clone() {
             let w = run_paper(&shape, n);
             if w.outcome() != Outcome::Arrived || w.collisions() + w.auv_contacts() > 0 {
                 failed.push(format!(

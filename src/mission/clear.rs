@@ -36,7 +36,10 @@ const ROUNDS: usize = 4;
 /// than a few hundred searches.
 const PLACED_AT_MOST: usize = 256;
 
-/// How far, in spacings, the nearest free lattice site is looked for.
+/// How far, in spacings, the nearest free lattice site is looked for en route. At the goal the
+/// search doubles its reach on up to the formation's own extent: a point deep inside a large
+/// formation finds its free site only past the formation's edge, and the leader holding there, the
+/// places once found are kept.
 const SEARCH_SPACINGS: i64 = 8;
 
 /// How far the leader key point may move (in spacings) and the heading turn (rad) before the
@@ -191,6 +194,7 @@ impl World {
                 slots: &self.slots,
                 need,
                 s: p.spacing,
+                settling,
             };
             relocate(f, &place, moved, at, grid, sites);
         }
@@ -225,11 +229,13 @@ impl World {
 
 /// Each moved key point (in slot order) to the nearest free lattice site, or, when none is within
 /// reach of the search, pushed out along the normal.
-/// What a key point is placed among: the obstacles, the clearance it needs and the spacing.
+/// What a key point is placed among: the obstacles, the clearance it needs and the spacing, and
+/// whether the formation is settling at the goal.
 struct Place<'a> {
     slots: &'a [Slot],
     need: f64,
     s: f64,
+    settling: bool,
 }
 
 fn relocate(
@@ -240,7 +246,7 @@ fn relocate(
     grid: &mut PointGrid,
     sites: &mut Vec<(f64, Vec2)>,
 ) {
-    let Place { slots, need, s } = *place;
+    let Place { slots, need, s, .. } = *place;
     let live = f.live;
     let keys = &mut f.key_points[..live];
     let (lo, hi) = keys.iter().fold(
@@ -248,6 +254,11 @@ fn relocate(
         |(lo, hi), k| (lo.min(*k), hi.max(*k)),
     );
     grid.reset(lo, hi, s, live);
+    let reach_max = if place.settling {
+        SEARCH_SPACINGS.max(((hi - lo).length() / s).ceil() as i64 + 2)
+    } else {
+        SEARCH_SPACINGS
+    };
     let mut m = 0;
     for (k, key) in keys.iter().enumerate() {
         if moved.get(m) == Some(&k) {
@@ -280,7 +291,8 @@ fn relocate(
         // Boxes of growing reach about q; within a box, only the sites nearer than any site
         // outside it can be (its inscribed radius), nearest first.
         let mut free = None;
-        for reach in [2, 4, SEARCH_SPACINGS] {
+        let mut reach = 2;
+        while free.is_none() && reach <= reach_max {
             sites.clear();
             let inside = reach as f64 * s * 0.866_025_403_784_438_6;
             for b in b0 - reach..=b0 + reach {
@@ -303,9 +315,7 @@ fn relocate(
                     && sees(slots, anchor, site, hull)
                     && sees(slots, auv, site, hull)
             });
-            if free.is_some() {
-                break;
-            }
+            reach *= 2;
         }
         keys[k] = free.unwrap_or_else(|| push_out(slots, q, need).0);
         grid.insert(k, keys[k]);
