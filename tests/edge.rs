@@ -1,10 +1,12 @@
 //! The world's edge is a wall (docs/METHOD.md §5): no AUV centre leaves the world's rectangle, in
 //! random worlds and with swarms of every size; a wall across the world with a gap too narrow for the
-//! line is unreachable, named; a world too small for the formation grows to hold it, and says so.
+//! line is unreachable, named; a world too small for the formation grows to hold it, and says so;
+//! key points moved at the goal stay in the world.
 
 use shoal::mission::{Reason, Stepper, World};
 use shoal::rng::SimRng;
 use shoal::scenario::preset;
+use shoal::geometry::Planar;
 use shoal::{Obstacle, Outcome, Vec2};
 
 /// Runs `w` to its end; every tick, every AUV's hull within the world.
@@ -119,4 +121,76 @@ fn a_world_too_small_for_the_formation_grows_and_says_so() {
     // The paper's own world holds its four AUVs as drawn.
     let w = World::new(preset("paper").unwrap()).unwrap();
     assert_eq!(w.bounds(), preset("paper").unwrap().bounds);
+}
+
+/// A goal by the world's edge with clutter between it and the edge: the key points the clutter
+/// moves stay in the world (a point pushed out of a circle does not land past the edge), and the
+/// run arrives with every AUV inside. Random edges, circles, shapes and swarms in the sandbox's open water (the world
+/// grown to hold the formation about the goal).
+#[test]
+fn key_points_moved_by_the_edge_stay_in_the_world_and_the_run_arrives() {
+    let mut rng = SimRng::new(21);
+    let names = shoal::formation::SHAPE_NAMES;
+    let mut failed = Vec::new();
+    let mut ran = 0;
+    for case in 0..200u64 {
+        let mut s = preset("sandbox").unwrap();
+        s.shape = shoal::formation::Shape::from_name(names[case as usize % names.len()]).unwrap();
+        s.seed = case + 1;
+        let b = s.bounds;
+        // The goal by an edge, and the direction out through it.
+        let (goal, out) = match case % 3 {
+            0 => (
+                Vec2::new(b.max.x - 1.0, rng.range(b.min.y + 5.0, b.max.y - 5.0)),
+                0.0,
+            ),
+            1 => (
+                Vec2::new(rng.range(b.max.x * 0.6, b.max.x - 5.0), b.max.y - 1.0),
+                1.57,
+            ),
+            _ => (
+                Vec2::new(rng.range(b.max.x * 0.6, b.max.x - 5.0), b.min.y + 1.0),
+                -1.57,
+            ),
+        };
+        s.goal = goal;
+        s.set_agents(4 + (rng.uniform() * 60.0) as usize);
+        let reach = 1.5 * s.params.spacing * (s.agents as f64).sqrt();
+        for _ in 0..1 + (rng.uniform() * 3.0) as usize {
+            let radius = rng.range(0.5, 3.0);
+            let angle = out + rng.range(-1.2, 1.2);
+            let d = rng.range(radius + 3.0, radius + 3.0 + reach);
+            s.obstacles.push(Obstacle::Circle {
+                center: s.goal + Vec2::from_heading(angle) * d,
+                radius,
+            });
+        }
+        let what = format!(
+            "case {case}: {} × {} to {}",
+            s.shape.name(),
+            s.agents,
+            s.goal
+        );
+        let Ok(mut w) = World::new(s) else { continue };
+        ran += 1;
+        run_inside(&mut w, &what);
+        let room = w.bounds();
+        let outside = w
+            .key_points()
+            .iter()
+            .filter(|k| !room.contains(**k))
+            .count();
+        if w.outcome() != Outcome::Arrived || w.collisions() + w.auv_contacts() + outside as u64 > 0
+        {
+            failed.push(format!(
+                "{what}: {} after {} ticks, {} collisions, {} contacts, {outside} key points outside",
+                w.outcome().name(),
+                w.tick(),
+                w.collisions(),
+                w.auv_contacts()
+            ));
+        }
+    }
+    assert!(ran >= 150, "only {ran} of 200 worlds could be built");
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

@@ -123,7 +123,7 @@ fn clutter_over_key_points_at_the_goal_moves_them_and_arrives() {
         }
         assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
         let named = w.events().iter().any(|e| {
-            matches!(e.reason, Reason::KeyPointsMoved { obstacle, moved, .. } if obstacle == j && moved > 0)
+            matches!(e.reason, Reason::KeyPointsMoved { obstacle, moved, .. } if obstacle == Some(j) && moved > 0)
         });
         moved += usize::from(named);
         // Every key point at the end keeps its clearance from the circle.

@@ -16,7 +16,8 @@
 //!   the hull distance at which that push is no more than the mean pull of half of `eps`
 //!   (`c2/2 · eps/2`), plus the hull ([`key_clearance`]; 1.81 m at the paper's values).
 //!
-//! The leader's key point is the field's and never moves here. Deterministic: slot order, no
+//! A key point nearer the world's edge than a hull moves in by the same rule
+//! (the edge is a wall). The leader's key point is the field's and never moves here. Deterministic: slot order, no
 //! hashing. A note names the obstacle that moved the most points, and how many, whenever the set of
 //! moved points grows from none (`Reason::KeyPointsMoved`).
 
@@ -177,9 +178,16 @@ impl World {
         moved.reserve(live);
         most.clear();
         most.resize(self.slots.len(), 0);
+        // The world's edge is a wall too: a key point nearer to it than a hull (less a nanometre,
+        // for a world grown to hold the formation exactly) moves in.
+        let inside = self.setup.bounds.shrunk(p.auv_radius - 1e-9);
+        let mut edge = 0;
         for k in 1..live {
             if let Some((j, _, _)) = nearest_surface(&self.slots, f.key_points[k], need) {
                 most[j] += 1;
+                moved.push(k);
+            } else if !inside.contains(f.key_points[k]) {
+                edge += 1;
                 moved.push(k);
             }
         }
@@ -195,6 +203,7 @@ impl World {
                 need,
                 s: p.spacing,
                 settling,
+                inside,
             };
             relocate(f, &place, moved, at, grid, sites);
         }
@@ -209,14 +218,15 @@ impl World {
         (memo.settling, memo.live) = (settling, live);
         let count = moved.len();
         if count > 0 && f.cleared == 0 {
-            let (j, _) = most
+            let (j, m) = most
                 .iter()
                 .enumerate()
                 .fold((0, 0), |a, (j, &m)| if m > a.1 { (j, m) } else { a });
             let reason = Reason::KeyPointsMoved {
-                obstacle: j,
-                obstacle_kind: self.slots[j].obstacle().kind(),
+                obstacle: (m > 0).then_some(j),
+                obstacle_kind: (m > 0).then(|| self.slots[j].obstacle().kind()),
                 moved: count,
+                edge,
                 clearance: need,
             };
             f.cleared = count;
@@ -230,12 +240,13 @@ impl World {
 /// Each moved key point (in slot order) to the nearest free lattice site, or, when none is within
 /// reach of the search, pushed out along the normal.
 /// What a key point is placed among: the obstacles, the clearance it needs and the spacing, and
-/// whether the formation is settling at the goal.
+/// whether the formation is settling at the goal, and where in the world it may be.
 struct Place<'a> {
     slots: &'a [Slot],
     need: f64,
     s: f64,
     settling: bool,
+    inside: crate::geometry::Bounds,
 }
 
 fn relocate(
@@ -246,7 +257,13 @@ fn relocate(
     grid: &mut PointGrid,
     sites: &mut Vec<(f64, Vec2)>,
 ) {
-    let Place { slots, need, s, .. } = *place;
+    let Place {
+        slots,
+        need,
+        s,
+        inside: room,
+        ..
+    } = *place;
     let live = f.live;
     let keys = &mut f.key_points[..live];
     let (lo, hi) = keys.iter().fold(
@@ -279,7 +296,7 @@ fn relocate(
     for (placed, &k) in moved.iter().enumerate() {
         let q = keys[k];
         if placed >= PLACED_AT_MOST {
-            keys[k] = push_out(slots, q, need).0;
+            keys[k] = room.clamp(push_out(slots, q, need).0);
             grid.insert(k, keys[k]);
             continue;
         }
@@ -310,14 +327,15 @@ fn relocate(
                     .then(x.1.y.total_cmp(&y.1.y))
             });
             free = sites.iter().map(|x| x.1).find(|&site| {
-                grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
+                room.contains(site)
+                    && grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
                     && nearest_surface(slots, site, need).is_none()
                     && sees(slots, anchor, site, hull)
                     && sees(slots, auv, site, hull)
             });
             reach *= 2;
         }
-        keys[k] = free.unwrap_or_else(|| push_out(slots, q, need).0);
+        keys[k] = free.unwrap_or_else(|| room.clamp(push_out(slots, q, need).0));
         grid.insert(k, keys[k]);
     }
 }

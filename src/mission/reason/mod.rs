@@ -234,12 +234,14 @@ pub enum Reason {
     /// Key points that the shape put inside an obstacle, or too close to one for an AUV to settle,
     /// were moved out (a note, when an episode of moved points begins).
     KeyPointsMoved {
-        /// The obstacle that moved the most of them.
-        obstacle: usize,
+        /// The obstacle that moved the most of them (none: the world's edge moved them all).
+        obstacle: Option<usize>,
         /// Its kind.
-        obstacle_kind: &'static str,
+        obstacle_kind: Option<&'static str>,
         /// How many key points were moved.
         moved: usize,
+        /// How many of them the world's edge moved in.
+        edge: usize,
         /// The clearance they keep from every obstacle, m.
         clearance: f64,
     },
@@ -534,9 +536,10 @@ mod tests {
                 hull: 0.5,
             },
             Reason::KeyPointsMoved {
-                obstacle: 1,
-                obstacle_kind: "circle",
+                obstacle: Some(1),
+                obstacle_kind: Some("circle"),
                 moved: 5,
+                edge: 2,
                 clearance: 1.8,
             },
             Reason::LeftBehind {

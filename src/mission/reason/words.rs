@@ -217,11 +217,22 @@ impl fmt::Display for Reason {
                 obstacle,
                 obstacle_kind,
                 moved,
+                edge,
                 clearance,
-            } => write!(
-                f,
-                "{moved} key points moved out of obstacle {obstacle} ({obstacle_kind}) and the others' way, to {clearance:.2} m from every obstacle"
-            ),
+            } => {
+                match (obstacle, obstacle_kind) {
+                    (Some(j), Some(kind)) => write!(
+                        f,
+                        "{moved} key points moved out of obstacle {j} ({kind}) and the others' way, to {clearance:.2} m from every obstacle"
+                    )?,
+                    _ => write!(f, "{moved} key points moved in from the world's edge and out of the others' way")?,
+                }
+                match *edge {
+                    0 => Ok(()),
+                    e if e == *moved => Ok(()),
+                    e => write!(f, "; {e} of them in from the world's edge"),
+                }
+            }
             Reason::LeftBehind { auv, error, tries } => write!(
                 f,
                 "AUV {auv} cannot reach its key point at the goal: {tries} tries in a row brought it no closer ({error:.1} m away)"
