@@ -103,3 +103,24 @@ export function inputWait(p) {
     probe();
   }));
 }
+
+/**
+ * The banner's phases from now until the run ends (arrived, stalled, unreachable) or `ms` pass:
+ * every change, even several within one frame (each record carries the value it replaced).
+ */
+export function phasesUntilEnd(p, ms) {
+  return p.evaluate((ms) => new Promise((resolve) => {
+    const b = document.getElementById('banner');
+    const phases = [b.dataset.phase];
+    const ended = () => ['arrived', 'stalled', 'unreachable'].includes(b.dataset.phase);
+    new MutationObserver((records) => {
+      for (const r of records) {
+        const next = records[records.indexOf(r) + 1];
+        const value = next ? next.oldValue : b.dataset.phase;
+        if (phases[phases.length - 1] !== value) phases.push(value);
+      }
+      if (ended()) resolve(phases);
+    }).observe(b, { attributes: true, attributeFilter: ['data-phase'], attributeOldValue: true });
+    setTimeout(() => resolve(phases), ms);
+  }), ms);
+}

@@ -7,7 +7,7 @@ import { readFileSync, mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { randomBytes } from 'node:crypto';
-import { URL, SHOTS, run, open, sharedScenario as shared, toPage, centre, audit as axeAudit, inputWait } from './helpers.mjs';
+import { URL, SHOTS, run, open, sharedScenario as shared, toPage, centre, audit as axeAudit, inputWait, phasesUntilEnd } from './helpers.mjs';
 
 let page;
 const sharedScenario = (p = page) => shared(p);
@@ -97,20 +97,7 @@ test('keyboard: Tab selects, arrows move, Delete removes', async () => {
 
 test('the paper preset at top speed goes through line and back', async () => {
   await page.getByLabel('Speed', { exact: true }).selectOption('16');
-  const seen = await page.evaluate(() => new Promise((resolve) => {
-    const b = document.getElementById('banner');
-    const phases = [b.dataset.phase];
-    // Every change, even several within one frame: each record carries the value it replaced.
-    new MutationObserver((records) => {
-      for (const r of records) {
-        const next = records[records.indexOf(r) + 1];
-        const value = next ? next.oldValue : b.dataset.phase;
-        if (phases[phases.length - 1] !== value) phases.push(value);
-      }
-      if (b.dataset.phase === 'arrived' || b.dataset.phase === 'stalled') resolve(phases);
-    }).observe(b, { attributes: true, attributeFilter: ['data-phase'], attributeOldValue: true });
-    setTimeout(() => resolve(phases), 20000);
-  }));
+  const seen = await phasesUntilEnd(page, 20000);
   const i = seen.indexOf('line');
   assert.ok(i > 0, `no line phase in ${seen}`);
   assert.ok(seen.indexOf('transforming') > 0 && seen.indexOf('transforming') < i, `no transforming before the line in ${seen}`);

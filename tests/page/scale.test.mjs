@@ -4,7 +4,7 @@
 // Run by `cargo xtask test` like playground.test.mjs.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { SHOTS, URL, open, inputWait, run, sharedScenario, toPage } from './helpers.mjs';
+import { SHOTS, URL, open, inputWait, run, sharedScenario, toPage, phasesUntilEnd } from './helpers.mjs';
 
 let page;
 beforeEach(async () => { run.problems = []; page = await open(); });
@@ -266,5 +266,26 @@ test('the shape preview shows the filled shape for the N typed', async () => {
       return k;
     });
     assert.ok(inked > 20, `${n} AUVs: ${inked} pixels drawn`);
+  }
+});
+
+test('swarms of 16 to 1,000 in the paper\'s world form, pass the gap, restore and arrive, and the log names the column', async () => {
+  await page.getByLabel('Speed', { exact: true }).selectOption('16');
+  for (const n of [16, 64, 256, 1000]) {
+    const agents = page.getByLabel('AUVs', { exact: true });
+    await agents.fill(String(n));
+    await agents.press('Enter');
+    await page.waitForFunction((n) => document.getElementById('shape-preview').getAttribute('aria-label').includes(`for ${n} AUVs`), n);
+    await play(page, true);
+    const seen = await phasesUntilEnd(page, 90000);
+    const t = seen.indexOf('transforming');
+    assert.ok(t > 0, `${n} AUVs: no transforming in ${seen}`);
+    assert.ok(seen.indexOf('restoring', t) > t, `${n} AUVs: no restoring after the switch in ${seen}`);
+    assert.equal(seen[seen.length - 1], 'arrived', `${n} AUVs: ${seen}`);
+    const log = await page.locator('#log').textContent();
+    assert.match(log, /→ (line|column of \d+ lanes)/, `${n} AUVs: the switch's words`);
+    // No two hulls touched (the paper's r_auv is 0.5 m): the run's smallest centre distance.
+    const closest = await page.evaluate(async () => { const { app, state } = await import('./engine.js'); return state()[app.S.RUN_SEPARATION]; });
+    assert.ok(closest >= 1.0, `${n} AUVs: two centres ${closest} m apart`);
   }
 });
