@@ -16,8 +16,8 @@
 //!   the hull distance at which that push is no more than the mean pull of half of `eps`
 //!   (`c2/2 · eps/2`), plus the hull ([`key_clearance`]; 1.81 m at the paper's values).
 //!
-//! A key point nearer the world's edge than a hull moves in by the same rule
-//! (the edge is a wall). The leader's key point is the field's and never moves here. Deterministic: slot order, no
+//! At the goal, a key point nearer the world's edge than a hull moves in by the same rule (the edge
+//! is a wall; en route its AUV waits for the formation to bring the point in). The leader's key point is the field's and never moves here. Deterministic: slot order, no
 //! hashing. A note names the obstacle that moved the most points, and how many, whenever the set of
 //! moved points grows from none (`Reason::KeyPointsMoved`).
 
@@ -178,9 +178,18 @@ impl World {
         moved.reserve(live);
         most.clear();
         most.resize(self.slots.len(), 0);
-        // The world's edge is a wall too: a key point nearer to it than a hull (less a nanometre,
-        // for a world grown to hold the formation exactly) moves in.
-        let inside = self.setup.bounds.shrunk(p.auv_radius - 1e-9);
+        // The world's edge is a wall too: at the goal a key point nearer to it than a hull (less a
+        // nanometre, for a world grown to hold the formation exactly) moves in. En route its AUV
+        // waits instead until the formation brings the point in (`update_key_points`): a column
+        // longer than the room behind the leader fills in as the leader goes on.
+        let inside = if settling {
+            self.setup.bounds.shrunk(p.auv_radius - 1e-9)
+        } else {
+            crate::geometry::Bounds {
+                min: Vec2::splat(f64::NEG_INFINITY),
+                max: Vec2::splat(f64::INFINITY),
+            }
+        };
         let mut edge = 0;
         for k in 1..live {
             if let Some((j, _, _)) = nearest_surface(&self.slots, f.key_points[k], need) {
