@@ -1,37 +1,22 @@
 //! What a scenario will cost before it runs: a share link or a file is input from a stranger, and a
 //! page that opens one must know whether a tick fits a frame before it blocks on it.
 //!
-//! The estimate is a model fitted to measurements (native release build, 2-core AMD EPYC 2.0 GHz,
-//! `shoal bench`, 2026-12-15, with the pair grid; it errs high where it errs):
+//! The estimate is a model fitted to measurements (the figures it was fitted to are in
+//! docs/PERFORMANCE.md, "The cost model"; it errs high where it errs):
 //!
-//! - a tick costs about 1 µs of its own (4 AUVs: 150–250 ns per AUV-step), and an AUV-step 60 ns
-//!   plus 35 ns for every other AUV within the pair guard's reach (2·r_auv + R_sep + 2·v_max): the
-//!   neighbour count is what crowds cost (the paper preset with 10,000 AUVs in its grown start box,
-//!   8.7 neighbours each by this model's count, measured 368 ns per AUV-step; the benchmark world's
-//!   spread swarm of 1,024, 2.2 neighbours by the count, 89–143; 94–96 once the pair guard
-//!   stopped halting a forming crowd's every step and the swarm moves);
-//! - plus 5 ns per obstacle (1,024 AUVs among 200 obstacles: 0.77 µs before the pair grid);
-//! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`: the paper preset with 1,024 and
-//!   4,096 AUVs ran 40 ticks in 0.21 / 2.60 s under SOM, 0.20 / 2.94 s under PSO; before the grid,
-//!   SOM's O(N²) scans cost 1.4 ns per AUV per key point);
-//! - the page's wasm step measured 1.6 to 2.0 times the native one (2.0 is taken; 1.2 to 1.5 since the
-//!   browser build is opt-level "s", so the model errs high);
-//! - drawing and rasterising a frame in headless Chromium (no GPU): about 1.5 ms, plus 1 µs per
-//!   AUV (past 1,024 discs a swarm's discs and lines are drawn in software and blitted: 10,000 AUVs
-//!   with trails and the virtual formation drew in 9.8–10.0 ms, 16,384 in 11.5–11.7, 1,000 in
-//!   1.45–1.49, when this was fitted; 10.1–10.4 and 12.5–12.6 on a later build, the swarm
-//!   moving, 4.9–5.5 and 6.6–7.4 on the next, so the model errs high, now about twice;
-//!   refitted from 0.4 µs, which left out the canvas's own rasterising,
-//!   before the software drawing the larger part of a swarm's frame), 0.02 ms per obstacle with its Q* ring and
-//!   0.5 µs more per polygon vertex (with the canvas calls of a path made in JS: 256 circles with
-//!   their rings drew in 4.8–5.0 ms, 256 polygons of 256 vertices in 30.3–30.6, a few AUVs; 50 and
-//!   133 ms before).
+//! - a tick costs about 1 µs of its own, and an AUV-step 60 ns plus 35 ns for every other AUV
+//!   within the pair guard's reach (2·r_auv + R_sep + 2·v_max): the neighbour count is what crowds
+//!   cost;
+//! - plus 5 ns per obstacle;
+//! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`);
+//! - the page's wasm step taken as 2.0 times the native one;
+//! - drawing and rasterising a frame: about 1.5 ms, plus 1 µs per AUV, 0.02 ms per obstacle with
+//!   its Q* ring and 0.5 µs more per polygon vertex.
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
 //! set-up: the random starts (each tested against at most 256 placed ones and every obstacle), the
 //! obstacles' prepared geometry, and with the route on the first tick's check for a way (about 9 µs
-//! per obstacle vertex, a circle counting 4: 256 circles plan in 9.8 ms natively, 256 polygons of 256
-//! vertices took 583 ms to open in Chromium).
+//! per obstacle vertex, a circle counting 4).
 
 use crate::obstacle::Obstacle;
 use crate::scenario::{Scenario, Tracker};

@@ -392,8 +392,8 @@ impl Session {
             ..self.overlays
         };
         let mut rings = self.rings.borrow_mut();
-        // A bounded share of outlining a frame: one ring of a 256-vertex polygon (2.9 ms natively,
-        // up to about 19 ms in Chromium), or hundreds of simple ones.
+        // A bounded share of outlining a frame: one ring of a 256-vertex polygon, or hundreds of
+        // simple ones (docs/PERFORMANCE.md, "The drawing").
         let rings = rings.get(&self.world, self.field_version, Some(500_000));
         scene::draw_world(scene, &view, &self.world, ov, rings);
         if let Some(pick) = self.selected {

@@ -17,27 +17,17 @@ use web_sys::CanvasRenderingContext2d as Ctx;
 
 /// Past this many discs in a scene, its discs (and the swarm's lines and circles,
 /// [`crate::scene::SWARM_LAYERS`]) are drawn in software ([`Pixels`]) and blitted: the canvas's own
-/// fill of thousands of discs costs the browser's rasteriser far more (see `scene/pixels.rs`).
-/// Headless Chromium, playing 1,000 AUVs with trails and the virtual formation: frames 2.3–3.8 ms
-/// of work through the canvas, 2.2–2.3 through the image; 10,000: frames 67 ms apart through the
-/// canvas, 17 through the image.
+/// fill of thousands of discs costs the browser's rasteriser far more (see `scene/pixels.rs`; the
+/// measurements behind this threshold and the next two are in docs/PERFORMANCE.md, "The drawing").
 const PIXELS_ABOVE: usize = 1024;
 
-/// Past this many discs the image is drawn by the worker, when there is one. Headless Chromium, the
-/// Intel machine of docs/PERFORMANCE.md, trails and the virtual formation drawn, the swarm drawn on the page's
-/// thread: at 10,000 AUVs (20,000 discs with their key points) the frame's work was 9.2–12.1 ms, the
-/// drawing 5.6–7.6 of it; at 3,000 (6,000 discs) the frame 4.3–4.6 ms, within its budget without
-/// the worker's frame or two of lag.
+/// Past this many discs the image is drawn by the worker, when there is one: below it, the page's
+/// thread draws a frame within its budget without the worker's frame or two of lag.
 const WORKER_ABOVE: usize = 8192;
 
 /// How many offscreen canvases the image takes turns through. Chromium keeps a snapshot of a canvas
 /// drawn onto another until the next frame is painted, so writing that canvas again sooner copies
-/// its whole bitmap first. Measured in headless Chromium 156 at 10,000 AUVs: a frame's hand-over
-/// 1.3–1.5 ms through one canvas, 0.2–0.4 through four (0.1–0.2 of it the write itself); with two
-/// hand-overs a frame (Compare's two views, or a probe drawing beside the page's loop) the drawing
-/// took 7.6–8.0 ms through two canvases, 4.9–5.2 through three (five runs of six; the sixth 7.2).
-/// Three, then: a canvas is written again a frame and a half later at the most. Each is the size
-/// of the page's canvas (984 × 590 device pixels, 2.3 MB, in the benchmarks).
+/// its whole bitmap first. Three: a canvas is written again a frame and a half later at the most.
 const TURNS: usize = 3;
 
 #[wasm_bindgen]
