@@ -3,10 +3,10 @@
 //! line is unreachable, named; a world too small for the formation grows to hold it, and says so;
 //! key points moved at the goal stay in the world.
 
+use shoal::geometry::Planar;
 use shoal::mission::{Reason, Stepper, World};
 use shoal::rng::SimRng;
 use shoal::scenario::preset;
-use shoal::geometry::Planar;
 use shoal::{Obstacle, Outcome, Vec2};
 
 /// Runs `w` to its end; every tick, every AUV's hull within the world.
