@@ -30,6 +30,18 @@ fn the_papers_world_takes_hundreds_and_a_thousand_in_every_shape() {
     papers_world_takes([256, 1000]);
 }
 
+/// The page's largest run: 10,000 AUVs in the paper's world, their start box grown away from the
+/// goal (none starts among the obstacles or past them), form, pass, restore and arrive untouched.
+#[test]
+fn the_papers_world_takes_ten_thousand() {
+    let w = run_paper(&Shape::Rigid, 10_000);
+    assert_eq!(w.outcome(), Outcome::Arrived, "after {} ticks", w.tick());
+    assert_eq!(w.collisions() + w.auv_contacts(), 0);
+    let phases: Vec<_> = w.phase_changes().map(|e| e.phase).collect();
+    assert!(phases.contains(&shoal::Phase::Transforming), "{phases:?}");
+    assert!(phases.contains(&shoal::Phase::Restoring), "{phases:?}");
+}
+
 fn papers_world_takes(ns: impl IntoIterator<Item = usize> + Clone) {
     let mut failed = Vec::new();
     for name in SHAPE_NAMES {

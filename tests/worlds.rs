@@ -232,6 +232,14 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
             4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12),
             "{n}: the box holds them"
         );
+        // Grown away from the goal (the paper's lies along +x): its side towards the goal stays,
+        // so no AUV starts among the obstacles ahead.
+        let front = paper.start.area_center.x + paper.start.area_half.x;
+        assert!(
+            hi.x <= front + 1e-9,
+            "{n}: the box reaches {} past {front}",
+            hi.x
+        );
         // The world grew to hold the box (if it had to) and the formation at the start and at the
         // goal, and kept all it had.
         let grew = s.bounds.max - s.bounds.min != paper.bounds.max - paper.bounds.min;

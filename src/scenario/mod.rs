@@ -170,12 +170,12 @@ impl Scenario {
             .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
     }
 
-    /// `n` AUVs from random starts in the start box, the box grown (about its centre) when it is too
-    /// small to hold them: each AUV has at least a square of side [`START_CELL_RADII`]·r_auv to
-    /// itself, so a large swarm does not start piled on itself. A world too small for that box grows
-    /// to hold it (the obstacles and the goal stay where they are): 10,000 AUVs need 22,500 m², more
-    /// than the paper's 100 × 60 m, and crammed into less they would overlap from the first tick and
-    /// never move. The box is then moved inside the world if it sticks out. A box that holds them
+    /// `n` AUVs from random starts in the start box, the box grown (away from the goal: its side
+    /// towards the goal stays) when it is too small to hold them: each AUV has at least a square of
+    /// side [`START_CELL_RADII`]·r_auv to itself, so a large swarm does not start piled on itself. A
+    /// world that does not hold that box grows to hold it (the obstacles and the goal stay where they
+    /// are): 10,000 AUVs need 22,500 m², more than the paper's 100 × 60 m, and crammed into less they
+    /// would overlap from the first tick and never move. A box that holds them
     /// stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a point or a line of
     /// starts) is the file's choice and stays too. Then the world grows to hold the formation at
     /// the start and at the goal ([`Scenario::grow_for_formation`]): set the shape first.
@@ -212,23 +212,22 @@ impl Scenario {
 
     fn grow_start_box(&mut self, n: usize) {
         let cell = START_CELL_RADII * self.params.auv_radius;
-        let h = self.start.area_half;
-        let have = 4.0 * h.x * h.y;
+        let h0 = self.start.area_half;
+        let have = 4.0 * h0.x * h0.y;
         let need = n as f64 * cell * cell;
         if !(have > 0.0 && need > have) {
             return;
         }
-        let h = h * libm::sqrt(need / have);
-        let world = (self.bounds.max - self.bounds.min) * 0.5;
-        if h.x > world.x || h.y > world.y {
-            let c = self.start.area_center;
-            self.bounds.min = self.bounds.min.min(c - h);
-            self.bounds.max = self.bounds.max.max(c + h);
-        }
-        let lo = self.bounds.min + h;
-        let hi = self.bounds.max - h;
+        let h = h0 * libm::sqrt(need / have);
+        // Grown away from the goal: its side towards the goal stays where it was (the formation
+        // forms behind its leader), so a large swarm does not start among the obstacles ahead, or
+        // past them.
+        let u = Vec2::from_heading(self.initial_heading());
+        let c = self.start.area_center - (h - h0) * u;
+        self.bounds.min = self.bounds.min.min(c - h);
+        self.bounds.max = self.bounds.max.max(c + h);
         self.start.area_half = h;
-        self.start.area_center = self.start.area_center.max(lo).min(hi);
+        self.start.area_center = c;
     }
 
     /// The formation heading at the start: `start.heading`, or towards the goal (+x when the goal is
