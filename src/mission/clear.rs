@@ -37,11 +37,14 @@ const ROUNDS: usize = 4;
 /// than a few hundred searches.
 const PLACED_AT_MOST: usize = 256;
 
-/// How far, in spacings, the nearest free lattice site is looked for en route. At the goal the
-/// search doubles its reach on up to the formation's own extent: a point deep inside a large
-/// formation finds its free site only past the formation's edge, and the leader holding there, the
-/// places once found are kept.
+/// How far, in spacings, the nearest free lattice site is looked for en route. At the goal, the
+/// shape settling (not a column), the search doubles its reach on up to the formation's own extent
+/// and at most [`SETTLING_SPACINGS`]: a point deep inside a large formation finds its free site only
+/// past the formation's edge, and the leader holding there, the places once found are kept.
 const SEARCH_SPACINGS: i64 = 8;
+
+/// The farthest the search at the goal reaches, in spacings (its boxes grow as its square).
+const SETTLING_SPACINGS: i64 = 32;
 
 /// How far the leader key point may move (in spacings) and the heading turn (rad) before the
 /// moved key points are worked out again; in between they keep their places in its frame.
@@ -152,6 +155,10 @@ impl World {
             return;
         }
         let settling = self.at_goal();
+        // The shape settling at the goal, not a column or line there (about to restore, or the
+        // shape itself, its tail trailing back along the leader's way): the edge moves its points
+        // in, and the search reaches farther.
+        let room_made = settling && !self.formation.shape_now.is_column();
         let moving = self.slots.iter().any(|o| o.body().moved != Vec2::ZERO);
         let p = &self.setup.params;
         let f = &mut self.formation;
@@ -182,7 +189,7 @@ impl World {
         // nanometre, for a world grown to hold the formation exactly) moves in. En route its AUV
         // waits instead until the formation brings the point in (`update_key_points`): a column
         // longer than the room behind the leader fills in as the leader goes on.
-        let inside = if settling {
+        let inside = if room_made {
             self.setup.bounds.shrunk(p.auv_radius - 1e-9)
         } else {
             crate::geometry::Bounds {
@@ -211,7 +218,7 @@ impl World {
                 slots: &self.slots,
                 need,
                 s: p.spacing,
-                settling,
+                settling: room_made,
                 inside,
             };
             relocate(f, &place, moved, at, grid, sites);
@@ -281,7 +288,9 @@ fn relocate(
     );
     grid.reset(lo, hi, s, live);
     let reach_max = if place.settling {
-        SEARCH_SPACINGS.max(((hi - lo).length() / s).ceil() as i64 + 2)
+        SEARCH_SPACINGS
+            .max(((hi - lo).length() / s).ceil() as i64 + 2)
+            .min(SETTLING_SPACINGS)
     } else {
         SEARCH_SPACINGS
     };
