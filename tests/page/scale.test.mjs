@@ -269,9 +269,9 @@ test('the shape preview shows the filled shape for the N typed', async () => {
   }
 });
 
-test('swarms of 16 to 1,000 in the paper\'s world form, pass the gap, restore and arrive, and the log names the column', async () => {
+test('swarms of 16 to 10,000 in the paper\'s world form, pass the gap, restore and arrive, and the log names the column', async () => {
   await page.getByLabel('Speed', { exact: true }).selectOption('16');
-  for (const n of [16, 64, 256, 1000]) {
+  for (const n of [16, 64, 256, 1000, 10000]) {
     const agents = page.getByLabel('AUVs', { exact: true });
     await agents.fill(String(n));
     await agents.press('Enter');
