@@ -25,7 +25,7 @@ const r = await page.evaluate(async () => ({
   step256: globalThis.shoalBench.step(256, 2000),
   engine4: globalThis.shoalBench.engine(4, 700),
   engine256: globalThis.shoalBench.engine(256, 2000),
-  // Issue 11's large swarms, with the trails and the virtual formation drawn (the other overlays off).
+  // Large swarms, with the trails and the virtual formation drawn (the other overlays off).
   frame1k: await globalThis.shoalBench.frame(1000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),
   // (30 frames at 10,000: ten averaged too few for this machine's noise to settle, the budget's line.)
   frame10k: await globalThis.shoalBench.frame(10000, 30, ['rings', 'field', 'labels', 'heat', 'forces', 'pso']),

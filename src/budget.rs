@@ -1,22 +1,17 @@
 //! What a scenario will cost before it runs: a share link or a file is input from a stranger, and a
 //! page that opens one must know whether a tick fits a frame before it blocks on it.
 //!
-//! The estimate is a model fitted to measurements (the figures it was fitted to are in
-//! docs/PERFORMANCE.md, "The cost model"; it errs high where it errs):
-//!
-//! - a tick costs about 1 µs of its own, and an AUV-step 60 ns plus 35 ns for every other AUV
-//!   within the pair guard's reach (2·r_auv + R_sep + 2·v_max): the neighbour count is what crowds
-//!   cost;
-//! - plus 5 ns per obstacle;
-//! - plus, under SOM, 100 ns for its grid searches (`nearest.rs`);
-//! - the page's wasm step taken as 2.0 times the native one;
-//! - drawing and rasterising a frame: about 1.5 ms, plus 1 µs per AUV, 0.02 ms per obstacle with
-//!   its Q* ring and 0.5 µs more per polygon vertex.
+//! The estimate is a model fitted to measurements (its coefficients are in the functions below;
+//! the figures they were fitted to are in docs/PERFORMANCE.md, "The cost model"; it errs high
+//! where it errs): a cost of its own per tick, per AUV-step and per other AUV within the pair
+//! guard's reach (2·r_auv + R_sep + 2·v_max: the neighbour count is what crowds cost), per obstacle,
+//! under SOM per grid search (`nearest.rs`), the page's wasm step a fixed factor of the native one;
+//! and a frame's drawing per frame, per AUV, per obstacle with its Q* ring and per polygon vertex.
 //!
 //! The neighbour count assumes the crowd of the start box (the densest a run usually is). The
 //! set-up: the random starts (each tested against at most 256 placed ones and every obstacle), the
-//! obstacles' prepared geometry, and with the route on the first tick's check for a way (about 9 µs
-//! per obstacle vertex, a circle counting 4).
+//! obstacles' prepared geometry, and with the route on the first tick's check for a way (a cost per
+//! obstacle vertex, a circle counting 4).
 
 use crate::obstacle::Obstacle;
 use crate::scenario::{Scenario, Tracker};
