@@ -113,10 +113,10 @@ fn a_world_too_small_for_the_formation_grows_and_says_so() {
     let drawn = s.bounds;
     let w = World::new(s).unwrap();
     assert!(w.bounds().size().x > drawn.size().x, "{:?}", w.bounds());
-    let Reason::Start { grown, .. } = w.events()[0].reason else {
+    let Reason::Start { world_grown, .. } = w.events()[0].reason else {
         panic!("no start event");
     };
-    assert_eq!(grown, Some((drawn.size(), w.bounds().size())));
+    assert_eq!(world_grown, Some((drawn, w.bounds())));
     assert!(w.events()[0].reason.to_string().contains("the world grew"));
     // The paper's own world holds its four AUVs as drawn.
     let w = World::new(preset("paper").unwrap()).unwrap();

@@ -349,3 +349,71 @@ fn crowded_worlds_span_the_decades_and_clutter_the_goal() {
     assert!(cluttered >= 60, "{cluttered} of 120 cluttered at the goal");
     assert!(ran >= 5);
 }
+
+/// A file's start box too small for its AUVs (no `set_agents`: the box as the file has it) grows as
+/// `set_agents` grows it, and the start event says so: no two hulls touch at the start. Random
+/// worlds, boxes, shapes and swarms; two of them run to the end without a contact.
+#[test]
+fn a_files_start_box_too_small_for_its_auvs_grows_and_says_so() {
+    use shoal::scenario::START_CELL_RADII;
+    let mut rng = shoal::rng::SimRng::new(5);
+    for case in 0..30 {
+        let mut s = shoal::worlds::random_world(case);
+        s.agents = 20 + (rng.range(0.0, 1.0) * 600.0) as usize;
+        s.shape = shoal::formation::Shape::from_name(
+            shoal::formation::SHAPE_NAMES[case as usize % shoal::formation::SHAPE_NAMES.len()],
+        )
+        .unwrap();
+        let cell = START_CELL_RADII * s.params.auv_radius;
+        let side = rng.range(0.2, 0.9) * cell * (s.agents as f64).sqrt();
+        s.start.area_half = Vec2::new(side, side * rng.range(0.3, 1.0)) * 0.5;
+        let drawn = s.start.area_half;
+        let w = World::new(s).unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let start = &w.scenario().start;
+        let h = start.area_half;
+        assert!(
+            h.x >= drawn.x && h.y >= drawn.y && h != drawn,
+            "case {case}"
+        );
+        assert!(4.0 * h.x * h.y >= w.positions().len() as f64 * cell * cell * (1.0 - 1e-12));
+        let Reason::Start { box_grown, .. } = w.events()[0].reason else {
+            panic!("case {case}: no start event");
+        };
+        assert_eq!(box_grown, Some((drawn * 2.0, h * 2.0)), "case {case}");
+        assert!(w.events()[0]
+            .reason
+            .to_string()
+            .contains("the start box grew"));
+        let two_r = 2.0 * w.params().auv_radius;
+        let mut x: Vec<Vec2> = w.positions().to_vec();
+        x.sort_by(|a, b| a.x.total_cmp(&b.x));
+        for i in 0..x.len() {
+            for j in (i + 1..x.len()).take_while(|&j| x[j].x - x[i].x < two_r) {
+                assert!(
+                    x[i].distance(x[j]) > two_r,
+                    "case {case}: hulls touch at the start"
+                );
+            }
+        }
+    }
+    // The paper's world with 100 AUVs of the diamond in its 12 × 12 m box, and 200 of the square
+    // in a 6 × 12 m box of a 20 × 15 m world: safe arrivals.
+    let mut a = shoal::preset("paper").unwrap();
+    a.agents = 100;
+    a.shape = shoal::formation::Shape::from_name("diamond").unwrap();
+    let mut b = shoal::preset("paper").unwrap();
+    b.agents = 200;
+    b.shape = shoal::formation::Shape::from_name("square").unwrap();
+    b.obstacles.clear();
+    b.bounds.max = Vec2::new(20.0, 15.0);
+    b.start.leader = Vec2::new(4.0, 7.5);
+    b.start.area_center = Vec2::new(3.0, 7.5);
+    b.start.area_half = Vec2::new(3.0, 6.0);
+    b.goal = Vec2::new(16.0, 7.5);
+    for s in [a, b] {
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        assert_eq!(w.outcome(), Outcome::Arrived, "{:?}", w.events().last());
+        assert_eq!((w.collisions(), w.auv_contacts()), (0, 0));
+    }
+}

@@ -172,10 +172,11 @@ impl World {
     /// A world at tick 0 for a scenario (validated here).
     pub fn new(mut scenario: Scenario) -> Result<World, Error> {
         scenario.validate()?;
-        // The world's edge is a wall: a world too small for the formation at the start or at the
-        // goal grows to hold it (the start event says so).
-        let drawn = scenario.bounds;
-        scenario.grow_for_formation();
+        // The world's edge is a wall: a start box too small for its AUVs, and a world too small for
+        // them or for the formation at the start or at the goal, grow to hold them (the start event
+        // says so).
+        let (drawn, drawn_box) = (scenario.bounds, scenario.start.area_half);
+        scenario.fit();
         let motions = std::mem::take(&mut scenario.motions);
         let mut slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
             .into_iter()
@@ -252,7 +253,9 @@ impl World {
             given: w.setup.start.positions.is_some(),
             tracker: w.setup.tracker.name(),
             shape: w.setup.shape.name(),
-            grown: (w.setup.bounds != drawn).then(|| (drawn.size(), w.setup.bounds.size())),
+            world_grown: (w.setup.bounds != drawn).then_some((drawn, w.setup.bounds)),
+            box_grown: (w.setup.start.area_half != drawn_box)
+                .then(|| (drawn_box * 2.0, w.setup.start.area_half * 2.0)),
         };
         w.record_event(Phase::Forming, true, reason);
         Ok(w)

@@ -88,7 +88,7 @@ pub struct Start {
     pub positions: Option<Vec<Vec2>>,
 }
 
-/// The side of the square each AUV has to itself in a start box that [`Scenario::set_agents`]
+/// The side of the square each AUV has to itself in a start box that [`Scenario::fit`]
 /// grows, in AUV radii (3: a 12 × 12 m box holds 64 AUVs of the paper's 0.5 m).
 pub const START_CELL_RADII: f64 = 3.0;
 
@@ -170,19 +170,24 @@ impl Scenario {
             .as_before(|name| given.is_some_and(|p| p.contains_key(name)));
     }
 
-    /// `n` AUVs from random starts in the start box, the box grown (away from the goal: its side
-    /// towards the goal stays) when it is too small to hold them: each AUV has at least a square of
-    /// side [`START_CELL_RADII`]·r_auv to itself, so a large swarm does not start piled on itself. A
-    /// world that does not hold that box grows to hold it (the obstacles and the goal stay where they
-    /// are): 10,000 AUVs need 22,500 m², more than the paper's 100 × 60 m, and crammed into less they
-    /// would overlap from the first tick and never move. A box that holds them
-    /// stays as it is (the presets' AUV counts all fit theirs); a zero-area box (a point or a line of
-    /// starts) is the file's choice and stays too. Then the world grows to hold the formation at
-    /// the start and at the goal ([`Scenario::grow_for_formation`]): set the shape first.
+    /// `n` AUVs from random starts in the start box, the box and the world grown to hold them
+    /// ([`Scenario::fit`]): set the shape first.
     pub fn set_agents(&mut self, n: usize) {
         self.agents = n;
         self.start.positions = None;
-        self.grow_start_box(n);
+        self.fit();
+    }
+
+    /// The start box and the world grown (never shrunk) to hold the AUVs and their formation: a
+    /// start box too small for its AUVs grows (to give each a square of [`START_CELL_RADII`]·r_auv, away
+    /// from the goal, each side at least one such square), then the world grows to
+    /// hold the box and the formation at the start and at the goal
+    /// ([`Scenario::grow_for_formation`]). Every run starts from a scenario fitted so
+    /// ([`crate::mission::World::new`]); a scenario that fits is left as it is (the presets all fit).
+    pub fn fit(&mut self) {
+        if self.start.positions.is_none() {
+            self.grow_start_box();
+        }
         self.grow_for_formation();
     }
 
@@ -210,18 +215,25 @@ impl Scenario {
         b.max = b.max.max(self.goal + spare + Vec2::splat(reach));
     }
 
-    fn grow_start_box(&mut self, n: usize) {
+    /// The start box grown, when it is too small for its AUVs, to give each at least a square of
+    /// side [`START_CELL_RADII`]·r_auv, so a large swarm does not start piled on itself: 10,000 AUVs
+    /// need 22,500 m², more than the paper's 100 × 60 m, and crammed into less they would overlap
+    /// from the first tick and never move. It grows away from the goal (its side towards the goal
+    /// stays, so the swarm does not start among the obstacles ahead, or past them), keeping its
+    /// proportions (each side at least one AUV's square), and the world grows to hold it (the obstacles and the goal stay where they
+    /// are). A zero-area box (a point or a line of starts) is the file's choice and stays.
+    fn grow_start_box(&mut self) {
         let cell = START_CELL_RADII * self.params.auv_radius;
         let h0 = self.start.area_half;
         let have = 4.0 * h0.x * h0.y;
-        let need = n as f64 * cell * cell;
+        let need = self.agents as f64 * cell * cell;
         if !(have > 0.0 && need > have) {
             return;
         }
-        let h = h0 * libm::sqrt(need / have);
-        // Grown away from the goal: its side towards the goal stays where it was (the formation
-        // forms behind its leader), so a large swarm does not start among the obstacles ahead, or
-        // past them.
+        // A side thinner than one AUV's square is made that wide first (a sliver of a box is a line
+        // of starts), then both grow in proportion.
+        let h1 = h0.max(Vec2::splat(0.5 * cell));
+        let h = h1 * libm::sqrt((need / (4.0 * h1.x * h1.y)).max(1.0));
         let u = Vec2::from_heading(self.initial_heading());
         let c = self.start.area_center - (h - h0) * u;
         self.bounds.min = self.bounds.min.min(c - h);

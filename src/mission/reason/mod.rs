@@ -2,7 +2,7 @@
 //! the banner, the phase log and the CLI show; the JSON report carries both (`"why"` and `"reason"`,
 //! tagged by `"kind"`), so a test or a script reads the numbers, not the prose.
 
-use crate::geometry::Vec2;
+use crate::geometry::{Bounds, Vec2};
 use serde::Serialize;
 
 mod words;
@@ -80,9 +80,11 @@ pub enum Reason {
         tracker: &'static str,
         /// The shape's name.
         shape: &'static str,
-        /// The world's size as drawn and as grown, m, when it grew to hold the formation at the
-        /// start or at the goal (its edge is a wall).
-        grown: Option<(Vec2, Vec2)>,
+        /// The world's bounds as drawn and as grown, m, when it grew to hold the AUVs' start box or
+        /// the formation at the start or at the goal (its edge is a wall).
+        world_grown: Option<(Bounds, Bounds)>,
+        /// The start box's size as drawn and as grown, m, when it was too small for its AUVs.
+        box_grown: Option<(Vec2, Vec2)>,
     },
     /// Every tracking error stayed below eps for K ticks.
     Converged {
@@ -442,7 +444,17 @@ mod tests {
                 given: false,
                 tracker: "pso",
                 shape: "rigid",
-                grown: Some((Vec2::new(100.0, 60.0), Vec2::new(140.0, 60.0))),
+                world_grown: Some((
+                    Bounds {
+                        min: Vec2::ZERO,
+                        max: Vec2::new(100.0, 60.0),
+                    },
+                    Bounds {
+                        min: Vec2::new(-40.0, 0.0),
+                        max: Vec2::new(100.0, 60.0),
+                    },
+                )),
+                box_grown: Some((Vec2::splat(12.0), Vec2::splat(15.0))),
             },
             Reason::Converged {
                 what: Progress::Formed,

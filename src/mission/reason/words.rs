@@ -22,18 +22,33 @@ impl fmt::Display for Reason {
                 given,
                 tracker,
                 shape,
-                grown,
+                world_grown,
+                box_grown,
             } => {
                 write!(
                     f,
                     "{agents} AUVs from {} starts; {tracker} forms the {shape} shape at the start",
                     if *given { "given" } else { "random" }
                 )?;
-                if let Some((a, b)) = grown {
+                if let Some((a, b)) = box_grown {
                     write!(
                         f,
-                        "; the world grew from {:.0} × {:.0} m to {:.0} × {:.0} m to hold it at the start and the goal",
+                        "; the start box grew from {:.1} × {:.1} m to {:.1} × {:.1} m, away from the goal, to give each AUV room to start in",
                         a.x, a.y, b.x, b.y
+                    )?;
+                }
+                if let Some((a, b)) = world_grown {
+                    let span = |b: &crate::geometry::Bounds| {
+                        format!(
+                            "x {:.0} to {:.0}, y {:.0} to {:.0} m",
+                            b.min.x, b.max.x, b.min.y, b.max.y
+                        )
+                    };
+                    write!(
+                        f,
+                        "; the world grew from {} to {} to hold them at the start and the formation at the goal",
+                        span(a),
+                        span(b)
                     )?;
                 }
                 Ok(())
