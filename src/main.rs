@@ -244,7 +244,10 @@ mod cli {
                 s.shape = Shape::from_name(name)?;
             }
             if let Some(n) = self.agents {
-                s.set_agents(n);
+                // Random starts for N; the run grows the start box and the world when they do not
+                // hold them, and its start event says so (`Scenario::fit`).
+                s.agents = n;
+                s.start.positions = None;
             }
             if let Some(v) = &self.vehicle {
                 s.vehicle = shoal::vehicle::Vehicle::from_name(v)?;

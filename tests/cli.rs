@@ -131,6 +131,36 @@ fn overrides_apply() {
     assert_eq!(v["final_errors"].as_array().unwrap().len(), 6);
 }
 
+/// `--agents` beyond what the start box holds: the run's start event names the box and the world
+/// that grew for them.
+#[test]
+fn more_agents_than_the_box_holds_say_what_grew() {
+    let o = shoal(&[
+        "run",
+        "--preset",
+        "paper",
+        "--agents",
+        "300",
+        "--param",
+        "max_ticks=1",
+    ]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("the start box grew from 12.0 × 12.0 m") && text.contains("the world grew"),
+        "{text}"
+    );
+    let o = shoal(&[
+        "run",
+        "--preset",
+        "paper",
+        "--agents",
+        "30",
+        "--param",
+        "max_ticks=1",
+    ]);
+    assert!(!stdout(&o).contains("start box grew"), "{}", stdout(&o));
+}
+
 #[test]
 fn a_printed_preset_runs_from_a_file_with_the_same_result() {
     let o = shoal(&["scenario", "--preset", "slalom"]);
