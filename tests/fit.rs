@@ -5,8 +5,10 @@
 
 use shoal::formation::{Shape, SHAPE_NAMES};
 use shoal::mission::{Stepper, World};
+use shoal::rng::SimRng;
 use shoal::scenario::preset;
-use shoal::Outcome;
+use shoal::scenario::Scenario;
+use shoal::{Obstacle, Outcome, Planar, Vec2};
 
 fn run_paper(shape: &Shape, n: usize) -> World {
     let mut s = preset("paper").unwrap();
@@ -97,8 +99,7 @@ fn swarms_in_open_water_arrive_without_contacts() {
 #[test]
 fn clutter_over_key_points_at_the_goal_moves_them_and_arrives() {
     use shoal::mission::Reason;
-    use shoal::rng::SimRng;
-    use shoal::{Obstacle, Planar, Vec2};
+    use shoal::Planar;
     let (mut moved, mut ran, mut late) = (0, 0, Vec::new());
     for case in 0..60u64 {
         let mut rng = SimRng::new(case);
@@ -107,21 +108,12 @@ fn clutter_over_key_points_at_the_goal_moves_them_and_arrives() {
         let n = 4 + (rng.uniform() * 13.0) as usize;
         s.shape = Shape::from_name(SHAPE_NAMES[(rng.uniform() * 8.0) as usize % 8]).unwrap();
         s.set_agents(n);
-        // The formation at the goal, heading as it arrives: a circle over one of its key points,
-        // clear of the goal by two hulls.
-        let mut offsets = Vec::new();
-        s.shape.offsets_into(n, s.params.spacing, &mut offsets);
-        let k = 1 + (rng.uniform() * (n - 1) as f64) as usize;
+        // The formation at the goal, heading as it arrives: a circle over one of its key points.
         let heading = (s.goal - s.start.leader).heading();
-        let centre = s.goal + offsets[k].rotated_by(heading);
-        let radius = rng.range(0.8, 2.5);
-        if centre.distance(s.goal) - radius < 4.0 * s.params.auv_radius {
+        let Some(circle) = over_a_key_point(&s, s.goal, heading, &mut rng) else {
             continue;
-        }
-        s.obstacles.push(Obstacle::Circle {
-            center: centre + Vec2::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)),
-            radius,
-        });
+        };
+        s.obstacles.push(circle);
         if s.validate().is_err() {
             continue;
         }
@@ -149,14 +141,83 @@ fn clutter_over_key_points_at_the_goal_moves_them_and_arrives() {
     }
     eprintln!("clutter: {ran} ran, {moved} named the circle, late: {late:?}");
     assert!(ran >= 20, "only {ran} cases ran");
-    // Measured: 1 of 56 (a line of 7 whose AUVs at the goal hold 0.4-0.9 m off their key points,
-    // none of which needed to move: to be understood).
     assert!(
-        late.len() <= 1,
+        late.is_empty(),
         "{} of {ran} did not arrive: {late:?}",
         late.len()
     );
     assert!(moved >= ran / 2, "{moved} of {ran} named the circle");
+}
+
+/// A circle over one of the key points of the formation with its leader at `leader`, heading
+/// `heading`, clear of the leader by two hulls (its centre jittered by up to half a metre).
+fn over_a_key_point(
+    s: &Scenario,
+    leader: Vec2,
+    heading: f64,
+    rng: &mut SimRng,
+) -> Option<Obstacle> {
+    let n = s.agents;
+    let mut offsets = Vec::new();
+    s.shape.offsets_into(n, s.params.spacing, &mut offsets);
+    let k = 1 + (rng.uniform() * (n - 1) as f64) as usize;
+    let centre = leader + offsets[k].rotated_by(heading);
+    let radius = rng.range(0.8, 2.5);
+    (centre.distance(leader) - radius >= 4.0 * s.params.auv_radius).then(|| Obstacle::Circle {
+        center: centre + Vec2::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)),
+        radius,
+    })
+}
+
+/// A circle over some of the formation's key points at the start (the leader clear): the
+/// formation forms with those points moved out (the leader holding, far enough out for their AUVs
+/// to settle within eps), and goes on. Random circles, shapes, swarms and seeds in the sandbox.
+#[test]
+fn clutter_over_key_points_at_the_start_moves_them_and_the_shape_forms() {
+    let (mut ran, mut late) = (0, Vec::new());
+    for case in 0..200u64 {
+        let mut rng = SimRng::new(1000 + case);
+        let mut s = preset("sandbox").unwrap();
+        s.seed = case + 1;
+        s.shape = Shape::from_name(SHAPE_NAMES[case as usize % SHAPE_NAMES.len()]).unwrap();
+        s.set_agents(2 + (rng.uniform() * rng.uniform() * 300.0) as usize);
+        let Some(circle) = over_a_key_point(&s, s.start.leader, s.initial_heading(), &mut rng)
+        else {
+            continue;
+        };
+        s.obstacles.push(circle);
+        if s.validate().is_err() {
+            continue;
+        }
+        // Long enough to come from the start box to the far end of the shape (a line of hundreds
+        // trails a kilometre back).
+        let mut offsets = Vec::new();
+        s.shape
+            .offsets_into(s.agents, s.params.spacing, &mut offsets);
+        let reach = offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
+        let limit = 2000 + (3.0 * reach / s.params.v_max) as u64;
+        let mut w = World::new(s).unwrap();
+        let mut st = Stepper::new();
+        while w.phase() == shoal::Phase::Forming && w.tick() < limit {
+            st.step(&mut w);
+        }
+        ran += 1;
+        let what = format!(
+            "case {case}: {} × {}",
+            w.shape().name(),
+            w.positions().len()
+        );
+        if w.phase() == shoal::Phase::Forming {
+            late.push(what.clone());
+        }
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
+    }
+    assert!(ran >= 30, "only {ran} cases ran");
+    assert!(
+        late.is_empty(),
+        "{} of {ran} never formed: {late:?}",
+        late.len()
+    );
 }
 
 /// The step benchmark's world (`shoal bench`) forms its 1,024 AUVs, from random starts, in under

@@ -1,23 +1,25 @@
 //! Key points out of obstacles (ours; docs/METHOD.md §2): a key point that the shape puts inside an
 //! obstacle, or so close to one that an AUV cannot reach it or settle on it, is moved out, so that
-//! no AUV chases a point it cannot reach, en route or at the goal.
+//! no AUV chases a point it cannot reach, en route, at the start or at the goal.
 //!
 //! A key point short of the clearance it needs takes the nearest free place that keeps the
 //! spacing: the nearest site of the formation's hexagonal lattice (spacing s, about the leader key
 //! point, turned with the heading) that has that clearance, is a spacing from every other key
 //! point, and is in straight sight of the leader key point and of the AUV that tracks it (not in
-//! an obstacle's shadow, reached only round it), in slot order; with none within reach of the search, it is pushed out along
-//! the obstacle's normal. The clearance it needs:
+//! an obstacle's shadow, reached only round it), in slot order; with none within reach of the
+//! search, it is pushed out along the obstacle's normal. The clearance it needs:
 //!
 //! - **en route**, its hull and the route margin (`r_auv + route_margin`): a key point inside an
 //!   obstacle moves, a narrow gap's line keeps its points where they are;
-//! - **at the goal** (the leader holding there, the formation settling) more: an AUV settles where
-//!   the tracker's pull balances its own repulsion `k_rep·F_rep` (formula 3), so a key point needs
-//!   the hull distance at which that push is no more than the mean pull of half of `eps`
-//!   (`c2/2 · eps/2`), plus the hull ([`key_clearance`]; 1.81 m at the paper's values).
+//! - **while the leader holds** (the formation forming at the start, or settling at the goal) more:
+//!   an AUV settles where the tracker's pull balances its own repulsion `k_rep·F_rep` (formula 3),
+//!   so a key point needs the hull distance at which that push is no more than the mean pull of
+//!   half of `eps` (`c2/2 · eps/2`), plus the hull ([`key_clearance`]; 1.81 m at the paper's
+//!   values). With less, an AUV by an obstacle never comes within eps and the formation never forms.
 //!
-//! At the goal, a key point nearer the world's edge than a hull moves in by the same rule (the edge
-//! is a wall; en route its AUV waits for the formation to bring the point in). The leader's key point is the field's and never moves here. Deterministic: slot order, no
+//! While the leader holds, too, a key point nearer the world's edge than a hull moves in by the
+//! same rule (the edge is a wall; en route its AUV waits for the formation to bring the point in).
+//! The leader's key point is the field's and never moves here. Deterministic: slot order, no
 //! hashing. A note names the obstacle that moved the most points, and how many, whenever the set of
 //! moved points grows from none (`Reason::KeyPointsMoved`).
 
@@ -154,14 +156,20 @@ impl World {
             self.formation.cleared = 0;
             return;
         }
-        let settling = self.at_goal();
-        // The shape settling at the goal, not a column or line there (about to restore, or the
-        // shape itself, its tail trailing back along the leader's way): the edge moves its points
-        // in, and the search reaches farther.
+        // The leader holding (forming at the start, or at the goal): the formation must settle.
+        let settling = self.phase == super::Phase::Forming || self.at_goal();
+        // The shape settling, not a column or line at the goal (about to restore, or the shape
+        // itself, its tail trailing back along the leader's way): the edge moves its points in,
+        // and the search reaches farther.
         let room_made = settling && !self.formation.shape_now.is_column();
         let moving = self.slots.iter().any(|o| o.body().moved != Vec2::ZERO);
         let p = &self.setup.params;
         let f = &mut self.formation;
+        let leader_moved = if self.phase == super::Phase::Forming {
+            hold_clear(f, &self.slots, &self.setup.bounds, p)
+        } else {
+            None
+        };
         let m = &f.clear_memo;
         if m.valid
             && !moving
@@ -198,6 +206,10 @@ impl World {
             }
         };
         let mut edge = 0;
+        if let Some(j) = leader_moved {
+            most[j] += 1;
+            moved.push(0);
+        }
         for k in 1..live {
             if let Some((j, _, _)) = nearest_surface(&self.slots, f.key_points[k], need) {
                 most[j] += 1;
@@ -207,7 +219,7 @@ impl World {
                 moved.push(k);
             }
         }
-        if !moved.is_empty() {
+        if moved.iter().any(|&k| k > 0) {
             auv_of.clear();
             auv_of.resize(f.key_points.len(), usize::MAX);
             for (i, &k) in f.slot_of.iter().enumerate() {
@@ -221,7 +233,8 @@ impl World {
                 settling: room_made,
                 inside,
             };
-            relocate(f, &place, moved, at, grid, sites);
+            let lead = usize::from(leader_moved.is_some());
+            relocate(f, &place, &moved[lead..], at, grid, sites);
         }
         let memo = &mut f.clear_memo;
         memo.offsets.clear();
@@ -253,8 +266,35 @@ impl World {
     }
 }
 
-/// Each moved key point (in slot order) to the nearest free lattice site, or, when none is within
-/// reach of the search, pushed out along the normal.
+/// The leader holding at its start while the formation forms: a start nearer an obstacle than the
+/// settling clearance would keep the leader's own AUV off its key point (its repulsion outweighs the
+/// pull), so the leader key point, and the formation's frame with it, moves out along the
+/// obstacle's normal (inside the world by a hull). The obstacle that moved it, if one did.
+fn hold_clear(
+    f: &mut super::formation::Formation,
+    slots: &[Slot],
+    bounds: &crate::geometry::Bounds,
+    p: &Params,
+) -> Option<usize> {
+    let (q, j) = push_out(slots, f.leader_key, key_clearance(p));
+    let q = bounds.shrunk(p.auv_radius).clamp(q);
+    let d = q - f.leader_key;
+    if j.is_none() || d == Vec2::ZERO {
+        return None;
+    }
+    f.leader_key = q;
+    for key in &mut f.key_points[..f.live] {
+        *key += d;
+    }
+    j
+}
+
+/// The margin a sight line from `a` is tested with: `hull`, or less where `a` itself is nearer an
+/// obstacle than that (an AUV by the obstacle that moved its key point would see nothing).
+fn sight(slots: &[Slot], a: Vec2, hull: f64) -> f64 {
+    nearest_surface(slots, a, hull).map_or(hull, |(_, d, _)| 0.99 * d.max(0.0))
+}
+
 /// What a key point is placed among: the obstacles, the clearance it needs and the spacing, and
 /// whether the formation is settling at the goal, and where in the world it may be.
 struct Place<'a> {
@@ -265,6 +305,8 @@ struct Place<'a> {
     inside: crate::geometry::Bounds,
 }
 
+/// Each moved key point (in slot order) to the nearest free lattice site, or, when none is within
+/// reach of the search, pushed out along the normal.
 fn relocate(
     f: &mut super::formation::Formation,
     place: &Place,
@@ -319,6 +361,7 @@ fn relocate(
             continue;
         }
         let auv = auv_at(k).unwrap_or(anchor);
+        let (from_anchor, from_auv) = (sight(slots, anchor, hull), sight(slots, auv, hull));
         // q's lattice coordinates (a along a row, b rows back), to search about.
         let rel = q - anchor;
         let b0 = (rel.dot(ahead) / (s * s) / -0.866_025_403_784_438_6).round() as i64;
@@ -348,8 +391,8 @@ fn relocate(
                 room.contains(site)
                     && grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
                     && nearest_surface(slots, site, need).is_none()
-                    && sees(slots, anchor, site, hull)
-                    && sees(slots, auv, site, hull)
+                    && sees(slots, anchor, site, from_anchor)
+                    && sees(slots, auv, site, from_auv)
             });
             reach *= 2;
         }

@@ -269,7 +269,7 @@ impl World {
     /// Watches every AUV's progress towards its key point and gives a detour to one left behind.
     pub(super) fn watch_followers(&mut self, st: &mut Stepper) {
         let p = &self.setup.params;
-        if !p.route || self.phase == Phase::Forming || self.phase.is_final() {
+        if !p.route || self.phase.is_final() {
             return;
         }
         // Help comes to an AUV farther than half a spacing from its key point that has not come
