@@ -396,6 +396,17 @@ fn a_files_start_box_too_small_for_its_auvs_grows_and_says_so() {
             }
         }
     }
+    // A grown scenario written out and read back holds its AUVs as it did: nothing grows again.
+    for n in [65, 149, 777, 5000] {
+        let mut s = shoal::preset("sandbox").unwrap();
+        s.set_agents(n);
+        let back = shoal::Scenario::from_json(&s.to_json()).unwrap();
+        let w = World::new(back).unwrap();
+        let Reason::Start { box_grown, .. } = w.events()[0].reason else {
+            panic!("no start event");
+        };
+        assert_eq!(box_grown, None, "{n} AUVs");
+    }
     // The paper's world with 100 AUVs of the diamond in its 12 × 12 m box, and 200 of the square
     // in a 6 × 12 m box of a 20 × 15 m world: safe arrivals.
     let mut a = shoal::preset("paper").unwrap();

@@ -227,7 +227,8 @@ impl Scenario {
         let h0 = self.start.area_half;
         let have = 4.0 * h0.x * h0.y;
         let need = self.agents as f64 * cell * cell;
-        if !(have > 0.0 && need > have) {
+        // (A box written out and read back holds what it held: its last bit is no reason to grow.)
+        if !(have > 0.0 && need > have * (1.0 + 1e-9)) {
             return;
         }
         // A side thinner than one AUV's square is made that wide first (a sliver of a box is a line
