@@ -344,15 +344,11 @@ fn relocate(
             grid.insert(k, *key);
         }
     }
-    // The lattice: rows across the heading, s apart along them, the next row √3/2·s behind.
-    let (across, ahead) = (
-        Vec2::from_heading(f.heading + std::f64::consts::FRAC_PI_2) * s,
-        Vec2::from_heading(f.heading) * s,
-    );
-    let back = ahead * -0.866_025_403_784_438_6 + across * 0.5;
+    let lattice = Lattice::new(f.leader_key, f.heading, s);
     let anchor = f.leader_key;
     // A site in an obstacle's shadow from the leader would be reached only round the obstacle.
     let hull = need.min(s * 0.5);
+    let from_anchor = (anchor, sight(slots, anchor, hull));
     for (placed, &k) in moved.iter().enumerate() {
         let q = keys[k];
         if placed >= PLACED_AT_MOST {
@@ -361,21 +357,72 @@ fn relocate(
             continue;
         }
         let auv = auv_at(k).unwrap_or(anchor);
-        let (from_anchor, from_auv) = (sight(slots, anchor, hull), sight(slots, auv, hull));
+        let from_auv = (auv, sight(slots, auv, hull));
+        let free_seen_by = |sight_lines: &[(Vec2, f64)], sites: &mut Vec<(f64, Vec2)>| {
+            lattice.nearest(q, reach_max, sites, |site| {
+                room.contains(site)
+                    && grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
+                    && nearest_surface(slots, site, need).is_none()
+                    && sight_lines
+                        .iter()
+                        .all(|&(from, margin)| sees(slots, from, site, margin))
+            })
+        };
+        // In sight of the leader key point and of the AUV; else (an AUV far back behind the
+        // clutter, that sees none of it yet) of the leader key point alone.
+        let free = free_seen_by(&[from_anchor, from_auv], sites)
+            .or_else(|| free_seen_by(&[from_anchor], sites));
+        keys[k] = free.unwrap_or_else(|| room.clamp(push_out(slots, q, need).0));
+        grid.insert(k, keys[k]);
+    }
+}
+
+/// The formation's hexagonal lattice about the leader key point: rows across the heading, s apart
+/// along them, the next row √3/2·s behind.
+struct Lattice {
+    anchor: Vec2,
+    across: Vec2,
+    ahead: Vec2,
+    back: Vec2,
+    s: f64,
+}
+
+impl Lattice {
+    fn new(anchor: Vec2, heading: f64, s: f64) -> Lattice {
+        let across = Vec2::from_heading(heading + std::f64::consts::FRAC_PI_2) * s;
+        let ahead = Vec2::from_heading(heading) * s;
+        let back = ahead * -SIN_60 + across * 0.5;
+        Lattice {
+            anchor,
+            across,
+            ahead,
+            back,
+            s,
+        }
+    }
+
+    /// The nearest site to `q` that is `free`, within `reach_max` rows and places of q's own:
+    /// boxes of doubling reach about q, and within a box only the sites nearer than any site
+    /// outside it (its inscribed radius), nearest first (ties by coordinates).
+    fn nearest(
+        &self,
+        q: Vec2,
+        reach_max: i64,
+        sites: &mut Vec<(f64, Vec2)>,
+        free: impl Fn(Vec2) -> bool,
+    ) -> Option<Vec2> {
+        let s2 = self.s * self.s;
         // q's lattice coordinates (a along a row, b rows back), to search about.
-        let rel = q - anchor;
-        let b0 = (rel.dot(ahead) / (s * s) / -0.866_025_403_784_438_6).round() as i64;
-        let a0 = ((rel - back * b0 as f64).dot(across) / (s * s)).round() as i64;
-        // Boxes of growing reach about q; within a box, only the sites nearer than any site
-        // outside it can be (its inscribed radius), nearest first.
-        let mut free = None;
+        let rel = q - self.anchor;
+        let b0 = (rel.dot(self.ahead) / s2 / -SIN_60).round() as i64;
+        let a0 = ((rel - self.back * b0 as f64).dot(self.across) / s2).round() as i64;
         let mut reach = 2;
-        while free.is_none() && reach <= reach_max {
+        while reach <= reach_max {
             sites.clear();
-            let inside = reach as f64 * s * 0.866_025_403_784_438_6;
+            let inside = reach as f64 * self.s * SIN_60;
             for b in b0 - reach..=b0 + reach {
                 for a in a0 - reach..=a0 + reach {
-                    let site = anchor + across * a as f64 + back * b as f64;
+                    let site = self.anchor + self.across * a as f64 + self.back * b as f64;
                     let d = site.distance(q);
                     if d <= inside {
                         sites.push((d, site));
@@ -387,16 +434,14 @@ fn relocate(
                     .then(x.1.x.total_cmp(&y.1.x))
                     .then(x.1.y.total_cmp(&y.1.y))
             });
-            free = sites.iter().map(|x| x.1).find(|&site| {
-                room.contains(site)
-                    && grid.nearest(keys, site, s, k) >= s * (1.0 - 1e-9)
-                    && nearest_surface(slots, site, need).is_none()
-                    && sees(slots, anchor, site, from_anchor)
-                    && sees(slots, auv, site, from_auv)
-            });
+            if let Some(site) = sites.iter().map(|x| x.1).find(|&site| free(site)) {
+                return Some(site);
+            }
             reach *= 2;
         }
-        keys[k] = free.unwrap_or_else(|| room.clamp(push_out(slots, q, need).0));
-        grid.insert(k, keys[k]);
+        None
     }
 }
+
+/// sin 60°, √3/2: the lattice's row pitch in spacings.
+const SIN_60: f64 = 0.866_025_403_784_438_6;

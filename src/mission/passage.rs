@@ -11,8 +11,9 @@
 //! half a spacing of it, it is done with the passage. An AUV past the obstacles that sees its key
 //! point (a straight way clear by its hull) leaves the file for it; one that does not walks on
 //! along the path, a spacing ahead of where it is, until it does or reaches the leader key point.
-//! The file moves up as they leave. The phase cannot end, nor the run arrive, while anyone is in
-//! the passage.
+//! The file moves up as they leave; while it does, those in it are waiting their turn, and the
+//! watch that gives a detour to an AUV making no progress leaves them be. The phase cannot end,
+//! nor the run arrive, while anyone is in the passage.
 //!
 //! Only a leader key point itself past the obstacles opens a passage (a goal in an obstacle's
 //! shadow leaves none: the shape forms at the goal as it can, as before).
@@ -156,6 +157,7 @@ impl World {
         let targets = &f.targets;
         let live = |i: usize| !failed.get(i).copied().unwrap_or(false);
         let sees_key = |i: usize| sees(slots, positions[i], targets[i], r);
+        let in_file = pass.waiting.len();
         let mut k = 0;
         while k < pass.waiting.len() {
             let i = pass.waiting[k];
@@ -169,6 +171,14 @@ impl World {
                 pass.waiting.remove(k);
             } else {
                 k += 1;
+            }
+        }
+        // The file moved up: those still in it are waiting their turn, not stuck (the watch on
+        // their progress starts again, and no detour takes them out of the file meanwhile).
+        if pass.waiting.len() < in_file {
+            for &i in &pass.waiting {
+                let watch = &mut self.guidance.followers[i];
+                (watch.since, watch.tries) = (self.tick, 0);
             }
         }
         let lane = &pass.lane;
