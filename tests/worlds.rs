@@ -302,10 +302,25 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
             s.bounds
         );
     }
-    // A point start is the file's choice: it stays.
+    // A point or a line of starts for two or more grows into a box that holds them; one AUV's
+    // point stays.
+    for (half, n) in [
+        (Vec2::ZERO, 2),
+        (Vec2::ZERO, 500),
+        (Vec2::new(5.0, 0.0), 40),
+    ] {
+        let mut s = paper.clone();
+        s.start.area_half = half;
+        s.set_agents(n);
+        let h = s.start.area_half;
+        assert!(
+            4.0 * h.x * h.y >= n as f64 * cell * cell * (1.0 - 1e-12),
+            "{n}"
+        );
+    }
     let mut s = paper.clone();
     s.start.area_half = Vec2::ZERO;
-    s.set_agents(500);
+    s.set_agents(1);
     assert_eq!(s.start.area_half, Vec2::ZERO);
 }
 
@@ -366,7 +381,12 @@ fn a_files_start_box_too_small_for_its_auvs_grows_and_says_so() {
         .unwrap();
         let cell = START_CELL_RADII * s.params.auv_radius;
         let side = rng.range(0.2, 0.9) * cell * (s.agents as f64).sqrt();
-        s.start.area_half = Vec2::new(side, side * rng.range(0.3, 1.0)) * 0.5;
+        s.start.area_half = match case % 5 {
+            // A point, and a line, of starts.
+            0 => Vec2::ZERO,
+            1 => Vec2::new(side, 0.0),
+            _ => Vec2::new(side, side * rng.range(0.3, 1.0)) * 0.5,
+        };
         let drawn = s.start.area_half;
         let w = World::new(s).unwrap_or_else(|e| panic!("case {case}: {e}"));
         let start = &w.scenario().start;

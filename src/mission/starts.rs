@@ -30,8 +30,9 @@ pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> V
     let (c, h) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
     let mut out: Vec<Vec2> = Vec::with_capacity(s.agents);
     let mut grid = PointGrid::new(c - h, c + h, apart, s.agents);
-    // A box with no room for them all apart (a file's point or line of starts) is the file's
-    // choice: they start where they fall, and the grid (every start in a few cells) is not asked.
+    // A box with no room for them all apart (a run's scenario is fitted, `Scenario::fit`, so only
+    // a scenario built by hand and never fitted): they start where they fall, and the grid (every
+    // start in a few cells) is not asked.
     let room = 4.0 * h.x * h.y >= s.agents as f64 * apart * apart;
     for _ in 0..s.agents {
         // (candidate, clear of obstacles, distance to the nearest other up to `apart`)

@@ -220,15 +220,16 @@ impl Scenario {
     /// need 22,500 m², more than the paper's 100 × 60 m, and crammed into less they would overlap
     /// from the first tick and never move. It grows away from the goal (its side towards the goal
     /// stays, so the swarm does not start among the obstacles ahead, or past them), keeping its
-    /// proportions (each side at least one AUV's square), and the world grows to hold it (the obstacles and the goal stay where they
-    /// are). A zero-area box (a point or a line of starts) is the file's choice and stays.
+    /// proportions (each side at least one AUV's square, so a point or a line of starts for two or
+    /// more AUVs, where their hulls would start inside each other, becomes a box), and the world
+    /// grows to hold it (the obstacles and the goal stay where they are). A single AUV's box stays.
     fn grow_start_box(&mut self) {
         let cell = START_CELL_RADII * self.params.auv_radius;
         let h0 = self.start.area_half;
         let have = 4.0 * h0.x * h0.y;
         let need = self.agents as f64 * cell * cell;
         // (A box written out and read back holds what it held: its last bit is no reason to grow.)
-        if !(have > 0.0 && need > have * (1.0 + 1e-9)) {
+        if self.agents < 2 || need <= have * (1.0 + 1e-9) {
             return;
         }
         // A side thinner than one AUV's square is made that wide first (a sliver of a box is a line
