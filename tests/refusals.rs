@@ -218,3 +218,48 @@ fn fuzzed_scenario_files_never_panic_never_give_nan_and_every_refusal_names_a_fi
     // Both sides were exercised (measured: 2,147 refused, 853 ran).
     assert!(refused > 500 && ran > 500, "refused {refused}, ran {ran}");
 }
+
+/// Explicit starts whose hulls overlap (coincident ones included) are refused, naming a pair that
+/// does; starts 2·r_auv apart or more pass. Random sets of 2 to 3,000 starts on a grid, one pair
+/// pulled together.
+#[test]
+fn overlapping_explicit_starts_are_refused_naming_the_pair() {
+    let mut rng = SimRng::new(77);
+    for case in 0..40 {
+        let n = 2 + (rng.uniform() * rng.uniform() * 3000.0) as usize;
+        let cols = (n as f64).sqrt().ceil() as usize;
+        // 1.2 m apart in a square grid about the paper's start: room for hulls of 0.5 m.
+        let mut ps: Vec<[f64; 2]> = (0..n)
+            .map(|i| [2.0 + (i % cols) as f64 * 1.2, 2.0 + (i / cols) as f64 * 1.2])
+            .collect();
+        let mut v = paper();
+        v["obstacles"] = json!([]);
+        v["agents"] = json!(n);
+        v["bounds"]["max"] = json!([
+            100.0f64.max(4.0 + cols as f64 * 1.2),
+            100.0f64.max(4.0 + cols as f64 * 1.2)
+        ]);
+        v["start"]["leader"] = json!(ps[0]);
+        v["start"]["positions"] = json!(ps);
+        if let Err(e) = Scenario::from_json(&v.to_string()) {
+            panic!("case {case} ({n} apart): {e}");
+        }
+        let (a, b) = (
+            (rng.uniform() * n as f64) as usize % n,
+            (rng.uniform() * n as f64) as usize % n,
+        );
+        if a == b {
+            continue;
+        }
+        let gap = [0.0, 0.3, 0.99][case % 3];
+        ps[b] = [ps[a][0] + gap, ps[a][1]];
+        v["start"]["positions"] = json!(ps);
+        let e = refuse(&v);
+        assert_eq!(
+            e.field.as_deref(),
+            Some("start.positions"),
+            "case {case}: {e}"
+        );
+        assert!(e.message.contains("overlap"), "case {case}: {e}");
+    }
+}

@@ -468,7 +468,15 @@ impl Scenario {
                     ));
                 }
             }
-            return Ok(());
+            return overlapping(ps, 2.0 * r).map_or(Ok(()), |(i, j, d)| {
+                Err(Error::field(
+                    "start.positions",
+                    format!(
+                        "[{i}] and [{j}] are {} m apart: their hulls (r_auv = {} m) overlap; starts must be at least 2·r_auv = {} m apart",
+                        num(d), num(r), num(2.0 * r)
+                    ),
+                ))
+            });
         }
         let (c, h) = (self.start.area_center, self.start.area_half);
         const K: usize = 17;
@@ -549,4 +557,23 @@ mod tests {
         let e = s.validate().unwrap_err();
         assert_eq!(e.field.as_deref(), Some("obstacles[2].radius"));
     }
+}
+
+/// A pair of `points` nearer each other than `apart` (the lower index first), with their distance:
+/// a sweep along x, so thousands of points cost a sort, not every pair.
+pub(crate) fn overlapping(points: &[Vec2], apart: f64) -> Option<(usize, usize, f64)> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by(|&a, &b| points[a].x.total_cmp(&points[b].x).then(a.cmp(&b)));
+    for (n, &a) in order.iter().enumerate() {
+        for &b in order[n + 1..]
+            .iter()
+            .take_while(|&&b| points[b].x - points[a].x < apart)
+        {
+            let d = points[a].distance(points[b]);
+            if d < apart {
+                return Some((a.min(b), a.max(b), d));
+            }
+        }
+    }
+    None
 }
