@@ -263,3 +263,40 @@ fn overlapping_explicit_starts_are_refused_naming_the_pair() {
         assert!(e.message.contains("overlap"), "case {case}: {e}");
     }
 }
+
+/// A custom shape with two key points nearer each other than the guard keeps two hulls (identical
+/// offsets included) is refused naming them, from a file and on the page's path (`Session`); the
+/// same shape spread out runs.
+#[test]
+fn a_custom_shape_with_key_points_too_close_is_refused() {
+    let mut rng = SimRng::new(5);
+    for case in 0..30 {
+        let n = 2 + (rng.uniform() * 60.0) as usize;
+        let mut offsets: Vec<[f64; 2]> = (0..n)
+            .map(|i| [-((i / 5) as f64) * 2.0, (i % 5) as f64 * 2.0])
+            .collect();
+        let mut v = paper();
+        v["agents"] = json!(n);
+        v["shape"] = json!({ "custom": offsets });
+        if let Err(e) = Scenario::from_json(&v.to_string()) {
+            panic!("case {case}: spread out: {e}");
+        }
+        let j = 1 + (rng.uniform() * (n - 1) as f64) as usize % (n - 1);
+        let i = (j + 1) % n;
+        offsets[j] = [offsets[i][0] + [0.0, 0.4, 1.0][case % 3], offsets[i][1]];
+        v["shape"] = json!({ "custom": offsets });
+        let e = refuse(&v);
+        assert_eq!(e.field.as_deref(), Some("shape.custom"), "case {case}: {e}");
+        assert!(e.message.contains("apart"), "case {case}: {e}");
+    }
+    let mut s = shoal::Session::new(shoal::preset("paper").unwrap()).unwrap();
+    let e = s
+        .set_custom_shape("[[0, 0], [-2, 1], [-2, 1], [-4, 0]]")
+        .expect_err("refused");
+    assert_eq!(e.field.as_deref(), Some("shape.custom"), "{e}");
+    assert_eq!(
+        s.scenario().shape,
+        shoal::preset("paper").unwrap().shape,
+        "the run stays"
+    );
+}

@@ -272,6 +272,7 @@ impl Scenario {
         self.params.validate()?;
         self.shape.validate()?;
         self.params.check_agents(self.agents)?;
+        self.check_custom_shape()?;
         let b = &self.bounds;
         check_point("bounds.min", b.min)?;
         check_point("bounds.max", b.max)?;
@@ -449,6 +450,30 @@ impl Scenario {
     /// room. The box is sampled on a 17 × 17 grid: when no sample is `2·r_auv` clear of every
     /// obstacle (the random starts' own test) the box is refused, naming the obstacle over its
     /// centre, instead of 64 vain tries per AUV.
+    /// Custom key points (as many as there are AUVs, extended past the given ones by the lattice
+    /// rule) no nearer each other than the guard keeps two hulls: two AUVs could not both settle
+    /// on them, and the formation would never form.
+    fn check_custom_shape(&self) -> Result<(), Error> {
+        if !matches!(self.shape, Shape::Custom(_)) {
+            return Ok(());
+        }
+        let p = &self.params;
+        let mut offsets = Vec::new();
+        self.shape
+            .offsets_into(self.agents, p.spacing, &mut offsets);
+        let apart = 2.0 * p.auv_radius + p.sep_min_gap;
+        overlapping(&offsets, apart).map_or(Ok(()), |(i, j, d)| {
+            Err(Error::field(
+                "shape.custom",
+                format!(
+                    "key points [{i}] and [{j}] are {} m apart: they must be at least 2·r_auv + sep_min_gap = {} m apart, or two AUVs cannot both settle on them",
+                    num(d),
+                    num(apart)
+                ),
+            ))
+        })
+    }
+
     fn check_starts(&self, prepared: &[Prepared]) -> Result<(), Error> {
         let r = self.params.auv_radius;
         let covering = |q: Vec2, by: f64| {
