@@ -448,3 +448,49 @@ fn a_files_start_box_too_small_for_its_auvs_grows_and_says_so() {
         assert_eq!((w.collisions(), w.auv_contacts()), (0, 0));
     }
 }
+
+/// An AUV walled in at the start (given starts, one inside a closed ring of walls, its key point
+/// outside): the shape cannot form, and the run ends `stalled` saying so, naming that AUV, long
+/// before the tick budget, with the route's detours and without (the paper's pure method).
+#[test]
+fn a_shape_that_cannot_form_ends_stalled_naming_the_auv() {
+    for route in [true, false] {
+        let mut s = shoal::preset("sandbox").unwrap();
+        s.params.route = route;
+        s.agents = 4;
+        let trapped = Vec2::new(4.0, 45.0);
+        s.start.positions = Some(vec![
+            s.start.leader,
+            Vec2::new(10.0, 26.0),
+            Vec2::new(10.0, 34.0),
+            trapped,
+        ]);
+        // Four walls round the trapped AUV, closed at the corners.
+        for (c, size) in [
+            (Vec2::new(4.0, 48.0), Vec2::new(8.0, 1.0)),
+            (Vec2::new(4.0, 42.0), Vec2::new(8.0, 1.0)),
+            (Vec2::new(0.5, 45.0), Vec2::new(1.0, 7.0)),
+            (Vec2::new(7.5, 45.0), Vec2::new(1.0, 7.0)),
+        ] {
+            s.obstacles.push(Obstacle::Rectangle {
+                center: c,
+                size,
+                angle: 0.0,
+            });
+        }
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        assert_eq!(w.outcome(), Outcome::Stalled, "route {route}");
+        let Reason::NotFormed { auv, error, .. } = w.events().last().unwrap().reason else {
+            panic!("ended by {}", w.events().last().unwrap().reason);
+        };
+        assert_eq!(auv, 3, "route {route}");
+        assert!(error > 1.0);
+        assert!(
+            w.tick() < u64::from(w.params().max_ticks) / 2,
+            "at tick {}",
+            w.tick()
+        );
+        assert_eq!(w.collisions() + w.auv_contacts(), 0);
+    }
+}

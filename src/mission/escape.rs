@@ -17,6 +17,11 @@ use crate::params::Params;
 /// Sub-goals chained within one escape at most.
 const MAX_HOPS: u32 = 4;
 
+/// Stall windows the formation may go without its summed tracking error falling by
+/// `stall_progress` before a run that does not form ends `stalled` (room for detours, four windows
+/// each, to work).
+pub const FORMING_WINDOWS: u64 = 10;
+
 /// The leader's guidance beyond the field: the stall window and the escape in progress.
 #[derive(Clone, Debug)]
 pub(super) struct Guidance {
@@ -53,6 +58,10 @@ pub(super) struct Guidance {
     pub followers: Vec<Follower>,
     /// The phase an unreachable run was in (an edit may reopen it).
     pub resume: Option<Phase>,
+    /// While forming: the smallest sum of the tracking errors so far, and the tick it last fell
+    /// by `stall_progress`.
+    pub form_best: f64,
+    pub form_since: u64,
 }
 
 /// One AUV as the guide watches it.
@@ -90,6 +99,8 @@ impl Guidance {
             waiting: false,
             wait_since: 0,
             resume: None,
+            form_best: f64::INFINITY,
+            form_since: 0,
             followers: vec![
                 Follower {
                     best: f64::INFINITY,
@@ -136,9 +147,13 @@ impl Guidance {
 }
 
 impl World {
-    /// The stall monitor: runs every tick after the transitions, outside forming.
+    /// The stall monitor: runs every tick after the transitions (while forming, the forming watch).
     pub(super) fn stall_monitor(&mut self, st: &mut Stepper) {
-        if self.phase == Phase::Forming || self.phase.is_final() {
+        if self.phase == Phase::Forming {
+            self.forming_watch();
+            return;
+        }
+        if self.phase.is_final() {
             return;
         }
         if self.setup.params.route && self.follow_route(st) {
@@ -307,5 +322,41 @@ mod tests {
         }
         g.restart_window(10);
         assert_eq!(g.push(10, 88.0), None);
+    }
+}
+
+impl World {
+    /// The forming watch: the leader holds while the shape forms, so the progress watched is the
+    /// AUVs' own, the sum of their tracking errors. Without a fall of `stall_progress` in
+    /// [`FORMING_WINDOWS`] stall windows the run ends `stalled`, naming the AUV farthest from its
+    /// key point (a shape that cannot form does not burn the tick budget).
+    fn forming_watch(&mut self) {
+        let p = &self.setup.params;
+        let (window, progress) = (p.stall_window as u64, p.stall_progress);
+        let (mut total, mut worst) = (0.0, (0, 0.0));
+        for (i, &e) in self.swarm.errors.iter().enumerate() {
+            if self.swarm.failed.get(i).copied().unwrap_or(false) {
+                continue;
+            }
+            total += e;
+            if e > worst.1 {
+                worst = (i, e);
+            }
+        }
+        let g = &mut self.guidance;
+        if total < g.form_best - progress || !g.form_best.is_finite() {
+            (g.form_best, g.form_since) = (total, self.tick);
+            return;
+        }
+        let ticks = FORMING_WINDOWS * window;
+        if self.tick - g.form_since >= ticks {
+            let reason = Reason::NotFormed {
+                auv: worst.0,
+                error: worst.1,
+                ticks,
+                progress,
+            };
+            self.record_event(Phase::Stalled, true, reason);
+        }
     }
 }

@@ -257,6 +257,18 @@ pub enum Reason {
         /// The failed tries.
         tries: u32,
     },
+    /// The shape did not form: the AUVs' summed tracking error did not fall by `progress` over
+    /// `ticks` (the run ends `stalled`).
+    NotFormed {
+        /// The AUV farthest from its key point.
+        auv: usize,
+        /// Its distance to its key point, m.
+        error: f64,
+        /// The ticks watched.
+        ticks: u64,
+        /// The progress asked for, m.
+        progress: f64,
+    },
     /// An AUV's detour is over (a note).
     DetourDone {
         /// The AUV.
@@ -332,7 +344,7 @@ pub enum Reason {
 
 impl Reason {
     /// Every kind, as [`Reason::kind`] names them (a test checks each reason's kind is here).
-    pub const KINDS: [&'static str; 26] = [
+    pub const KINDS: [&'static str; 27] = [
         "start",
         "converged",
         "collapse",
@@ -351,6 +363,7 @@ impl Reason {
         "no_detour",
         "key_points_moved",
         "left_behind",
+        "not_formed",
         "detour_done",
         "wait",
         "wait_over",
@@ -382,6 +395,7 @@ impl Reason {
             Reason::NoDetour { .. } => "no_detour",
             Reason::KeyPointsMoved { .. } => "key_points_moved",
             Reason::LeftBehind { .. } => "left_behind",
+            Reason::NotFormed { .. } => "not_formed",
             Reason::DetourDone { .. } => "detour_done",
             Reason::Wait { .. } => "wait",
             Reason::WaitOver => "wait_over",
@@ -558,6 +572,12 @@ mod tests {
                 auv: 3,
                 error: 20.0,
                 tries: 3,
+            },
+            Reason::NotFormed {
+                auv: 3,
+                error: 0.3,
+                ticks: 3000,
+                progress: 0.5,
             },
             Reason::DetourDone { auv: 3, error: 1.0 },
             Reason::Wait {

@@ -252,6 +252,15 @@ impl fmt::Display for Reason {
                 f,
                 "AUV {auv} cannot reach its key point at the goal: {tries} tries in a row brought it no closer ({error:.1} m away)"
             ),
+            Reason::NotFormed {
+                auv,
+                error,
+                ticks,
+                progress,
+            } => write!(
+                f,
+                "the shape did not form: the AUVs' summed distance to their key points fell by less than {progress} m over {ticks} ticks (the farthest, AUV {auv}, {error:.2} m from its key point)"
+            ),
             Reason::DetourDone { auv, error } => {
                 write!(f, "AUV {auv} back with the formation ({error:.1} m from its key point)")
             }
