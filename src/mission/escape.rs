@@ -300,31 +300,6 @@ impl World {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_window_reports_the_distance_a_window_ago() {
-        let p = Params {
-            stall_window: 10,
-            ..Params::default()
-        };
-        // A window begun at any tick, 7 here (no multiple of its length): each push once full
-        // returns the distance exactly a window before it.
-        let mut g = Guidance::new(&p, 4);
-        let rho = |t: u64| 100.0 - t as f64;
-        for t in 7..17u64 {
-            assert_eq!(g.push(10, rho(t)), None);
-        }
-        for t in 17..60u64 {
-            assert_eq!(g.push(10, rho(t)), Some((rho(t - 10), 0.0)), "tick {t}");
-        }
-        g.restart_window(10);
-        assert_eq!(g.push(10, 88.0), None);
-    }
-}
-
 impl World {
     /// The forming watch: the leader holds while the shape forms, so the progress watched is the
     /// AUVs' own, the sum of their tracking errors. Without a fall of `stall_progress` in
@@ -358,5 +333,30 @@ impl World {
             };
             self.record_event(Phase::Stalled, true, reason);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_window_reports_the_distance_a_window_ago() {
+        let p = Params {
+            stall_window: 10,
+            ..Params::default()
+        };
+        // A window begun at any tick, 7 here (no multiple of its length): each push once full
+        // returns the distance exactly a window before it.
+        let mut g = Guidance::new(&p, 4);
+        let rho = |t: u64| 100.0 - t as f64;
+        for t in 7..17u64 {
+            assert_eq!(g.push(10, rho(t)), None);
+        }
+        for t in 17..60u64 {
+            assert_eq!(g.push(10, rho(t)), Some((rho(t - 10), 0.0)), "tick {t}");
+        }
+        g.restart_window(10);
+        assert_eq!(g.push(10, 88.0), None);
     }
 }

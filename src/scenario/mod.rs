@@ -544,6 +544,25 @@ fn inside(field: &str, p: Vec2, b: &Bounds) -> Result<(), Error> {
     ))
 }
 
+/// A pair of `points` nearer each other than `apart` (the lower index first), with their distance:
+/// a sweep along x, so thousands of points cost a sort, not every pair.
+pub(crate) fn overlapping(points: &[Vec2], apart: f64) -> Option<(usize, usize, f64)> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by(|&a, &b| points[a].x.total_cmp(&points[b].x).then(a.cmp(&b)));
+    for (n, &a) in order.iter().enumerate() {
+        for &b in order[n + 1..]
+            .iter()
+            .take_while(|&&b| points[b].x - points[a].x < apart)
+        {
+            let d = points[a].distance(points[b]);
+            if d < apart {
+                return Some((a.min(b), a.max(b), d));
+            }
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -582,23 +601,4 @@ mod tests {
         let e = s.validate().unwrap_err();
         assert_eq!(e.field.as_deref(), Some("obstacles[2].radius"));
     }
-}
-
-/// A pair of `points` nearer each other than `apart` (the lower index first), with their distance:
-/// a sweep along x, so thousands of points cost a sort, not every pair.
-pub(crate) fn overlapping(points: &[Vec2], apart: f64) -> Option<(usize, usize, f64)> {
-    let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by(|&a, &b| points[a].x.total_cmp(&points[b].x).then(a.cmp(&b)));
-    for (n, &a) in order.iter().enumerate() {
-        for &b in order[n + 1..]
-            .iter()
-            .take_while(|&&b| points[b].x - points[a].x < apart)
-        {
-            let d = points[a].distance(points[b]);
-            if d < apart {
-                return Some((a.min(b), a.max(b), d));
-            }
-        }
-    }
-    None
 }
