@@ -494,3 +494,49 @@ fn a_shape_that_cannot_form_ends_stalled_naming_the_auv() {
         assert_eq!(w.collisions() + w.auv_contacts(), 0);
     }
 }
+
+/// An obstacle over much of the start box: the box grows until its free water holds the AUVs, and
+/// none starts touching another or the obstacle. Random covers (a rectangle over a side of the
+/// box, the leader's start clear) and swarms in the sandbox.
+#[test]
+fn a_start_box_an_obstacle_covers_grows_until_its_free_water_holds_them() {
+    let mut rng = shoal::rng::SimRng::new(8);
+    let mut grew = 0;
+    for case in 0..40 {
+        let mut s = shoal::preset("sandbox").unwrap();
+        let (c, h) = (s.start.area_center, s.start.area_half);
+        // Over the box's back part, from its back edge to short of the leader's start.
+        let reach = rng.range(0.3, 0.9) * (s.start.leader.x - 1.5 - (c.x - h.x));
+        s.obstacles.push(Obstacle::Rectangle {
+            center: Vec2::new(c.x - h.x + 0.5 * reach - 1.0, c.y),
+            size: Vec2::new(reach + 2.0, rng.range(2.0, 4.0) * h.y),
+            angle: 0.0,
+        });
+        s.agents = 10 + (rng.uniform() * 150.0) as usize;
+        if s.validate().is_err() {
+            continue;
+        }
+        let w = World::new(s).unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let start = w.events().iter().find_map(|e| match e.reason {
+            Reason::Start { box_grown, .. } => Some(box_grown),
+            _ => None,
+        });
+        grew += usize::from(start.expect("a start event").is_some());
+        let r = w.params().auv_radius;
+        let x = w.positions();
+        let body = w.obstacles().last().unwrap().body();
+        for (i, p) in x.iter().enumerate() {
+            assert!(
+                body.distance(*p) >= r,
+                "case {case}: AUV {i} in the obstacle"
+            );
+            for q in &x[i + 1..] {
+                assert!(
+                    p.distance(*q) > 2.0 * r,
+                    "case {case}: two hulls touch at the start"
+                );
+            }
+        }
+    }
+    assert!(grew >= 20, "only {grew} boxes grew");
+}

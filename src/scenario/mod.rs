@@ -216,28 +216,42 @@ impl Scenario {
     }
 
     /// The start box grown, when it is too small for its AUVs, to give each at least a square of
-    /// side [`START_CELL_RADII`]·r_auv, so a large swarm does not start piled on itself: 10,000 AUVs
-    /// need 22,500 m², more than the paper's 100 × 60 m, and crammed into less they would overlap
-    /// from the first tick and never move. It grows away from the goal (its side towards the goal
-    /// stays, so the swarm does not start among the obstacles ahead, or past them), keeping its
-    /// proportions (each side at least one AUV's square, so a point or a line of starts for two or
-    /// more AUVs, where their hulls would start inside each other, becomes a box), and the world
-    /// grows to hold it (the obstacles and the goal stay where they are). A single AUV's box stays.
+    /// side [`START_CELL_RADII`]·r_auv of free water (clear of the obstacles by two hulls, as a
+    /// random start must be), so a large swarm does not start piled on itself: 10,000 AUVs need
+    /// 22,500 m², more than the paper's 100 × 60 m, and crammed into less (or into the strip an
+    /// obstacle over the box leaves) they would overlap from the first tick. It grows away from the
+    /// goal (its side towards the goal stays, so the swarm does not start among the obstacles ahead,
+    /// or past them), keeping its proportions (each side at least one AUV's square, so a point or a
+    /// line of starts for two or more AUVs becomes a box), and the world grows to hold it (the
+    /// obstacles and the goal stay where they are). A single AUV's box stays.
     fn grow_start_box(&mut self) {
-        let cell = START_CELL_RADII * self.params.auv_radius;
-        let h0 = self.start.area_half;
-        let have = 4.0 * h0.x * h0.y;
-        let need = self.agents as f64 * cell * cell;
-        // (A box written out and read back holds what it held: its last bit is no reason to grow.)
-        if self.agents < 2 || need <= have * (1.0 + 1e-9) {
+        if self.agents < 2 {
             return;
         }
-        // A side thinner than one AUV's square is made that wide first (a sliver of a box is a line
-        // of starts), then both grow in proportion.
-        let h1 = h0.max(Vec2::splat(0.5 * cell));
-        let h = h1 * libm::sqrt((need / (4.0 * h1.x * h1.y)).max(1.0));
+        let cell = START_CELL_RADII * self.params.auv_radius;
+        let need = self.agents as f64 * cell * cell;
+        let prepared: Vec<Prepared> = self.obstacles.iter().map(Prepared::new).collect();
+        let clear = 2.0 * self.params.auv_radius;
+        let (c0, h0) = (self.start.area_center, self.start.area_half);
         let u = Vec2::from_heading(self.initial_heading());
-        let c = self.start.area_center - (h - h0) * u;
+        let (mut c, mut h) = (c0, h0);
+        // A few rounds: a box grown past an obstacle over it has more of its area free.
+        for _ in 0..4 {
+            let free = free_fraction(&prepared, c, h, clear);
+            // (A box written out and read back holds what it held: its last bit is no reason to
+            // grow.)
+            if need <= 4.0 * h.x * h.y * free * (1.0 + 1e-9) {
+                break;
+            }
+            // A side thinner than one AUV's square is made that wide first (a sliver of a box is
+            // a line of starts), then both grow in proportion.
+            let h1 = h.max(Vec2::splat(0.5 * cell));
+            h = h1 * libm::sqrt((need / (4.0 * h1.x * h1.y * free.max(1.0 / 64.0))).max(1.0));
+            c = c0 - (h - h0) * u;
+        }
+        if h == h0 {
+            return;
+        }
         self.bounds.min = self.bounds.min.min(c - h);
         self.bounds.max = self.bounds.max.max(c + h);
         self.start.area_half = h;
@@ -561,6 +575,26 @@ pub(crate) fn overlapping(points: &[Vec2], apart: f64) -> Option<(usize, usize, 
         }
     }
     None
+}
+
+/// The fraction of the box (centre `c`, half-size `h`) whose points are at least `clear` from
+/// every obstacle, from an 8 × 8 grid of the cells' centres (1 for a box of no area whose centre is
+/// clear, and for no obstacles).
+fn free_fraction(obstacles: &[Prepared], c: Vec2, h: Vec2, clear: f64) -> f64 {
+    if obstacles.is_empty() {
+        return 1.0;
+    }
+    const K: usize = 8;
+    let free = (0..K * K)
+        .filter(|k| {
+            let f = |i: usize| (2.0 * i as f64 + 1.0) / K as f64 - 1.0;
+            let q = c + Vec2::new(f(k % K) * h.x, f(k / K) * h.y);
+            obstacles
+                .iter()
+                .all(|o| o.distance_lower_bound(q) >= clear || o.distance(q) >= clear)
+        })
+        .count();
+    free as f64 / (K * K) as f64
 }
 
 #[cfg(test)]
