@@ -151,6 +151,7 @@ pub fn random_world_with(seed: u64) -> (Scenario, Layout) {
             min: Vec2::ZERO,
             max: Vec2::new(w, h),
         },
+        drawn: None,
         params,
         current: None,
         motions: Vec::new(),

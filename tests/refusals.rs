@@ -300,3 +300,21 @@ fn a_custom_shape_with_key_points_too_close_is_refused() {
         "the run stays"
     );
 }
+
+/// The world as drawn (`drawn`, kept when the world grew) must be a rectangle inside `bounds`.
+#[test]
+fn a_drawn_world_outside_its_bounds_is_refused() {
+    for drawn in [
+        json!({"min": [-10.0, 0.0], "max": [100.0, 60.0]}),
+        json!({"min": [0.0, 0.0], "max": [100.0, 70.0]}),
+        json!({"min": [50.0, 0.0], "max": [40.0, 60.0]}),
+    ] {
+        let mut v = paper();
+        v["drawn"] = drawn;
+        let e = refuse(&v);
+        assert_eq!(e.field.as_deref(), Some("drawn"), "{e}");
+    }
+    let mut v = paper();
+    v["drawn"] = json!({"min": [10.0, 10.0], "max": [90.0, 50.0]});
+    assert!(Scenario::from_json(&v.to_string()).is_ok());
+}

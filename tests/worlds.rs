@@ -540,3 +540,56 @@ fn a_start_box_an_obstacle_covers_grows_until_its_free_water_holds_them() {
     }
     assert!(grew >= 20, "only {grew} boxes grew");
 }
+
+/// A wall drawn from edge to edge across a world that grows to hold its AUVs: the grown water
+/// does not open a way round the wall's ends. Narrow gaps end `unreachable` at once, naming the
+/// gap, whatever N; a gap the line fits is no reason to stop; the file written out and read back
+/// (it keeps the world as drawn) gives the same verdict.
+#[test]
+fn a_wall_across_a_grown_world_still_closes_it() {
+    let mut rng = shoal::rng::SimRng::new(12);
+    for case in 0..24 {
+        let mut s = shoal::preset("sandbox").unwrap();
+        let (x, y) = (rng.range(35.0, 70.0), rng.range(15.0, 45.0));
+        let gap = [0.3, 0.8, 1.2, 3.0][case % 4];
+        let (h0, h1) = (y - 0.5 * gap, 60.0 - y - 0.5 * gap);
+        s.obstacles = vec![
+            Obstacle::Rectangle {
+                center: Vec2::new(x, 0.5 * h0),
+                size: Vec2::new(2.0, h0),
+                angle: 0.0,
+            },
+            Obstacle::Rectangle {
+                center: Vec2::new(x, 60.0 - 0.5 * h1),
+                size: Vec2::new(2.0, h1),
+                angle: 0.0,
+            },
+        ];
+        s.set_agents(30 + (rng.uniform() * 400.0) as usize);
+        assert!(s.drawn.is_some(), "case {case}: the world grew");
+        let back = shoal::Scenario::from_json(&s.to_json()).unwrap();
+        for s in [s, back] {
+            let mut w = World::new(s).unwrap();
+            let mut st = Stepper::new();
+            while w.tick() < 3 && !w.phase().is_final() {
+                st.step(&mut w);
+            }
+            let closed = gap < 2.0 * (w.params().auv_radius + w.params().route_margin);
+            assert_eq!(
+                w.outcome() == Outcome::Unreachable,
+                closed,
+                "case {case}: gap {gap} m"
+            );
+            if closed {
+                let Reason::Unreachable { gap: named, .. } = w.events().last().unwrap().reason
+                else {
+                    panic!("case {case}");
+                };
+                assert!(
+                    (named - gap).abs() < 0.3,
+                    "case {case}: named {named}, drawn {gap}"
+                );
+            }
+        }
+    }
+}

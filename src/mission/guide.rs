@@ -24,7 +24,7 @@ use super::obstacles::Slot;
 use super::step::Stepper;
 use super::world::World;
 use super::{Phase, Reason, Trigger};
-use crate::geometry::Vec2;
+use crate::geometry::{Bounds, Vec2};
 use crate::route::{self, widest_gap, NoRoute};
 
 /// A detour corner counts as reached within this, m, once the next one is in sight.
@@ -96,7 +96,7 @@ impl World {
                 g.route = corners;
                 g.route.clear();
                 g.sub_goal = None;
-                self.end_if_unreachable(st)
+                self.end_if_unreachable(st, self.setup.bounds)
             }
             Err(NoRoute::TooLarge) => {
                 g.route = corners;
@@ -109,15 +109,15 @@ impl World {
     /// Ends the run `unreachable` when there is no route for the line from the start either (the
     /// field may have pushed the leader into a pocket that a route from the start avoids), naming the
     /// widest way's narrowest gap. Returns whether it did.
-    fn end_if_unreachable(&mut self, st: &mut Stepper) -> bool {
-        if self.probe(st, self.setup.start.leader) != Err(NoRoute::Blocked) {
+    fn end_if_unreachable(&mut self, st: &mut Stepper, bounds: Bounds) -> bool {
+        if self.probe(st, self.setup.start.leader, bounds) != Err(NoRoute::Blocked) {
             return false;
         }
         let need = self.line_need();
         let (from, to) = (self.formation.leader_key, self.setup.goal);
         let h = (0.25 * need).max(0.1);
-        let gap = widest_gap(&self.slots, self.setup.bounds, from, to, h)
-            .unwrap_or_else(|| route::Gap::none(from));
+        let gap =
+            widest_gap(&self.slots, bounds, from, to, h).unwrap_or_else(|| route::Gap::none(from));
         let reason = Reason::Unreachable {
             need: 2.0 * need,
             gap: 2.0 * gap.half.max(0.0),
@@ -136,13 +136,29 @@ impl World {
         if !std::mem::take(&mut self.guidance.check) || self.phase.is_final() {
             return;
         }
-        if self.probe(st, self.formation.leader_key) == Err(NoRoute::Blocked) {
-            self.end_if_unreachable(st);
+        let from = self.formation.leader_key;
+        let grown = self.setup.bounds;
+        if self.probe(st, from, grown) == Err(NoRoute::Blocked) {
+            self.end_if_unreachable(st, grown);
+            return;
+        }
+        // A world grown to hold the AUVs: a way must exist within the world as drawn too, or the
+        // grown water would take the line round the end of a wall drawn from edge to edge (while
+        // the leader, its start and the goal are in the drawn world: edits may use the rest).
+        let s = &self.setup;
+        if let Some(d) = s.drawn.filter(|d| {
+            [from, s.start.leader, s.goal]
+                .iter()
+                .all(|q| d.contains(*q))
+        }) {
+            if self.probe(st, from, d) == Err(NoRoute::Blocked) {
+                self.end_if_unreachable(st, d);
+            }
         }
     }
 
     /// Whether a route for the line exists from `from` to the goal (planned, not followed).
-    fn probe(&mut self, st: &mut Stepper, from: Vec2) -> Result<(), NoRoute> {
+    fn probe(&mut self, st: &mut Stepper, from: Vec2, bounds: Bounds) -> Result<(), NoRoute> {
         let need = self.line_need();
         let mut scratch = std::mem::take(&mut self.guidance.route_check);
         // Moving obstacles pass, and failed AUVs are not the world's: whether a way exists is a
@@ -155,7 +171,7 @@ impl World {
         let plan = plan_or_tight(
             &mut st.planner,
             &still,
-            self.setup.bounds,
+            bounds,
             (from, self.setup.goal),
             need,
             &mut scratch,

@@ -124,6 +124,11 @@ pub struct Scenario {
     pub obstacles: Vec<Obstacle>,
     /// The world rectangle (drawing, and where obstacles and the goal may be placed).
     pub bounds: Bounds,
+    /// The world as drawn, when it grew to hold the AUVs ([`Scenario::fit`]): the edge its
+    /// obstacles were drawn against, so a wall drawn from edge to edge still closes the way (the
+    /// route's check asks for a way within it too).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drawn: Option<Bounds>,
     /// Every parameter; omitted ones take their defaults.
     #[serde(default)]
     pub params: Params,
@@ -185,10 +190,14 @@ impl Scenario {
     /// ([`Scenario::grow_for_formation`]). Every run starts from a scenario fitted so
     /// ([`crate::mission::World::new`]); a scenario that fits is left as it is (the presets all fit).
     pub fn fit(&mut self) {
+        let before = self.bounds;
         if self.start.positions.is_none() {
             self.grow_start_box();
         }
         self.grow_for_formation();
+        if self.bounds != before && self.drawn.is_none() {
+            self.drawn = Some(before);
+        }
     }
 
     /// The world grown (never shrunk) to hold the formation at the start (as it heads there) and at
@@ -295,6 +304,19 @@ impl Scenario {
                 "bounds",
                 "max must be above and to the right of min",
             ));
+        }
+        if let Some(d) = &self.drawn {
+            check_point("drawn.min", d.min)?;
+            check_point("drawn.max", d.max)?;
+            if !(d.max.x > d.min.x && d.max.y > d.min.y)
+                || b.min.min(d.min) != b.min
+                || b.max.max(d.max) != b.max
+            {
+                return Err(Error::field(
+                    "drawn",
+                    "must be a rectangle inside bounds (the world as drawn, before it grew)",
+                ));
+            }
         }
         check_point("goal", self.goal)?;
         check_point("start.leader", self.start.leader)?;

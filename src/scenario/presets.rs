@@ -54,6 +54,7 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
                 min: bounds.0,
                 max: bounds.1,
             },
+            drawn: None,
             params: params.clone(),
             current: None,
             motions: Vec::new(),
