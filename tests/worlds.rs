@@ -593,3 +593,46 @@ fn a_wall_across_a_grown_world_still_closes_it() {
         }
     }
 }
+
+/// A run cut short by `max_ticks` names its unfinished AUVs, the farthest first, with their
+/// distances, as the errors stand; one whose AUVs are all within eps says so.
+#[test]
+fn a_timeout_names_the_unfinished_auvs_and_how_far() {
+    let mut rng = shoal::rng::SimRng::new(3);
+    for case in 0..20 {
+        let mut s = shoal::preset("sandbox").unwrap();
+        s.set_agents(2 + (rng.uniform() * 60.0) as usize);
+        s.params.max_ticks = 5 + (rng.uniform() * 400.0) as u32;
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        assert_eq!(w.outcome(), Outcome::Timeout, "case {case}");
+        let Reason::Timeout {
+            behind,
+            farthest,
+            eps,
+            ..
+        } = &w.events().last().unwrap().reason
+        else {
+            panic!("case {case}: {}", w.events().last().unwrap().why());
+        };
+        let e = w.errors();
+        assert_eq!(
+            *behind,
+            e.iter().filter(|x| **x >= *eps).count(),
+            "case {case}"
+        );
+        assert_eq!(farthest.len(), (*behind).min(shoal::mission::TIMEOUT_NAMES));
+        for (k, &(i, d)) in farthest.iter().enumerate() {
+            assert_eq!(d, e[i], "case {case}");
+            assert!(
+                k == 0 || d <= farthest[k - 1].1,
+                "case {case}: farthest first"
+            );
+        }
+        let why = w.events().last().unwrap().why();
+        assert!(
+            behind == &0 || why.contains(&format!("AUV {}", farthest[0].0)),
+            "{why}"
+        );
+    }
+}

@@ -319,7 +319,9 @@ impl World {
             }
         }
         let g = &mut self.guidance;
-        if total < g.form_best - progress || !g.form_best.is_finite() {
+        // Every AUV within eps is formed, waiting out the K ticks: progress enough.
+        let formed = worst.1 < self.setup.params.eps();
+        if formed || total < g.form_best - progress || !g.form_best.is_finite() {
             (g.form_best, g.form_since) = (total, self.tick);
             return;
         }

@@ -55,7 +55,7 @@ mod world;
 
 pub use edit::Edit;
 pub use obstacles::Slot;
-pub use reason::{Corridor, Progress, Reason, Stall, Trigger};
+pub use reason::{Corridor, Progress, Reason, Stall, Trigger, TIMEOUT_NAMES};
 pub(crate) use step::fnv;
 pub use step::Stepper;
 pub(crate) use world::FNV_OFFSET;

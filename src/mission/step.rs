@@ -290,21 +290,23 @@ fn hold_count(held: &mut Vec<u16>, guard: &Separation, n: usize) {
 }
 
 impl World {
-    /// What a run that reached `max_ticks` left unfinished.
+    /// What a run that reached `max_ticks` left unfinished: the AUVs farther than eps from their
+    /// key points, the farthest first (ties by index).
     fn unfinished(&self) -> super::Reason {
         let eps = self.params().eps();
-        let e = &self.swarm.errors;
-        let worst = e
-            .iter()
-            .copied()
-            .enumerate()
-            .fold((0, 0.0), |a, (i, x)| if x > a.1 { (i, x) } else { a });
+        let mut behind: Vec<(usize, f64)> = (self.swarm.errors.iter().copied().enumerate())
+            .filter(|&(i, x)| x >= eps && !self.has_failed(i))
+            .collect();
+        let count = behind.len();
+        behind.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        behind.truncate(super::reason::TIMEOUT_NAMES);
         super::Reason::Timeout {
             max_ticks: self.params().max_ticks,
             goal_distance: self.formation.leader_key.distance(self.setup.goal),
-            behind: e.iter().filter(|x| **x >= eps).count(),
-            worst,
+            behind: count,
+            farthest: behind,
             eps,
+            converge_ticks: self.params().converge_ticks,
         }
     }
 

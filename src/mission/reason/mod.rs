@@ -66,6 +66,9 @@ pub struct Stall {
     pub at: Vec2,
 }
 
+/// The most unfinished AUVs a timeout names.
+pub const TIMEOUT_NAMES: usize = 8;
+
 /// Why an event happened.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -177,10 +180,13 @@ pub enum Reason {
         goal_distance: f64,
         /// AUVs farther than eps from their key points.
         behind: usize,
-        /// The farthest of them (index), and its error, m.
-        worst: (usize, f64),
+        /// The farthest of them (index, and its error, m), farthest first, at most
+        /// [`TIMEOUT_NAMES`].
+        farthest: Vec<(usize, f64)>,
         /// eps, m.
         eps: f64,
+        /// K, the ticks every error must stay below eps for.
+        converge_ticks: u32,
     },
     /// The leader takes a route planned for the line (a note).
     Route {
@@ -590,8 +596,9 @@ mod tests {
                 max_ticks: 100,
                 goal_distance: 3.0,
                 behind: 1,
-                worst: (2, 0.5),
+                farthest: vec![(2, 0.5), (0, 0.3)],
                 eps: 0.2,
+                converge_ticks: 10,
             },
         ];
         let mut kinds = std::collections::BTreeSet::new();

@@ -167,13 +167,29 @@ impl fmt::Display for Reason {
                 max_ticks,
                 goal_distance,
                 behind,
-                worst,
+                farthest,
                 eps,
-            } => write!(
-                f,
-                "{max_ticks} ticks without arriving: leader key point {goal_distance:.1} m from the goal; {behind} AUVs farther than eps = {eps:.2} m from their key points (the farthest, AUV {}, {:.2} m)",
-                worst.0, worst.1
-            ),
+                converge_ticks,
+            } => {
+                write!(
+                    f,
+                    "{max_ticks} ticks without arriving: leader key point {goal_distance:.1} m from the goal; "
+                )?;
+                if farthest.is_empty() {
+                    return write!(
+                        f,
+                        "every AUV within eps = {eps:.2} m of its key point (arrival asks for that, with the leader at the goal, for {converge_ticks} ticks in a row)"
+                    );
+                }
+                write!(f, "{behind} AUVs farther than eps = {eps:.2} m from their key points:")?;
+                for (k, (i, e)) in farthest.iter().enumerate() {
+                    write!(f, "{} AUV {i} {e:.2} m", if k == 0 { "" } else { "," })?;
+                }
+                if *behind > farthest.len() {
+                    write!(f, " and {} more", behind - farthest.len())?;
+                }
+                Ok(())
+            }
             Reason::Route {
                 trigger,
                 corners,
