@@ -302,26 +302,30 @@ impl World {
 
 impl World {
     /// The forming watch: the leader holds while the shape forms, so the progress watched is the
-    /// AUVs' own, the sum of their tracking errors. Without a fall of `stall_progress` in
-    /// [`FORMING_WINDOWS`] stall windows the run ends `stalled`, naming the AUV farthest from its
-    /// key point (a shape that cannot form does not burn the tick budget).
+    /// AUVs' own, the sum of their tracking errors. Without a fall of `stall_progress` for each AUV
+    /// not yet within eps in [`FORMING_WINDOWS`] stall windows, the run ends `stalled`, naming the
+    /// AUV farthest from its key point (a shape that cannot form does not burn the tick budget).
     fn forming_watch(&mut self) {
         let p = &self.setup.params;
         let (window, progress) = (p.stall_window as u64, p.stall_progress);
-        let (mut total, mut worst) = (0.0, (0, 0.0));
+        let eps = p.eps();
+        let (mut total, mut worst, mut behind) = (0.0, (0, 0.0), 0usize);
         for (i, &e) in self.swarm.errors.iter().enumerate() {
             if self.swarm.failed.get(i).copied().unwrap_or(false) {
                 continue;
             }
             total += e;
+            behind += usize::from(e >= eps);
             if e > worst.1 {
                 worst = (i, e);
             }
         }
         let g = &mut self.guidance;
-        // Every AUV within eps is formed, waiting out the K ticks: progress enough.
-        let formed = worst.1 < self.setup.params.eps();
-        if formed || total < g.form_best - progress || !g.form_best.is_finite() {
+        // Progress is `stall_progress` for each AUV not yet within eps (the jitter of hundreds of
+        // AUVs held in a jam sums to more than one AUV's progress); every AUV within eps is formed,
+        // waiting out the K ticks.
+        let fell = total < g.form_best - progress * behind.max(1) as f64;
+        if behind == 0 || fell || !g.form_best.is_finite() {
             (g.form_best, g.form_since) = (total, self.tick);
             return;
         }
@@ -331,7 +335,7 @@ impl World {
                 auv: worst.0,
                 error: worst.1,
                 ticks,
-                progress,
+                progress: progress * behind as f64,
             };
             self.record_event(Phase::Stalled, true, reason);
         }

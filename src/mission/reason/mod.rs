@@ -272,7 +272,7 @@ pub enum Reason {
         error: f64,
         /// The ticks watched.
         ticks: u64,
-        /// The progress asked for, m.
+        /// The fall asked for, m (`stall_progress` for each AUV not yet within eps).
         progress: f64,
     },
     /// An AUV's detour is over (a note).

@@ -275,7 +275,7 @@ impl fmt::Display for Reason {
                 progress,
             } => write!(
                 f,
-                "the shape did not form: the AUVs' summed distance to their key points fell by less than {progress} m over {ticks} ticks (the farthest, AUV {auv}, {error:.2} m from its key point)"
+                "the shape did not form: the AUVs' summed distance to their key points fell by less than {progress:.1} m (stall_progress for each AUV not yet within eps) over {ticks} ticks (the farthest, AUV {auv}, {error:.2} m from its key point)"
             ),
             Reason::DetourDone { auv, error } => {
                 write!(f, "AUV {auv} back with the formation ({error:.1} m from its key point)")
