@@ -230,8 +230,9 @@ impl Scenario {
     /// 22,500 m², more than the paper's 100 × 60 m, and crammed into less (or into the strip an
     /// obstacle over the box leaves) they would overlap from the first tick. It grows away from the
     /// goal (its side towards the goal stays, so the swarm does not start among the obstacles ahead,
-    /// or past them), keeping its proportions (each side at least one AUV's square, so a point or a
-    /// line of starts for two or more AUVs becomes a box), and the world grows to hold it (the
+    /// or past them): each side first at least one AUV's square (a point or a line of starts for two
+    /// or more AUVs becomes a box), the short side towards the long one, then both in proportion;
+    /// and the world grows to hold it (the
     /// obstacles and the goal stay where they are). A single AUV's box stays.
     fn grow_start_box(&mut self) {
         if self.agents < 2 {
@@ -245,7 +246,7 @@ impl Scenario {
         let u = Vec2::from_heading(self.initial_heading());
         let (mut c, mut h) = (c0, h0);
         // A few rounds: a box grown past an obstacle over it has more of its area free.
-        for _ in 0..4 {
+        for _ in 0..12 {
             let free = free_fraction(&prepared, c, h, clear);
             // (A box written out and read back holds what it held: its last bit is no reason to
             // grow.)
@@ -253,9 +254,18 @@ impl Scenario {
                 break;
             }
             // A side thinner than one AUV's square is made that wide first (a sliver of a box is
-            // a line of starts), then both grow in proportion.
+            // a line of starts), and the short side grows towards the long one (a sliver grown in
+            // proportion would be a strip a kilometre long), then both grow in proportion: at once
+            // in open water, at most twice a round where an obstacle covers part of the box (its
+            // free share changes as the box grows past it).
             let h1 = h.max(Vec2::splat(0.5 * cell));
-            h = h1 * libm::sqrt((need / (4.0 * h1.x * h1.y * free.max(1.0 / 64.0))).max(1.0));
+            let square = 0.5 * libm::sqrt(need / free.max(1.0 / 64.0));
+            let h2 = h1.max(Vec2::splat(square.min(h1.x.max(h1.y))));
+            let mut k = libm::sqrt((need / (4.0 * h2.x * h2.y * free.max(1.0 / 64.0))).max(1.0));
+            if free < 1.0 {
+                k = k.min(2.0);
+            }
+            h = h2 * k;
             c = c0 - (h - h0) * u;
         }
         if h == h0 {
