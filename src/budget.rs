@@ -141,8 +141,8 @@ mod tests {
         s.agents = k + 1;
         assert!(!Cost::of(&s).fits());
         // The benchmark world's spread swarm: 512 fit, under either tracker; 16,384 under PSO do not
-        // fit a frame (their drawing alone is estimated at 18 ms) but may be opened anyway, and
-        // with 256 obstacles they are bearable no more.
+        // fit a frame (their drawing alone is over it) but may be opened anyway, and with 256
+        // obstacles they are bearable no more.
         let mut b = crate::scenario::bench_scenario(512, 2).unwrap();
         assert!(Cost::of(&b).fits(), "{:?}", Cost::of(&b));
         b.tracker = Tracker::Som;

@@ -165,8 +165,16 @@ impl World {
         let moving = self.slots.iter().any(|o| o.body().moved != Vec2::ZERO);
         let p = &self.setup.params;
         let f = &mut self.formation;
+        // (Worked out only when used: kept points cost no bisection.)
+        let need_of = || {
+            if settling {
+                key_clearance(p)
+            } else {
+                p.auv_radius + p.route_margin
+            }
+        };
         let leader_moved = if self.phase == super::Phase::Forming {
-            hold_clear(f, &self.slots, &self.setup.bounds, p)
+            hold_clear(f, &self.slots, &self.setup.bounds, p.auv_radius, need_of())
         } else {
             None
         };
@@ -183,11 +191,7 @@ impl World {
             }
             return;
         }
-        let need = if settling {
-            key_clearance(p)
-        } else {
-            p.auv_radius + p.route_margin
-        };
+        let need = need_of();
         let live = f.live;
         // Room for every key point at once, so a steady-state step never grows it.
         moved.reserve(live);
@@ -269,15 +273,17 @@ impl World {
 /// The leader holding at its start while the formation forms: a start nearer an obstacle than the
 /// settling clearance would keep the leader's own AUV off its key point (its repulsion outweighs the
 /// pull), so the leader key point, and the formation's frame with it, moves out along the
-/// obstacle's normal (inside the world by a hull). The obstacle that moved it, if one did.
+/// obstacle's normal to `need`, the settling clearance (inside the world by a `hull`). The
+/// obstacle that moved it, if one did.
 fn hold_clear(
     f: &mut super::formation::Formation,
     slots: &[Slot],
     bounds: &crate::geometry::Bounds,
-    p: &Params,
+    hull: f64,
+    need: f64,
 ) -> Option<usize> {
-    let (q, j) = push_out(slots, f.leader_key, key_clearance(p));
-    let q = bounds.shrunk(p.auv_radius).clamp(q);
+    let (q, j) = push_out(slots, f.leader_key, need);
+    let q = bounds.shrunk(hull).clamp(q);
     let d = q - f.leader_key;
     if j.is_none() || d == Vec2::ZERO {
         return None;

@@ -311,7 +311,7 @@ impl World {
         let eps = p.eps();
         let (mut total, mut worst, mut behind) = (0.0, (0, 0.0), 0usize);
         for (i, &e) in self.swarm.errors.iter().enumerate() {
-            if self.swarm.failed.get(i).copied().unwrap_or(false) {
+            if self.has_failed(i) {
                 continue;
             }
             total += e;

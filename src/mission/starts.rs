@@ -52,10 +52,7 @@ pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> V
             } else {
                 apart
             };
-            let clear = slots.iter().all(|o| {
-                let b = o.body();
-                b.distance_lower_bound(cand) >= 2.0 * r || b.distance(cand) >= 2.0 * r
-            });
+            let clear = slots.iter().all(|o| o.body().clear_by(cand, 2.0 * r));
             if near >= apart && clear {
                 best = Some((cand, true, near));
                 break;

@@ -124,6 +124,13 @@ impl Prepared {
         q.distance_squared(self.center) <= r * r
     }
 
+    /// Whether `q` is at least `by` from the obstacle (the bounding circle first, the exact
+    /// distance only when it cannot tell).
+    #[inline]
+    pub fn clear_by(&self, q: Vec2, by: f64) -> bool {
+        self.distance_lower_bound(q) >= by || self.distance(q) >= by
+    }
+
     /// A lower bound of the signed distance, tighter than the bounding circle for elongated shapes:
     /// the distance to the shape's bounding box in its own frame (exact for circles).
     #[inline]

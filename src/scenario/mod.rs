@@ -184,11 +184,11 @@ impl Scenario {
     }
 
     /// The start box and the world grown (never shrunk) to hold the AUVs and their formation: a
-    /// start box too small for its AUVs grows (to give each a square of [`START_CELL_RADII`]·r_auv, away
-    /// from the goal, each side at least one such square), then the world grows to
-    /// hold the box and the formation at the start and at the goal
-    /// ([`Scenario::grow_for_formation`]). Every run starts from a scenario fitted so
-    /// ([`crate::mission::World::new`]); a scenario that fits is left as it is (the presets all fit).
+    /// start box too small for its AUVs grows (to give each a square of [`START_CELL_RADII`]·r_auv
+    /// of free water, away from the goal), then the world grows to hold the box and the formation
+    /// at the start and at the goal ([`Scenario::grow_for_formation`]), keeping the world as drawn
+    /// in `drawn`. Every run starts from a scenario fitted so ([`crate::mission::World::new`]); a
+    /// scenario that fits is left as it is (the presets all fit).
     pub fn fit(&mut self) {
         let before = self.bounds;
         if self.start.positions.is_none() {
@@ -232,8 +232,8 @@ impl Scenario {
     /// goal (its side towards the goal stays, so the swarm does not start among the obstacles ahead,
     /// or past them): each side first at least one AUV's square (a point or a line of starts for two
     /// or more AUVs becomes a box), the short side towards the long one, then both in proportion;
-    /// and the world grows to hold it (the
-    /// obstacles and the goal stay where they are). A single AUV's box stays.
+    /// and the world grows to hold it (the obstacles and the goal stay where they are). A single
+    /// AUV's box stays.
     fn grow_start_box(&mut self) {
         if self.agents < 2 {
             return;
@@ -492,10 +492,6 @@ impl Scenario {
         Ok(())
     }
 
-    /// The AUVs' starts: explicit ones outside every obstacle (by `r_auv`), or a start box with
-    /// room. The box is sampled on a 17 × 17 grid: when no sample is `2·r_auv` clear of every
-    /// obstacle (the random starts' own test) the box is refused, naming the obstacle over its
-    /// centre, instead of 64 vain tries per AUV.
     /// Custom key points (as many as there are AUVs, extended past the given ones by the lattice
     /// rule) no nearer each other than the guard keeps two hulls: two AUVs could not both settle
     /// on them, and the formation would never form.
@@ -520,13 +516,13 @@ impl Scenario {
         })
     }
 
+    /// The AUVs' starts: explicit ones outside every obstacle (by `r_auv`), or a start box with
+    /// room. The box is sampled on a 17 × 17 grid: when no sample is `2·r_auv` clear of every
+    /// obstacle (the random starts' own test) the box is refused, naming the obstacle over its
+    /// centre, instead of 64 vain tries per AUV.
     fn check_starts(&self, prepared: &[Prepared]) -> Result<(), Error> {
         let r = self.params.auv_radius;
-        let covering = |q: Vec2, by: f64| {
-            prepared
-                .iter()
-                .position(|o| o.distance_lower_bound(q) < by && o.distance(q) < by)
-        };
+        let covering = |q: Vec2, by: f64| prepared.iter().position(|o| !o.clear_by(q, by));
         if let Some(ps) = &self.start.positions {
             for (i, p) in ps.iter().enumerate() {
                 if let Some(j) = covering(*p, r) {
@@ -621,9 +617,7 @@ fn free_fraction(obstacles: &[Prepared], c: Vec2, h: Vec2, clear: f64) -> f64 {
         .filter(|k| {
             let f = |i: usize| (2.0 * i as f64 + 1.0) / K as f64 - 1.0;
             let q = c + Vec2::new(f(k % K) * h.x, f(k / K) * h.y);
-            obstacles
-                .iter()
-                .all(|o| o.distance_lower_bound(q) >= clear || o.distance(q) >= clear)
+            obstacles.iter().all(|o| o.clear_by(q, clear))
         })
         .count();
     free as f64 / (K * K) as f64
