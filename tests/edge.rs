@@ -194,3 +194,64 @@ fn key_points_moved_by_the_edge_stay_in_the_world_and_the_run_arrives() {
     assert!(ran >= 150, "only {ran} of 200 worlds could be built");
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }
+
+/// A wall drawn across the paper's world, each end at its edge or short of it by less than a hull,
+/// with one gap the line can pass; a swarm that grows the world past both ends. The old edge stays
+/// a wall beside the ends, so every AUV that crosses the wall's line crosses it in the gap, none
+/// round an end through the new water, and the run arrives without a contact.
+#[test]
+fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
+    let mut rng = SimRng::new(33);
+    // (Every shape but the line, whose hundreds trail back through the gap at the goal.)
+    let names: Vec<&str> = (shoal::formation::SHAPE_NAMES.iter().copied())
+        .filter(|n| *n != "line")
+        .collect();
+    for case in 0..8 {
+        let mut s = preset("paper").unwrap();
+        s.params = shoal::Params::default();
+        s.shape = shoal::formation::Shape::from_name(names[case % names.len()]).unwrap();
+        let (lo, hi) = (s.bounds.min.y, s.bounds.max.y);
+        let x = rng.range(45.0, 55.0);
+        let gap = rng.range(2.5, 6.0);
+        let at = rng.range(lo + 12.0, hi - 12.0);
+        let (a, b) = (lo + rng.range(0.0, 0.9), hi - rng.range(0.0, 0.9));
+        let side = |from: f64, to: f64| Obstacle::Rectangle {
+            center: Vec2::new(x, 0.5 * (from + to)),
+            size: Vec2::new(2.0, to - from),
+            angle: 0.0,
+        };
+        s.obstacles = vec![side(a, at - gap / 2.0), side(at + gap / 2.0, b)];
+        s.seed = case as u64 + 1;
+        s.set_agents(100 + (rng.uniform() * 500.0) as usize);
+        let what = format!(
+            "case {case}: {} × {}, wall at x {x:.1}, gap {gap:.2} m at y {at:.1}",
+            s.shape.name(),
+            s.agents
+        );
+        assert!(s.bounds.min.y < lo && s.bounds.max.y > hi, "{what}: grew");
+        assert_eq!(s.obstacles.len(), 4, "{what}: a wall beyond each end");
+        let mut w = World::new(s).unwrap();
+        let mut st = Stepper::new();
+        let mut last = w.positions().to_vec();
+        let (mut through, r) = (0, w.params().auv_radius);
+        while !w.is_done() {
+            st.step(&mut w);
+            for (i, q) in w.positions().iter().enumerate() {
+                if (last[i].x - x).signum() != (q.x - x).signum() {
+                    let y = 0.5 * (last[i].y + q.y);
+                    assert!(
+                        (y - at).abs() <= gap / 2.0 + r,
+                        "{what}: AUV {i} crossed at y {y:.1}, tick {}",
+                        w.tick()
+                    );
+                    through += 1;
+                }
+                last[i] = *q;
+            }
+        }
+        assert!(through > 0, "{what}: nobody crossed");
+        let end = w.events().last().unwrap().why();
+        assert_eq!(w.outcome(), Outcome::Arrived, "{what}: {end}");
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
+    }
+}

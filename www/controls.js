@@ -235,14 +235,15 @@ export function wire() {
   const agents = $('agents');
   $('agents-limit').textContent = `1–${app.LIMITS.agents}`;
   restartOn('agents', 'change', () => {
-    const size = () => { const b = JSON.parse(pg.scenarioCompact()).bounds; return [b.max[0] - b.min[0], b.max[1] - b.min[1]]; };
-    const [w0, h0] = size();
+    const size = () => { const s = JSON.parse(pg.scenarioCompact()); const b = s.bounds; return [b.max[0] - b.min[0], b.max[1] - b.min[1], s.obstacles.length]; };
+    const [w0, h0, n0] = size();
     pg.setAgents(agents.value);
-    const [w, h] = size();
+    const [w, h, n] = size();
+    const walls = n > n0 ? ` Its old edge stays a wall beside the obstacles at it (${n - n0} added), so a wall drawn to the edge still closes the way.` : '';
     // A swarm too large for the world gets a larger one (Scenario::set_agents): say so, or the
     // view's change of scale looks like a zoom.
     if (w !== w0 || h !== h0) {
-      queueMicrotask(() => say(`The world grew from ${w0.toFixed(0)} × ${h0.toFixed(0)} m to ${w.toFixed(0)} × ${h.toFixed(0)} m to hold ${agents.value.trim()} AUVs: each has a square of 3 hull radii to start in, and the formation fits at the start and, turned any way, at the goal (the edge is a wall); the obstacles and the goal stay where they were.`));
+      queueMicrotask(() => say(`The world grew from ${w0.toFixed(0)} × ${h0.toFixed(0)} m to ${w.toFixed(0)} × ${h.toFixed(0)} m to hold ${agents.value.trim()} AUVs: each has a square of 3 hull radii to start in, and the formation fits at the start and, turned any way, at the goal (the edge is a wall); the obstacles and the goal stay where they were.${walls}`));
     }
   }, 'agents');
   restartOn('tracker', 'change', () => pg.setTracker($('tracker').value));

@@ -138,22 +138,21 @@ impl World {
         }
         let from = self.formation.leader_key;
         let grown = self.setup.bounds;
-        if self.probe(st, from, grown) == Err(NoRoute::Blocked) {
-            self.end_if_unreachable(st, grown);
-            return;
-        }
         // A world grown to hold the AUVs: a way must exist within the world as drawn too, or the
-        // grown water would take the line round the end of a wall drawn from edge to edge (while
-        // the leader, its start and the goal are in the drawn world: edits may use the rest).
+        // grown water could take the line round the end of a wall drawn from edge to edge where
+        // no wall was kept beside it (while the leader, its start and the goal are in the drawn
+        // world: edits may use the rest). The gap is named from the world as drawn, whose grid is
+        // the finer.
         let s = &self.setup;
-        if let Some(d) = s.drawn.filter(|d| {
+        let drawn = s.drawn.filter(|d| {
             [from, s.start.leader, s.goal]
                 .iter()
                 .all(|q| d.contains(*q))
-        }) {
-            if self.probe(st, from, d) == Err(NoRoute::Blocked) {
-                self.end_if_unreachable(st, d);
-            }
+        });
+        let blocked =
+            |w: &mut Self, st: &mut Stepper, b| w.probe(st, from, b) == Err(NoRoute::Blocked);
+        if blocked(self, st, grown) || drawn.is_some_and(|d| blocked(self, st, d)) {
+            self.end_if_unreachable(st, drawn.unwrap_or(grown));
         }
     }
 

@@ -176,7 +176,7 @@ impl World {
         // them or for the formation at the start or at the goal, grow to hold them (the start event
         // says so).
         let (drawn, drawn_box) = (scenario.bounds, scenario.start.area_half);
-        scenario.fit();
+        let edge_walls = scenario.fit();
         let motions = std::mem::take(&mut scenario.motions);
         let mut slots: Vec<Slot> = std::mem::take(&mut scenario.obstacles)
             .into_iter()
@@ -256,6 +256,7 @@ impl World {
             world_grown: (w.setup.bounds != drawn).then_some((drawn, w.setup.bounds)),
             box_grown: (w.setup.start.area_half != drawn_box)
                 .then(|| (drawn_box * 2.0, w.setup.start.area_half * 2.0)),
+            edge_walls,
         };
         w.record_event(Phase::Forming, true, reason);
         Ok(w)

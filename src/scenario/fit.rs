@@ -1,26 +1,107 @@
 //! A scenario fitted to its AUVs ([`Scenario::fit`]): the start box grown to give each AUV room to
-//! start in, and the world grown to hold the box and the formation at the start and at the goal.
+//! start in, the world grown to hold the box and the formation at the start and at the goal, and
+//! the old edge kept as a wall where an obstacle stands at it.
 
-use super::{Scenario, START_CELL_RADII};
-use crate::geometry::{Planar, Vec2};
-use crate::obstacle::Prepared;
+use super::{Scenario, MAX_OBSTACLES, START_CELL_RADII};
+use crate::geometry::{Bounds, Planar, Vec2};
+use crate::obstacle::{Obstacle, Prepared};
 
 impl Scenario {
     /// The start box and the world grown (never shrunk) to hold the AUVs and their formation: a
     /// start box too small for its AUVs grows (to give each a square of [`START_CELL_RADII`]·r_auv
     /// of free water, away from the goal), then the world grows to hold the box and the formation
     /// at the start and at the goal ([`Scenario::grow_for_formation`]), keeping the world as drawn
-    /// in `drawn`. Every run starts from a scenario fitted so ([`crate::mission::World::new`]); a
-    /// scenario that fits is left as it is (the presets all fit).
-    pub fn fit(&mut self) {
+    /// in `drawn`, and its old edge a wall beside the obstacles that stand at it
+    /// ([`Scenario::keep_edge_walls`]). Every run starts from a scenario fitted so
+    /// ([`crate::mission::World::new`]); a scenario that fits is left as it is (the presets all
+    /// fit). Returns how many walls it added.
+    pub fn fit(&mut self) -> usize {
         let before = self.bounds;
         if self.start.positions.is_none() {
             self.grow_start_box();
         }
         self.grow_for_formation();
-        if self.bounds != before && self.drawn.is_none() {
+        if self.bounds == before {
+            return 0;
+        }
+        if self.drawn.is_none() {
             self.drawn = Some(before);
         }
+        self.keep_edge_walls(before)
+    }
+
+    /// Where the world grew past its old edge (`before`), the edge is kept as a wall beside each
+    /// still obstacle that stands within a line's width (2·(r_auv + route margin)) of it: a
+    /// rectangle from the old edge to the new one, as long as the obstacle is along the edge
+    /// (overlapping ones merged). So a wall drawn from edge to edge still closes the way, and a
+    /// gap between an obstacle and the edge stays as wide as it was drawn, for the route, the
+    /// leader's field and the guard alike, while the rest of the new water is open. A wall that
+    /// would come within two hulls of the start box, the AUVs' starts or the goal is left out (the
+    /// route's check still asks for a way within the world as drawn). Returns how many it added.
+    fn keep_edge_walls(&mut self, before: Bounds) -> usize {
+        let p = &self.params;
+        let near = 2.0 * (p.auv_radius + p.route_margin);
+        let keep_off = 2.0 * p.auv_radius;
+        let bodies: Vec<Prepared> = (self.obstacles.iter().enumerate())
+            .filter(|(j, _)| self.motions.iter().all(|m| m.obstacle != *j))
+            .map(|(_, o)| Prepared::new(o))
+            .collect();
+        let b = self.bounds;
+        let mut walls = Vec::new();
+        for (axis, out) in [(0, -1.0), (0, 1.0), (1, -1.0), (1, 1.0)] {
+            let (edge, far) = if out < 0.0 {
+                (before.min[axis], b.min[axis])
+            } else {
+                (before.max[axis], b.max[axis])
+            };
+            if edge == far {
+                continue;
+            }
+            let (dir, along) = (unit(axis) * out, unit(1 - axis));
+            let mut spans: Vec<(f64, f64)> = (bodies.iter())
+                .filter(|o| o.support(dir) >= out * edge - near)
+                .map(|o| (-o.support(-along), o.support(along)))
+                .map(|(lo, hi)| (lo.max(b.min[1 - axis]), hi.min(b.max[1 - axis])))
+                .filter(|(lo, hi)| hi > lo)
+                .collect();
+            spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for (lo, hi) in merged(spans) {
+                let (a, z) = (edge.min(far), edge.max(far));
+                let (min, max) = if axis == 0 {
+                    (Vec2::new(a, lo), Vec2::new(z, hi))
+                } else {
+                    (Vec2::new(lo, a), Vec2::new(hi, z))
+                };
+                walls.push(Bounds { min, max });
+            }
+        }
+        let mut added = 0;
+        for w in walls {
+            if self.obstacles.len() >= MAX_OBSTACLES || self.near_the_swarm(&w, keep_off) {
+                continue;
+            }
+            self.obstacles.push(Obstacle::Rectangle {
+                center: (w.min + w.max) * 0.5,
+                size: w.size(),
+                angle: 0.0,
+            });
+            added += 1;
+        }
+        added
+    }
+
+    /// Whether the rectangle `w` comes within `by` of the start box, the AUVs' given starts, the
+    /// leader's start or the goal.
+    fn near_the_swarm(&self, w: &Bounds, by: f64) -> bool {
+        let st = &self.start;
+        let near = |c: Vec2, h: Vec2| {
+            let gap = ((c - (w.min + w.max) * 0.5).abs() - h - w.size() * 0.5).max(Vec2::ZERO);
+            gap.length() < by
+        };
+        near(st.area_center, st.area_half)
+            || near(st.leader, Vec2::ZERO)
+            || near(self.goal, Vec2::ZERO)
+            || (st.positions.iter().flatten()).any(|q| near(*q, Vec2::ZERO))
     }
 
     /// The world grown (never shrunk) to hold the formation at the start (as it heads there) and at
@@ -117,4 +198,111 @@ fn free_fraction(obstacles: &[Prepared], c: Vec2, h: Vec2, clear: f64) -> f64 {
         })
         .count();
     free as f64 / (K * K) as f64
+}
+
+/// The unit vector along `axis` (0: x, 1: y).
+fn unit(axis: usize) -> Vec2 {
+    if axis == 0 {
+        Vec2::X
+    } else {
+        Vec2::Y
+    }
+}
+
+/// Spans sorted by their start, those that overlap or touch merged.
+fn merged(spans: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(spans.len());
+    for (lo, hi) in spans {
+        match out.last_mut() {
+            Some(last) if lo <= last.1 => last.1 = last.1.max(hi),
+            _ => out.push((lo, hi)),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::motion::{Motion, Path};
+    use crate::scenario::preset;
+
+    /// The paper's world with a wall at x = 50 from its bottom edge to y = 20, and `n` AUVs.
+    fn walled(n: usize) -> Scenario {
+        let mut s = preset("paper").unwrap();
+        s.obstacles = vec![Obstacle::Rectangle {
+            center: Vec2::new(50.0, 10.0),
+            size: Vec2::new(2.0, 20.0),
+            angle: 0.0,
+        }];
+        s.set_agents(n);
+        s
+    }
+
+    #[test]
+    fn the_old_edge_stays_a_wall_beside_an_obstacle_at_it_and_only_there() {
+        let s = walled(400);
+        let before = preset("paper").unwrap().bounds;
+        assert!(s.bounds.min.y < before.min.y);
+        assert_eq!(s.obstacles.len(), 2, "{:?}", s.obstacles);
+        let wall = Prepared::new(&s.obstacles[1]);
+        // Below the wall, from the old edge to the new one; not beside it.
+        assert!(wall.distance(Vec2::new(50.0, 0.5 * (before.min.y + s.bounds.min.y))) < 0.0);
+        assert!(wall.distance(Vec2::new(50.0, s.bounds.min.y + 0.01)) < 0.0);
+        assert!(wall.distance(Vec2::new(53.0, before.min.y - 1.0)) > 0.0);
+        assert!(wall.distance(Vec2::new(50.0, before.min.y + 0.5)) > 0.0);
+    }
+
+    #[test]
+    fn a_fitted_world_fits_again_and_read_back_as_it_was() {
+        for n in [2, 30, 400, 3000] {
+            let s = walled(n);
+            let mut again = s.clone();
+            assert_eq!(again.fit(), 0, "{n}");
+            assert_eq!(again, s, "{n}");
+            let mut back = Scenario::from_json(&s.to_json()).unwrap();
+            assert_eq!(back.fit(), 0, "{n}");
+            assert_eq!(back, s, "{n}");
+        }
+    }
+
+    #[test]
+    fn no_wall_for_an_obstacle_off_the_edge_a_moving_one_or_over_the_start_box() {
+        let mut s = preset("paper").unwrap();
+        let mut base = s.clone();
+        base.obstacles = vec![Obstacle::Circle {
+            center: Vec2::new(50.0, 3.0),
+            radius: 1.0,
+        }];
+        // 2 m off the edge: more than a line's width.
+        s.obstacles = base.obstacles.clone();
+        s.set_agents(400);
+        assert_eq!(s.obstacles.len(), 1);
+        // At the edge but moving.
+        let mut s = base.clone();
+        s.obstacles[0] = Obstacle::Circle {
+            center: Vec2::new(50.0, 1.0),
+            radius: 1.0,
+        };
+        s.version = 2;
+        s.motions = vec![Motion {
+            obstacle: 0,
+            path: Path::Linear {
+                velocity: Vec2::new(0.0, 0.05),
+            },
+        }];
+        s.set_agents(400);
+        assert_eq!(s.obstacles.len(), 1);
+        // At the edge beside the start box (which grows past the edge).
+        let mut s = base;
+        s.start.leader = Vec2::new(10.0, 8.0);
+        s.start.area_center = s.start.leader;
+        s.obstacles[0] = Obstacle::Circle {
+            center: Vec2::new(s.start.area_center.x + s.start.area_half.x - 1.0, 1.0),
+            radius: 1.0,
+        };
+        s.set_agents(400);
+        assert!(s.start.area_center.y - s.start.area_half.y < 0.0);
+        assert_eq!(s.obstacles.len(), 1, "{:?}", s.obstacles);
+    }
 }

@@ -88,6 +88,9 @@ pub enum Reason {
         world_grown: Option<(Bounds, Bounds)>,
         /// The start box's size as drawn and as grown, m, when it was too small for its AUVs.
         box_grown: Option<(Vec2, Vec2)>,
+        /// Walls added where the world grew past its old edge, beside the obstacles standing at it
+        /// ([`crate::Scenario::fit`]).
+        edge_walls: usize,
     },
     /// Every tracking error stayed below eps for K ticks.
     Converged {
@@ -475,6 +478,7 @@ mod tests {
                     },
                 )),
                 box_grown: Some((Vec2::splat(12.0), Vec2::splat(15.0))),
+                edge_walls: 2,
             },
             Reason::Converged {
                 what: Progress::Formed,

@@ -24,6 +24,7 @@ impl fmt::Display for Reason {
                 shape,
                 world_grown,
                 box_grown,
+                edge_walls,
             } => {
                 write!(
                     f,
@@ -49,6 +50,13 @@ impl fmt::Display for Reason {
                         "; the world grew from {} to {} to hold them at the start and the formation at the goal",
                         span(a),
                         span(b)
+                    )?;
+                }
+                if *edge_walls > 0 {
+                    write!(
+                        f,
+                        "; its old edge stays a wall beside the obstacles at it ({edge_walls} wall{} added), so a wall drawn to the edge still closes the way",
+                        if *edge_walls == 1 { "" } else { "s" }
                     )?;
                 }
                 Ok(())
