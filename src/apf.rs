@@ -443,16 +443,28 @@ fn touches_on_the_way(o: &Prepared, x: Vec2, v: Vec2, now: f64, after: f64, r: f
 /// Whether obstacle `o`, moving by `o.moved` at the start of this tick, swept over a hull of radius
 /// `r` standing at `x` on its way: in its own frame, the AUV went from `x + moved` to `x`.
 pub fn swept_over(o: &Prepared, x: Vec2, r: f64) -> bool {
+    swept_over_at(o, x, r).is_some()
+}
+
+/// [`swept_over`] with its witness: the hull's distance from the obstacle where it touched
+/// ([`Prepared::path_touch`]).
+pub fn swept_over_at(o: &Prepared, x: Vec2, r: f64) -> Option<f64> {
     if o.moved == Vec2::ZERO {
-        return false;
+        return None;
     }
     let len = o.moved.length();
     if o.distance_lower_bound(x) - len >= r {
-        return false;
+        return None;
     }
     let a = x + o.moved;
     let (da, db) = (o.distance(a), o.distance(x));
-    db < r || da >= r && o.path_touches(a, x, da, db, r)
+    if db < r {
+        return Some(db);
+    }
+    if da < r {
+        return None;
+    }
+    o.path_touch(a, x, da, db, r)
 }
 
 /// [`obstacle_step`] in general, for an AUV whose command need not be its motion (the plain step is

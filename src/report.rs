@@ -40,9 +40,10 @@ pub struct Summary {
     pub shape: String,
     /// Number of AUVs.
     pub agents: usize,
-    /// `"arrived"`, `"stalled"`, `"timeout"` (or `"running"`).
+    /// `"arrived"`, `"arrived_unsafe"` (with collisions or AUV contacts on the way), `"stalled"`,
+    /// `"timeout"`, `"unreachable"` (or `"running"`).
     pub outcome: String,
-    /// Whether it arrived.
+    /// Whether it arrived safely (no collision, no AUV contact).
     pub arrived: bool,
     /// Ticks run.
     pub steps: u64,

@@ -197,15 +197,17 @@ pub fn run_many(
 pub struct Stats {
     /// Seeds run.
     pub runs: usize,
-    /// Runs that arrived.
+    /// Runs that arrived safely (no collision, no AUV contact): the successes.
     pub arrived: usize,
+    /// Runs that arrived with collisions or AUV contacts on the way (not successes).
+    pub arrived_unsafe: usize,
     /// Runs that stalled.
     pub stalled: usize,
     /// Runs that timed out.
     pub timeout: usize,
     /// Runs whose world has no route, even for the line.
     pub unreachable: usize,
-    /// `arrived / runs`.
+    /// `arrived / runs`: safe arrivals only.
     pub success_rate: f64,
     /// Median ticks to arrive (arrived runs).
     pub ticks_median: u64,
@@ -284,6 +286,7 @@ impl Stats {
         Stats {
             runs: trials.len(),
             arrived,
+            arrived_unsafe: count(Outcome::ArrivedUnsafe),
             stalled: count(Outcome::Stalled),
             timeout: count(Outcome::Timeout),
             unreachable: count(Outcome::Unreachable),
@@ -320,7 +323,7 @@ impl Stats {
     /// Readable text.
     pub fn to_text(&self) -> String {
         format!(
-            "runs {}: arrived {} ({:.1}%), stalled {}, timeout {}, unreachable {}\n\
+            "runs {}: arrived {} ({:.1}%), arrived unsafely {}, stalled {}, timeout {}, unreachable {}\n\
              ticks to arrive: median {}, p95 {}; forming: median {} ticks\n\
              mean tracking error: {:.3} m\n\
              collisions: {} AUV-ticks in {} runs\n\
@@ -330,6 +333,7 @@ impl Stats {
             self.runs,
             self.arrived,
             100.0 * self.success_rate,
+            self.arrived_unsafe,
             self.stalled,
             self.timeout,
             self.unreachable,

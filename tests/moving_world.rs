@@ -8,7 +8,7 @@ use shoal::motion::{Motion, Path};
 use shoal::report::Summary;
 use shoal::rng::SimRng;
 use shoal::vehicle::{Failure, Vehicle};
-use shoal::{preset, Scenario, Stepper, Vec2, World};
+use shoal::{preset, Planar, Scenario, Stepper, Vec2, World};
 
 #[path = "common/pinned.rs"]
 mod pinned;
@@ -489,4 +489,63 @@ fn the_playground_sets_currents_motions_and_failures_and_a_refusal_changes_nothi
     let e = w.set_obstacle(wreck, moved).unwrap_err();
     assert!(e.message.contains("failed AUV 0"), "{e}");
     assert!(w.remove_obstacle(wreck).is_err());
+}
+
+/// Patrols up to half again as fast as the AUVs, in random worlds: some touch. A run with a
+/// collision or a contact never ends `arrived` (it ends `arrived_unsafe`, saying how, or another
+/// way), a success rate counts safe arrivals only, and a report with a collision has a least
+/// clearance below the hull (with a contact, a least separation below two hulls).
+#[test]
+fn a_touch_on_the_way_is_never_a_success_and_the_report_agrees_with_itself() {
+    let mut trials = Vec::new();
+    let mut unsafe_arrivals = 0;
+    for seed in 500..560 {
+        let mut s = moving_world(seed);
+        let mut rng = SimRng::new(seed);
+        for m in &mut s.motions {
+            let fast = rng.range(0.5, 1.5) * s.params.v_max;
+            match &mut m.path {
+                Path::Patrol { speed, .. } | Path::RandomWalk { speed, .. } => *speed = fast,
+                Path::Linear { velocity } => *velocity = velocity.unit_or_zero() * fast,
+                Path::Orbit { .. } => {}
+            }
+        }
+        let r = s.params.auv_radius;
+        let w = run(s.clone());
+        let touched = w.collisions() + w.auv_contacts() > 0;
+        assert_eq!(
+            w.outcome() == Outcome::Arrived,
+            w.phase() == Phase::Arrived && !touched,
+            "world {seed}"
+        );
+        if w.collisions() > 0 {
+            assert!(
+                w.min_clearance() < r,
+                "world {seed}: {} collisions, least clearance {}",
+                w.collisions(),
+                w.min_clearance()
+            );
+        }
+        if w.auv_contacts() > 0 {
+            assert!(w.min_separation() < 2.0 * r, "world {seed}");
+        }
+        if w.outcome() == Outcome::ArrivedUnsafe {
+            unsafe_arrivals += 1;
+            let end = w.events().last().unwrap().why();
+            assert!(end.contains("not safely"), "world {seed}: {end}");
+        }
+        trials.push(shoal::trials::run_scenario(s, &mut Stepper::new()).unwrap());
+    }
+    assert!(
+        unsafe_arrivals > 0,
+        "no patrol touched: the test has nothing to check"
+    );
+    let stats = shoal::trials::Stats::of(&trials);
+    let safe = trials
+        .iter()
+        .filter(|t| t.outcome == Outcome::Arrived)
+        .count();
+    assert_eq!(stats.arrived, safe);
+    assert_eq!(stats.arrived_unsafe, unsafe_arrivals);
+    assert_eq!(stats.success_rate, safe as f64 / trials.len() as f64);
 }

@@ -157,15 +157,17 @@ fn som_fails_on_the_rigid_shape_where_pso_converges() {
     let mut pso = s.clone();
     pso.tracker = Tracker::Pso;
     let pso = run(pso);
-    assert_eq!(pso.outcome(), Outcome::Arrived);
+    // At the goal, converged. (The paper's pure method keeps no separation: from these random
+    // starts two hulls touch while forming, and the run says so, `arrived_unsafe`.)
+    assert_eq!(pso.phase(), Phase::Arrived);
     assert!(pso.errors().iter().all(|e| *e < eps), "{:?}", pso.errors());
 
     let mut fixed = s;
     fixed.tracker = Tracker::SomExclusive;
     let fixed = run(fixed);
     assert_eq!(
-        fixed.outcome(),
-        Outcome::Arrived,
+        fixed.phase(),
+        Phase::Arrived,
         "exclusive winners fix SOM: {:?}",
         fixed.errors()
     );

@@ -31,6 +31,7 @@ fn random_worlds_are_safe_end_with_a_reason_and_nearly_all_arrive() {
         );
         let want = match t.outcome {
             Outcome::Arrived => "arrived",
+            Outcome::ArrivedUnsafe => "arrived_unsafe",
             Outcome::Stalled if t.reason == "left_behind" => "left_behind",
             Outcome::Stalled => "stalled",
             Outcome::Unreachable => "unreachable",

@@ -55,7 +55,7 @@ mod world;
 
 pub use edit::Edit;
 pub use obstacles::Slot;
-pub use reason::{Corridor, Progress, Reason, Stall, Trigger, TIMEOUT_NAMES};
+pub use reason::{Corridor, Progress, Reason, Stall, Trigger, Unsafe, TIMEOUT_NAMES};
 pub(crate) use step::fnv;
 pub use step::Stepper;
 pub(crate) use world::FNV_OFFSET;
@@ -149,19 +149,23 @@ pub enum Outcome {
     Timeout,
     /// No route to the goal exists, even for the line.
     Unreachable,
+    /// At the goal, converged, but with collisions or AUV contacts on the way: not a success.
+    ArrivedUnsafe,
 }
 
 impl Outcome {
     /// Every outcome, in the order of [`Outcome::code`].
-    pub const ALL: [Outcome; 5] = [
+    pub const ALL: [Outcome; 6] = [
         Outcome::Running,
         Outcome::Arrived,
         Outcome::Stalled,
         Outcome::Timeout,
         Outcome::Unreachable,
+        Outcome::ArrivedUnsafe,
     ];
 
-    /// The outcome's name (`"arrived"`, `"stalled"`, `"timeout"` or `"running"`).
+    /// The outcome's name (`"arrived"`, `"arrived_unsafe"`, `"stalled"`, `"timeout"`,
+    /// `"unreachable"` or `"running"`).
     pub fn name(self) -> &'static str {
         match self {
             Outcome::Running => "running",
@@ -169,6 +173,7 @@ impl Outcome {
             Outcome::Stalled => "stalled",
             Outcome::Timeout => "timeout",
             Outcome::Unreachable => "unreachable",
+            Outcome::ArrivedUnsafe => "arrived_unsafe",
         }
     }
 

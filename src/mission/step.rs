@@ -417,11 +417,16 @@ impl World {
                 max_e = max_e.max(e);
             }
             sum_e += e;
-            let c = s.clearance[i];
-            if c < p.auv_radius
-                || swept_contact(&self.slots, s.positions[i], s.velocities[i], c, p, moving)
-            {
+            let mut c = s.clearance[i];
+            if c < p.auv_radius {
                 hits += 1;
+            } else if let Some(at) =
+                swept_contact(&self.slots, s.positions[i], s.velocities[i], c, p, moving)
+            {
+                // The clearance where the hull touched on its way: a collision is never reported
+                // beside a least clearance above the hull.
+                hits += 1;
+                c = at.min(below(p.auv_radius));
             }
             min_c = min_c.min(c);
         }
@@ -473,26 +478,48 @@ impl World {
     }
 }
 
-/// Whether the hull touched an obstacle on its way this tick, from `x − v` to `x`, with both ends
-/// clear (`c` the clearance at `x`, a lower bound): a collision a test of tick ends would miss. It
-/// is measured apart from the guard that prevents it, so `collisions` is a check, not a promise.
-/// With moving obstacles (`moving`), an obstacle that swept over the AUV before it stepped (they
-/// move first) counts too.
-fn swept_contact(slots: &[Slot], x: Vec2, v: Vec2, c: f64, p: &Params, moving: bool) -> bool {
+/// Where the hull touched an obstacle on its way this tick, from `x − v` to `x`, with both ends
+/// clear (`c` the clearance at `x`, a lower bound): a collision a test of tick ends would miss,
+/// given as the hull's distance from the obstacle at a point of the way where it touched. It is
+/// measured apart from the guard that prevents it, so `collisions` is a check, not a promise. With
+/// moving obstacles (`moving`), an obstacle that swept over the AUV before it stepped (they move
+/// first) counts too.
+fn swept_contact(
+    slots: &[Slot],
+    x: Vec2,
+    v: Vec2,
+    c: f64,
+    p: &Params,
+    moving: bool,
+) -> Option<f64> {
     let r = p.auv_radius;
     let len = v.length();
     let start = x - v;
-    if moving && slots.iter().any(|o| apf::swept_over(o.body(), start, r)) {
-        return true;
+    if moving {
+        if let Some(at) = slots
+            .iter()
+            .find_map(|o| apf::swept_over_at(o.body(), start, r))
+        {
+            return Some(at);
+        }
     }
     if c - len >= r {
-        return false;
+        return None;
     }
-    slots.iter().any(|o| {
+    slots.iter().find_map(|o| {
         let o = o.body();
-        o.distance_lower_bound(x) - len < r && {
-            let (da, db) = (o.distance(start), o.distance(x));
-            da >= r && db >= r && o.path_touches(start, x, da, db, r)
+        if o.distance_lower_bound(x) - len >= r {
+            return None;
         }
+        let (da, db) = (o.distance(start), o.distance(x));
+        if da < r || db < r {
+            return None;
+        }
+        o.path_touch(start, x, da, db, r)
     })
+}
+
+/// The largest number below `x` (> 0): a clearance that touched, however closely.
+fn below(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() - 1)
 }

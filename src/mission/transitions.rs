@@ -3,7 +3,7 @@
 use super::obstacles::{clearance_at, ray};
 use super::step::Stepper;
 use super::world::World;
-use super::{Corridor, Phase, Progress, Reason};
+use super::{Corridor, Phase, Progress, Reason, Unsafe};
 use crate::formation::{self, Shape};
 use crate::geometry::{Planar, Vec2};
 
@@ -23,10 +23,18 @@ impl World {
         let settled = !matches!(self.phase, Phase::Forming | Phase::Restoring);
         let passed = self.formation.passage.is_empty();
         if at_goal && in_own_shape && self.converged() && settled && passed {
+            let r = &self.record;
             let reason = Reason::Arrived {
                 tolerance: p.goal_tolerance,
                 eps,
                 ticks: k,
+                unsafe_way: (r.collisions + r.auv_contacts > 0).then_some(Unsafe {
+                    collisions: r.collisions,
+                    auv_contacts: r.auv_contacts,
+                    min_clearance: r.min_clearance,
+                    min_separation: r.min_separation,
+                    auv_radius: p.auv_radius,
+                }),
             };
             self.record_event(Phase::Arrived, true, reason);
             return;

@@ -568,6 +568,9 @@ impl World {
     /// How the run stands.
     pub fn outcome(&self) -> Outcome {
         match self.phase {
+            Phase::Arrived if self.record.collisions + self.record.auv_contacts > 0 => {
+                Outcome::ArrivedUnsafe
+            }
             Phase::Arrived => Outcome::Arrived,
             Phase::Stalled => Outcome::Stalled,
             Phase::Unreachable => Outcome::Unreachable,

@@ -197,19 +197,26 @@ impl Prepared {
     /// anywhere on the way (a hull of radius `reach` touches it), with `da` and `db` its signed
     /// distances at the ends (or lower bounds of them). What a test of the ends alone misses: a
     /// step long enough to pass through a thin ellipse with both ends clear.
+    pub fn path_touches(&self, a: Vec2, b: Vec2, da: f64, db: f64, reach: f64) -> bool {
+        self.path_touch(a, b, da, db, reach).is_some()
+    }
+
+    /// [`Prepared::path_touches`] with its witness: the distance at a point of the way closer than
+    /// `reach` (an end's, when one is), so a count of touches and the least clearance it reports
+    /// agree; `None` when the way stays clear.
     ///
     /// The signed distance changes by at most 1 m per metre, so no point of the segment is closer
     /// than `(da + db − |ab|) / 2`: most steps are settled by that alone. Otherwise conservative
     /// advancement: from a point at distance `c` the next `c − reach` metres are clear, so the march
     /// steps by that, at most 64 times (a path that grazes `reach` so closely that 64 steps do not
-    /// pass counts as touching: the answer errs only towards caution).
-    pub fn path_touches(&self, a: Vec2, b: Vec2, da: f64, db: f64, reach: f64) -> bool {
+    /// pass counts as touching, at the distance last found: the answer errs only towards caution).
+    pub fn path_touch(&self, a: Vec2, b: Vec2, da: f64, db: f64, reach: f64) -> Option<f64> {
         let len = a.distance(b);
         if da < reach || db < reach {
-            return true;
+            return Some(da.min(db));
         }
         if 0.5 * (da + db - len) >= reach || self.distance_lower_bound(a) - len >= reach {
-            return false;
+            return None;
         }
         let dir = (b - a).unit_or_zero();
         let mut t = 0.0;
@@ -217,14 +224,14 @@ impl Prepared {
         for _ in 0..64 {
             t += c - reach;
             if t >= len {
-                return false;
+                return None;
             }
             c = self.distance(a + dir * t);
             if c < reach {
-                return true;
+                return Some(c);
             }
         }
-        true
+        Some(c)
     }
 
     /// The support function: the largest projection of any point of the obstacle onto the unit

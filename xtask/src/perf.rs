@@ -99,8 +99,8 @@ fn table() -> Res<String> {
     }
     t += "\n**Generated worlds** (`shoal trials --worlds F --count K`: `random`, 2 to 32 AUVs in \
           every layout; `crowded`, the same worlds with 2 to 1,000 AUVs and clutter at the goal):\n\n";
-    t += "| worlds | runs | arrived | stalled | left behind | unreachable | timeout | runs with a contact | AUV contacts | collisions |\n";
-    t += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    t += "| worlds | runs | arrived | arrived unsafely | stalled | left behind | unreachable | timeout | runs with a contact | AUV contacts | collisions |\n";
+    t += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (family, count) in WORLDS {
         say(&format!("shoal trials --worlds {family} --count {count}"));
         let c = count.to_string();
@@ -108,10 +108,11 @@ fn table() -> Res<String> {
         let left = number(&j, "left_behind");
         let left = if left == "?" { "0".into() } else { left };
         t += &format!(
-            "| {family} 1..{} | {} | {} | {} | {left} | {} | {} | {} | {} | {} |\n",
-            count + 1,
+            "| {family} 1 to {} | {} | {} | {} | {} | {left} | {} | {} | {} | {} | {} |\n",
+            count,
             number(&j, "runs"),
             number(&j, "arrived"),
+            number(&j, "arrived_unsafe"),
             number(&j, "stalled"),
             number(&j, "unreachable"),
             number(&j, "timeout"),

@@ -151,6 +151,9 @@ pub enum Reason {
         eps: f64,
         /// K, ticks.
         ticks: u32,
+        /// How the way went, when it was not safe: collisions and AUV contacts (AUV-ticks), and
+        /// the least clearance and separation, m ([`crate::Outcome::ArrivedUnsafe`]).
+        unsafe_way: Option<Unsafe>,
     },
     /// A stall, and a virtual sub-goal to escape it (a note).
     Escape {
@@ -351,6 +354,21 @@ pub enum Reason {
     },
 }
 
+/// What made an arrival unsafe: the run's collision and contact counts and its worst approaches.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Unsafe {
+    /// AUV-ticks inside or through an obstacle.
+    pub collisions: u64,
+    /// AUV-ticks with hulls overlapping another's.
+    pub auv_contacts: u64,
+    /// The least distance of an AUV's centre from an obstacle, m (below r_auv: it touched).
+    pub min_clearance: f64,
+    /// The least distance between two AUVs' centres, m (below 2·r_auv: they touched).
+    pub min_separation: f64,
+    /// r_auv, m.
+    pub auv_radius: f64,
+}
+
 impl Reason {
     /// Every kind, as [`Reason::kind`] names them (a test checks each reason's kind is here).
     pub const KINDS: [&'static str; 27] = [
@@ -497,6 +515,13 @@ mod tests {
                 tolerance: 0.2,
                 eps: 0.2,
                 ticks: 10,
+                unsafe_way: Some(Unsafe {
+                    collisions: 3,
+                    auv_contacts: 0,
+                    min_clearance: 0.31,
+                    min_separation: 1.2,
+                    auv_radius: 0.5,
+                }),
             },
             Reason::RestoreAtGoal {
                 tolerance: 0.2,

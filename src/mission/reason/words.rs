@@ -142,10 +142,30 @@ impl fmt::Display for Reason {
                 tolerance,
                 eps,
                 ticks,
-            } => write!(
-                f,
-                "leader key point at the goal (within {tolerance} m), every error below eps = {eps:.2} m for {ticks} ticks"
-            ),
+                unsafe_way,
+            } => {
+                write!(
+                    f,
+                    "leader key point at the goal (within {tolerance} m), every error below eps = {eps:.2} m for {ticks} ticks"
+                )?;
+                let Some(u) = unsafe_way else { return Ok(()) };
+                let mut how = Vec::new();
+                if u.collisions > 0 {
+                    how.push(format!(
+                        "{} AUV-ticks of collision (least clearance {:.3} m, hull r_auv = {} m)",
+                        u.collisions, u.min_clearance, u.auv_radius
+                    ));
+                }
+                if u.auv_contacts > 0 {
+                    how.push(format!(
+                        "{} AUV-ticks of hull contact (least separation {:.3} m, 2·r_auv = {} m)",
+                        u.auv_contacts,
+                        u.min_separation,
+                        2.0 * u.auv_radius
+                    ));
+                }
+                write!(f, ", but not safely: {}", how.join(", "))
+            }
             Reason::Escape {
                 stall,
                 escape,
