@@ -13,16 +13,19 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod bench;
+#[cfg(not(target_arch = "wasm32"))]
+mod output;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
+    use crate::output;
     use clap::{Args, Parser, Subcommand};
     use shoal::mission::{Stepper, World};
     use shoal::report::Summary;
     use shoal::scenario::{preset, Scenario, Tracker, PRESETS};
     use shoal::trials::{run_batch, Stats};
     use shoal::{Error, Shape};
-    use std::io::{IsTerminal, Write};
+    use std::io::IsTerminal;
     use std::time::Instant;
 
     #[derive(Parser)]
@@ -51,6 +54,9 @@ mod cli {
             /// With `--trace`: every k-th tick (the first and the last always).
             #[arg(long, value_name = "K", default_value_t = 1, requires = "trace")]
             every: u64,
+            /// With `--trace`: write over an existing file (never over the scenario read).
+            #[arg(long, requires = "trace")]
+            force: bool,
         },
         /// Print a preset, or a random world, as a scenario file to start from.
         Scenario {
@@ -263,8 +269,6 @@ mod cli {
         }
     }
 
-    /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
-    /// flat however long the run).
     /// Most ticks `--steps` and `--every` take: the largest `max_ticks` (the parameter table's).
     fn max_ticks() -> u64 {
         match shoal::params::info("max_ticks").map(|i| i.kind) {
@@ -273,13 +277,45 @@ mod cli {
         }
     }
 
-    fn run_traced(world: &mut World, path: &std::path::Path, every: u64) -> Result<(), Error> {
+    /// Most bytes a trace may take (1 GiB): larger ones are refused up front, naming `--every`.
+    const MAX_TRACE_BYTES: u64 = 1 << 30;
+    /// About the bytes of one trace row (the paper's run and 1,000 AUVs both write 63–68).
+    const TRACE_ROW_BYTES: u64 = 64;
+
+    /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
+    /// flat however long the run), whole or not at all (`output::Whole`). Refused up front when
+    /// the run could write more than [`MAX_TRACE_BYTES`] (every AUV, every traced tick up to
+    /// `max_ticks`), and stopped with the same message should it get there.
+    fn run_traced(
+        world: &mut World,
+        path: &std::path::Path,
+        every: u64,
+        force: bool,
+    ) -> Result<(), Error> {
         use shoal::trace::{rows as trace_rows, HEADER as TRACE_HEADER};
         shoal::error::check_count("--every", every, 1, max_ticks())?;
-        let fail =
-            |e: std::io::Error| Error::input(format!("cannot write {}: {e}", path.display()));
-        let file = std::fs::File::create(path).map_err(fail)?;
-        let mut file = std::io::BufWriter::new(file);
+        let (n, ticks) = (world.agents() as u64, u64::from(world.params().max_ticks));
+        let bytes_at_most = |every: u64| n * (ticks / every + 2) * TRACE_ROW_BYTES;
+        let too_large = |what: &str| {
+            let mut need = (n * ticks * TRACE_ROW_BYTES)
+                .div_ceil(MAX_TRACE_BYTES)
+                .max(every + 1);
+            while bytes_at_most(need) > MAX_TRACE_BYTES && need < ticks {
+                need += 1;
+            }
+            Error::field(
+                "--trace",
+                format!(
+                    "{what} {n} AUVs × up to {} traced ticks × about {TRACE_ROW_BYTES} bytes a row, more than the {} MiB a trace may take: pass --every {need} or more (or a smaller max_ticks)",
+                    ticks / every + 2,
+                    MAX_TRACE_BYTES >> 20
+                ),
+            )
+        };
+        if bytes_at_most(every) > MAX_TRACE_BYTES {
+            return Err(too_large("the trace could take"));
+        }
+        let mut file = output::Whole::create(path, force)?;
         let mut rows = String::from(TRACE_HEADER);
         trace_rows(world, &mut rows);
         let mut st = Stepper::new();
@@ -293,48 +329,52 @@ mod cli {
                 traced = world.tick();
             }
             if rows.len() > 1 << 16 || world.is_done() {
-                file.write_all(rows.as_bytes()).map_err(fail)?;
+                file.write(rows.as_bytes())?;
                 rows.clear();
+                if file.written() > MAX_TRACE_BYTES {
+                    return Err(too_large("the trace passed its cap:"));
+                }
             }
         }
-        file.write_all(rows.as_bytes()).map_err(fail)?;
-        file.flush().map_err(fail)
+        file.write(rows.as_bytes())?;
+        file.finish()
     }
 
     fn run() -> Result<(), Error> {
         let cli = Cli::parse();
-        let out = std::io::stdout();
-        let mut out = out.lock();
-        let w = |out: &mut std::io::StdoutLock, s: &str| {
-            let _ = out.write_all(s.as_bytes());
-        };
+        let mut out = output::Out::new();
         match cli.command {
             Command::Run {
                 pick,
                 json,
                 trace,
                 every,
+                force,
             } => {
                 let world = match pick.recording(trace.is_some())? {
                     Some(world) => world,
                     None => {
                         let mut world = World::new(pick.load()?)?;
                         match trace {
-                            Some(path) => run_traced(&mut world, &path, every)?,
+                            Some(path) => {
+                                if let Some(input) = &pick.scenario {
+                                    if output::same_file(&path, input) {
+                                        return Err(Error::field("--trace", format!("{} is the scenario read: a trace never writes over its input", path.display())));
+                                    }
+                                }
+                                run_traced(&mut world, &path, every, force)?
+                            }
                             None => Stepper::new().run_to_end(&mut world),
                         }
                         world
                     }
                 };
                 let sum = Summary::of(&world);
-                w(
-                    &mut out,
-                    &if json {
-                        sum.to_json() + "\n"
-                    } else {
-                        sum.to_text()
-                    },
-                );
+                out.put(&if json {
+                    sum.to_json() + "\n"
+                } else {
+                    sum.to_text()
+                });
             }
             Command::Scenario {
                 preset: name,
@@ -346,11 +386,11 @@ mod cli {
                     (_, Some(seed)) => shoal::worlds::crowded_world(seed),
                     _ => preset(&name)?,
                 };
-                w(&mut out, &(s.to_json() + "\n"));
+                out.put(&(s.to_json() + "\n"));
             }
             Command::Presets => {
                 for (name, what) in PRESETS {
-                    w(&mut out, &format!("{name:<14} {what}\n"));
+                    out.put(&format!("{name:<14} {what}\n"));
                 }
             }
             Command::Params => {
@@ -375,7 +415,7 @@ mod cli {
                         i.what,
                         i.formula
                     );
-                    w(&mut out, &line);
+                    out.put(&line);
                 }
             }
             Command::Figures {
@@ -394,10 +434,8 @@ mod cli {
                 let spacing = shoal::Params::default().spacing;
                 for (name, svg) in paper.chain(shoal::figures::families(spacing)) {
                     let path = dir.join(name);
-                    std::fs::write(&path, svg).map_err(|e| {
-                        Error::input(format!("cannot write {}: {e}", path.display()))
-                    })?;
-                    w(&mut out, &format!("wrote {}\n", path.display()));
+                    output::write_whole(&path, svg.as_bytes(), true)?;
+                    out.put(&format!("wrote {}\n", path.display()));
                 }
             }
             Command::Merge { files, json } => {
@@ -413,17 +451,14 @@ mod cli {
                 if json {
                     // (Through a JSON value, as `trials --json` prints it: keys in order.)
                     let v = serde_json::to_value(&stats).unwrap_or_default();
-                    w(
-                        &mut out,
-                        &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
-                    );
+                    out.put(&(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"));
                 } else {
-                    w(
-                        &mut out,
-                        &format!("{} merged from {} shards\n", batch.title, batch.of),
-                    );
-                    w(&mut out, &stats.to_text());
-                    w(&mut out, &results_hash(&trials));
+                    out.put(&format!(
+                        "{} merged from {} shards\n",
+                        batch.title, batch.of
+                    ));
+                    out.put(&stats.to_text());
+                    out.put(&results_hash(&trials));
                 }
             }
             Command::Trials {
@@ -539,7 +574,7 @@ mod cli {
                             text += &shoal::shard::trial_line(t);
                             text.push('\n');
                         }
-                        w(&mut out, &text);
+                        out.put(&text);
                         continue;
                     }
                     let title = match shard {
@@ -555,10 +590,7 @@ mod cli {
                     if json {
                         let v = serde_json::to_value(&stats).unwrap_or_default();
                         if !compare_vehicles {
-                            w(
-                                &mut out,
-                                &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
-                            );
+                            out.put(&(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"));
                         }
                         all.insert(vehicle.unwrap_or("").to_string(), v);
                     } else {
@@ -567,17 +599,14 @@ mod cli {
                             "{title}{by} in {:.3} s on {threads} threads\n",
                             t0.elapsed().as_secs_f64()
                         );
-                        w(&mut out, &line);
-                        w(&mut out, &stats.to_text());
-                        w(&mut out, &results_hash(&trials));
+                        out.put(&line);
+                        out.put(&stats.to_text());
+                        out.put(&results_hash(&trials));
                     }
                 }
                 if json && compare_vehicles {
                     let v = serde_json::Value::Object(all);
-                    w(
-                        &mut out,
-                        &(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"),
-                    );
+                    out.put(&(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"));
                 }
             }
             Command::Bench {
@@ -600,7 +629,7 @@ mod cli {
                 let obstacles = s.obstacles.len();
                 let mut world = World::new(s)?;
                 if start {
-                    w(&mut out, &(bench_start(&world) + "\n"));
+                    out.put(&(bench_start(&world) + "\n"));
                     return Ok(());
                 }
                 let mut stepper = Stepper::new();
@@ -631,10 +660,10 @@ mod cli {
                         );
                     }
                 }
-                w(&mut out, &text);
+                out.put(&text);
             }
         }
-        Ok(())
+        out.done()
     }
 
     /// The start of `world` as `shoal bench --start` prints it.

@@ -1,0 +1,165 @@
+//! The CLI's outputs, whole or not at all: a write that fails is a message and a non-zero exit; a
+//! trace never writes over an existing file without `--force`, never over its input (through a link
+//! either), is refused up front when it could pass its cap, and leaves no half-written file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn shoal(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shoal"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh folder of this test's own.
+fn folder(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("shoal-out-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The names in `dir`.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn a_full_disk_is_an_error_for_every_command_that_prints() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // (No /dev/full on this system.)
+    };
+    let cases: &[&[&str]] = &[
+        &["run", "--preset", "paper", "--json"],
+        &["run", "--preset", "paper"],
+        &["scenario", "--preset", "paper"],
+        &["presets"],
+        &["params"],
+        &["trials", "--preset", "paper", "--seeds", "2"],
+    ];
+    for args in cases {
+        let o = Command::new(env!("CARGO_BIN_EXE_shoal"))
+            .args(*args)
+            .stdout(Stdio::from(full.try_clone().unwrap()))
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{args:?} exited 0 on a full disk");
+        assert!(
+            stderr(&o).contains("cannot write to standard output"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
+}
+
+#[test]
+fn a_trace_never_writes_over_a_file_without_force_nor_ever_over_its_input() {
+    let d = folder("over");
+    let scenario = d.join("s.json");
+    let o = shoal(&["scenario", "--preset", "paper"]);
+    std::fs::write(&scenario, &o.stdout).unwrap();
+    let s = scenario.to_str().unwrap();
+    // Over the scenario itself, and over it through a link and a `..`: refused, the file intact.
+    let link = d.join("link.csv");
+    std::os::unix::fs::symlink(&scenario, &link).unwrap();
+    let dotted = d.join("x").join("..").join("s.json");
+    std::fs::create_dir_all(d.join("x")).unwrap();
+    for to in [&scenario, &link, &dotted] {
+        for force in [false, true] {
+            let mut args = vec!["run", "--scenario", s, "--trace", to.to_str().unwrap()];
+            if force {
+                args.push("--force");
+            }
+            let o = shoal(&args);
+            assert_eq!(o.status.code(), Some(2), "{args:?}");
+            assert!(
+                stderr(&o).contains("never writes over its input"),
+                "{}",
+                stderr(&o)
+            );
+        }
+    }
+    assert_eq!(
+        std::fs::read(&scenario).unwrap(),
+        o.stdout,
+        "the scenario stays"
+    );
+    // A new file is written; a second time it is refused, naming --force; with it, it is written.
+    let trace = d.join("t.csv");
+    let t = trace.to_str().unwrap();
+    assert!(shoal(&["run", "--scenario", s, "--trace", t])
+        .status
+        .success());
+    let first = std::fs::read(&trace).unwrap();
+    std::fs::write(&trace, "mine").unwrap();
+    let o = shoal(&["run", "--scenario", s, "--trace", t]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&trace).unwrap(), b"mine");
+    assert!(shoal(&["run", "--scenario", s, "--trace", t, "--force"])
+        .status
+        .success());
+    assert_eq!(
+        std::fs::read(&trace).unwrap(),
+        first,
+        "the same run, the same trace"
+    );
+    // Whole: a header, then one row per AUV per tick, ending at the last tick.
+    let text = String::from_utf8(first).unwrap();
+    assert!(text.starts_with("tick,auv,"));
+    assert!(text.ends_with('\n'));
+    let rows = text.lines().count() - 1;
+    assert_eq!(rows % 4, 0, "four AUVs a tick");
+    // No temporary file is left beside them.
+    assert_eq!(names(&d), ["link.csv", "s.json", "t.csv", "x"]);
+}
+
+#[test]
+fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
+    let d = folder("cap");
+    // Random N and max_ticks: refused exactly when N × (max_ticks / every + 2) rows of about 64
+    // bytes could pass 1 GiB, and then nothing is written; the `--every` it names is enough.
+    let mut rng = shoal::rng::SimRng::new(5);
+    for case in 0..6 {
+        let n = 200 + (rng.uniform() * 3000.0) as u64;
+        let ticks = ((1u64 << 24) as f64 / n as f64 * rng.range(1.05, 3.0)) as u64;
+        let trace = d.join(format!("t{case}.csv"));
+        let (nn, tt) = (n.to_string(), format!("max_ticks={ticks}"));
+        let args = [
+            "run",
+            "--preset",
+            "sandbox",
+            "--agents",
+            &nn,
+            "--param",
+            &tt,
+            "--trace",
+            trace.to_str().unwrap(),
+            "--every",
+            "1",
+        ];
+        assert!(n * (ticks + 2) * 64 > 1 << 30);
+        let o = shoal(&args);
+        assert_eq!(o.status.code(), Some(2), "{n} AUVs, {ticks} ticks");
+        let e = stderr(&o);
+        assert!(e.contains("--every"), "{e}");
+        let every: u64 = e
+            .split("--every ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|k| k.parse().ok())
+            .unwrap_or_else(|| panic!("{e}"));
+        assert!(n * (ticks / every + 2) * 64 <= 1 << 30, "{e}");
+        assert!(names(&d).is_empty(), "nothing written: {:?}", names(&d));
+    }
+}
