@@ -151,8 +151,8 @@ impl World {
         let width = self.narrowest_ahead(LOOK_QUARTERS, cap);
         let lanes = self.lanes_for(width);
         let reason = Reason::Collapse {
-            obstacle: near.0,
-            obstacle_kind: self.slots.get(near.0).map_or("", |s| s.obstacle().kind()),
+            obstacle: self.slots.get(near.0).map(|_| near.0),
+            obstacle_kind: self.slots.get(near.0).map(|s| s.obstacle().kind()),
             distance: near.1,
             q_star,
             corridor,

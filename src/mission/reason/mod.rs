@@ -108,11 +108,11 @@ pub enum Reason {
     /// The leader came within Q* of an obstacle: the formation becomes the widest column that fits
     /// the corridor ahead (the line, if one lane); in a column, a narrower part ahead takes fewer lanes.
     Collapse {
-        /// The obstacle's index.
-        obstacle: usize,
+        /// The obstacle nearest the leader, when one is within reach: its index.
+        obstacle: Option<usize>,
         /// Its kind.
-        obstacle_kind: &'static str,
-        /// The leader's hull distance to it, m.
+        obstacle_kind: Option<&'static str>,
+        /// The leader's hull distance to it, m (∞, written null, when there is none).
         distance: f64,
         /// Q*, m.
         q_star: f64,
@@ -447,8 +447,8 @@ mod tests {
     #[test]
     fn words_and_numbers_agree() {
         let r = Reason::Collapse {
-            obstacle: 1,
-            obstacle_kind: "rectangle",
+            obstacle: Some(1),
+            obstacle_kind: Some("rectangle"),
             distance: 7.96,
             q_star: 8.0,
             corridor: Some(Corridor {
@@ -468,6 +468,27 @@ mod tests {
         assert_eq!(j["kind"], r.kind());
         assert_eq!(j["distance"], 7.96);
         assert_eq!(j["corridor"]["width"], 5.0);
+        // A corridor too narrow with no obstacle near the leader (a swarm wider than the world's
+        // corridor): said so, no index or distance made up.
+        let r = Reason::Collapse {
+            obstacle: None,
+            obstacle_kind: None,
+            distance: f64::INFINITY,
+            q_star: 8.0,
+            corridor: Some(Corridor {
+                width: 146.0,
+                formation: 145.0,
+                margin: 1.0,
+            }),
+            width: 146.0,
+            lanes: 24,
+        };
+        assert_eq!(
+            r.to_string(),
+            "no obstacle near the leader; corridor 146.0 m < formation 145.0 m + margin 1 m → column of 24 lanes"
+        );
+        let j = r.to_json();
+        assert!(j["obstacle"].is_null() && j["distance"].is_null(), "{j}");
     }
 
     #[test]

@@ -87,11 +87,14 @@ impl fmt::Display for Reason {
                 width,
                 lanes,
             } => {
-                write!(
-                    f,
-                    "leader {distance:.1} m from obstacle {obstacle} ({obstacle_kind}) {} Q* = {q_star} m",
-                    if distance <= q_star { "≤" } else { ">" }
-                )?;
+                match (obstacle, obstacle_kind) {
+                    (Some(j), Some(kind)) => write!(
+                        f,
+                        "leader {distance:.1} m from obstacle {j} ({kind}) {} Q* = {q_star} m",
+                        if distance <= q_star { "≤" } else { ">" }
+                    )?,
+                    _ => write!(f, "no obstacle near the leader")?,
+                }
                 if corridor.is_none() {
                     write!(f, "; free width {width:.1} m ahead")?;
                 }
