@@ -195,10 +195,11 @@ fn key_points_moved_by_the_edge_stay_in_the_world_and_the_run_arrives() {
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }
 
-/// A wall drawn across the paper's world, each end at its edge or short of it by less than a hull,
-/// with one gap the line can pass; a swarm that grows the world past both ends. The old edge stays
-/// a wall beside the ends, so every AUV that crosses the wall's line crosses it in the gap, none
-/// round an end through the new water, and the run arrives without a contact.
+/// A wall drawn across the paper's world, each end at its edge or short of it by up to 5 m (a gap
+/// there a line or a two-lane column may pass), with one gap in it the line can pass; a swarm that
+/// grows the world past both ends. The old edge stays a wall beside the ends, so every AUV that
+/// crosses the wall's line crosses it within the world as drawn (in the gap or between an end and
+/// the edge), none round an end through the new water, and the run arrives without a contact.
 #[test]
 fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
     let mut rng = SimRng::new(33);
@@ -214,7 +215,14 @@ fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
         let x = rng.range(45.0, 55.0);
         let gap = rng.range(2.5, 6.0);
         let at = rng.range(lo + 12.0, hi - 12.0);
-        let (a, b) = (lo + rng.range(0.0, 0.9), hi - rng.range(0.0, 0.9));
+        let off = |rng: &mut SimRng| {
+            if rng.uniform() < 0.5 {
+                rng.range(0.0, 0.9)
+            } else {
+                rng.range(0.9, 5.0)
+            }
+        };
+        let (a, b) = (lo + off(&mut rng), hi - off(&mut rng));
         let side = |from: f64, to: f64| Obstacle::Rectangle {
             center: Vec2::new(x, 0.5 * (from + to)),
             size: Vec2::new(2.0, to - from),
@@ -240,8 +248,13 @@ fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
                 if (last[i].x - x).signum() != (q.x - x).signum() {
                     let y = 0.5 * (last[i].y + q.y);
                     assert!(
-                        (y - at).abs() <= gap / 2.0 + r,
-                        "{what}: AUV {i} crossed at y {y:.1}, tick {}",
+                        (y - at).abs() <= gap / 2.0 + r || y < a + r || y > b - r,
+                        "{what}: AUV {i} crossed through the wall at y {y:.1}, tick {}",
+                        w.tick()
+                    );
+                    assert!(
+                        y >= lo - r && y <= hi + r,
+                        "{what}: AUV {i} went round an end at y {y:.1}, tick {}",
                         w.tick()
                     );
                     through += 1;

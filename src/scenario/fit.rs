@@ -31,16 +31,17 @@ impl Scenario {
     }
 
     /// Where the world grew past its old edge (`before`), the edge is kept as a wall beside each
-    /// still obstacle that stands within a line's width (2·(r_auv + route margin)) of it: a
-    /// rectangle from the old edge to the new one, as long as the obstacle is along the edge
+    /// still obstacle that stands within a column of two lanes (s + 2·(r_auv + route margin)) of
+    /// it: a rectangle from the old edge to the new one, as long as the obstacle is along the edge
     /// (overlapping ones merged). So a wall drawn from edge to edge still closes the way, and a
-    /// gap between an obstacle and the edge stays as wide as it was drawn, for the route, the
-    /// leader's field and the guard alike, while the rest of the new water is open. A wall that
-    /// would come within two hulls of the start box, the AUVs' starts or the goal is left out (the
-    /// route's check still asks for a way within the world as drawn). Returns how many it added.
+    /// gap between an obstacle and the edge that a line or a column of two could pass stays as
+    /// wide as it was drawn, for the route, the leader's field and the guard alike, while the rest
+    /// of the new water is open. A wall is cut back along the edge to stay two hulls off the start
+    /// box, and left out where it would come that near the AUVs' starts or the goal (the route's
+    /// check still asks for a way within the world as drawn). Returns how many it added.
     fn keep_edge_walls(&mut self, before: Bounds) -> usize {
         let p = &self.params;
-        let near = 2.0 * (p.auv_radius + p.route_margin);
+        let near = p.spacing + 2.0 * (p.auv_radius + p.route_margin);
         let keep_off = 2.0 * p.auv_radius;
         let bodies: Vec<Prepared> = (self.obstacles.iter().enumerate())
             .filter(|(j, _)| self.motions.iter().all(|m| m.obstacle != *j))
@@ -72,11 +73,14 @@ impl Scenario {
                 } else {
                     (Vec2::new(lo, a), Vec2::new(hi, z))
                 };
-                walls.push(Bounds { min, max });
+                walls.push((Bounds { min, max }, 1 - axis));
             }
         }
         let mut added = 0;
-        for w in walls {
+        for (w, along) in walls {
+            let Some(w) = self.beside_the_start_box(w, along, keep_off + 1e-6) else {
+                continue;
+            };
             if self.obstacles.len() >= MAX_OBSTACLES || self.near_the_swarm(&w, keep_off) {
                 continue;
             }
@@ -88,6 +92,31 @@ impl Scenario {
             added += 1;
         }
         added
+    }
+
+    /// The wall `w` cut back along the edge (axis `along`) to stay `by` off the start box: the
+    /// longer of its parts beside the box (`None` when neither is left). A wall clear of the box
+    /// stays as it is.
+    fn beside_the_start_box(&self, mut w: Bounds, along: usize, by: f64) -> Option<Bounds> {
+        let (c, h) = (
+            self.start.area_center,
+            self.start.area_half + Vec2::splat(by),
+        );
+        let (lo, hi) = (c - h, c + h);
+        if (0..2).any(|a| w.max[a] <= lo[a] || w.min[a] >= hi[a]) {
+            return Some(w);
+        }
+        let before = lo[along] - w.min[along];
+        let after = w.max[along] - hi[along];
+        if before.max(after) <= 0.0 {
+            return None;
+        }
+        if before >= after {
+            w.max[along] = lo[along];
+        } else {
+            w.min[along] = hi[along];
+        }
+        Some(w)
     }
 
     /// Whether the rectangle `w` comes within `by` of the start box, the AUVs' given starts, the
@@ -274,7 +303,11 @@ mod tests {
             center: Vec2::new(50.0, 3.0),
             radius: 1.0,
         }];
-        // 2 m off the edge: more than a line's width.
+        // 7 m off the edge: more than a column of two lanes.
+        base.obstacles[0] = Obstacle::Circle {
+            center: Vec2::new(50.0, 8.0),
+            radius: 1.0,
+        };
         s.obstacles = base.obstacles.clone();
         s.set_agents(400);
         assert_eq!(s.obstacles.len(), 1);
@@ -304,5 +337,28 @@ mod tests {
         s.set_agents(400);
         assert!(s.start.area_center.y - s.start.area_half.y < 0.0);
         assert_eq!(s.obstacles.len(), 1, "{:?}", s.obstacles);
+    }
+
+    #[test]
+    fn a_wall_beside_the_start_box_is_cut_back_to_two_hulls_off_it() {
+        let mut s = preset("paper").unwrap();
+        s.start.leader = Vec2::new(10.0, 8.0);
+        s.start.area_center = s.start.leader;
+        let face = s.start.area_center.x + s.start.area_half.x;
+        s.obstacles = vec![Obstacle::Rectangle {
+            center: Vec2::new(face + 1.5, 5.0),
+            size: Vec2::new(2.0, 10.0),
+            angle: 0.0,
+        }];
+        s.set_agents(400);
+        let (c, h) = (s.start.area_center, s.start.area_half);
+        assert!(c.y - h.y < 0.0, "the box grew past the edge");
+        assert_eq!(s.obstacles.len(), 2, "{:?}", s.obstacles);
+        let wall = Prepared::new(&s.obstacles[1]);
+        let r = s.params.auv_radius;
+        // Two hulls off the box's face, to the wall's far side, and below the old edge.
+        assert!(wall.distance(Vec2::new(c.x + h.x, c.y - h.y)) >= 2.0 * r - 1e-9);
+        assert!(wall.distance(Vec2::new(face + 2.4, -1.0)) < 0.0);
+        assert!(wall.distance(Vec2::new(face + 0.7, -1.0)) > 0.0);
     }
 }
