@@ -277,69 +277,6 @@ mod cli {
         }
     }
 
-    /// Most bytes a trace may take (1 GiB): larger ones are refused up front, naming `--every`.
-    const MAX_TRACE_BYTES: u64 = 1 << 30;
-    /// About the bytes of one trace row (the paper's run and 1,000 AUVs both write 63–68).
-    const TRACE_ROW_BYTES: u64 = 64;
-
-    /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
-    /// flat however long the run), whole or not at all (`output::Whole`). Refused up front when
-    /// the run could write more than [`MAX_TRACE_BYTES`] (every AUV, every traced tick up to
-    /// `max_ticks`), and stopped with the same message should it get there.
-    fn run_traced(
-        world: &mut World,
-        path: &std::path::Path,
-        every: u64,
-        force: bool,
-    ) -> Result<(), Error> {
-        use shoal::trace::{rows as trace_rows, HEADER as TRACE_HEADER};
-        shoal::error::check_count("--every", every, 1, max_ticks())?;
-        let (n, ticks) = (world.agents() as u64, u64::from(world.params().max_ticks));
-        let bytes_at_most = |every: u64| n * (ticks / every + 2) * TRACE_ROW_BYTES;
-        let too_large = |what: &str| {
-            let mut need = (n * ticks * TRACE_ROW_BYTES)
-                .div_ceil(MAX_TRACE_BYTES)
-                .max(every + 1);
-            while bytes_at_most(need) > MAX_TRACE_BYTES && need < ticks {
-                need += 1;
-            }
-            Error::field(
-                "--trace",
-                format!(
-                    "{what} {n} AUVs × up to {} traced ticks × about {TRACE_ROW_BYTES} bytes a row, more than the {} MiB a trace may take: pass --every {need} or more (or a smaller max_ticks)",
-                    ticks / every + 2,
-                    MAX_TRACE_BYTES >> 20
-                ),
-            )
-        };
-        if bytes_at_most(every) > MAX_TRACE_BYTES {
-            return Err(too_large("the trace could take"));
-        }
-        let mut file = output::Whole::create(path, force)?;
-        let mut rows = String::from(TRACE_HEADER);
-        trace_rows(world, &mut rows);
-        let mut st = Stepper::new();
-        let mut traced = world.tick();
-        while !world.is_done() {
-            st.step(world);
-            // (The step that ends a run by timeout does not advance the tick.)
-            let due = world.tick() % every == 0 || world.is_done();
-            if due && world.tick() != traced {
-                trace_rows(world, &mut rows);
-                traced = world.tick();
-            }
-            if rows.len() > 1 << 16 || world.is_done() {
-                file.write(rows.as_bytes())?;
-                rows.clear();
-                if file.written() > MAX_TRACE_BYTES {
-                    return Err(too_large("the trace passed its cap:"));
-                }
-            }
-        }
-        file.write(rows.as_bytes())?;
-        file.finish()
-    }
-
     fn run() -> Result<(), Error> {
         let cli = Cli::parse();
         let mut out = output::Out::new();
@@ -362,7 +299,8 @@ mod cli {
                                         return Err(Error::field("--trace", format!("{} is the scenario read: a trace never writes over its input", path.display())));
                                     }
                                 }
-                                run_traced(&mut world, &path, every, force)?
+                                shoal::error::check_count("--every", every, 1, max_ticks())?;
+                                output::run_traced(&mut world, &path, every, force)?
                             }
                             None => Stepper::new().run_to_end(&mut world),
                         }
@@ -521,7 +459,7 @@ mod cli {
                         ..pick.clone()
                     };
                     // (A shard of more shards than runs may have none to run.)
-                    let (trials, title) = if worlds.is_some() {
+                    let (trials, title, identity) = if worlds.is_some() {
                         let first = pick.seed.unwrap_or(1);
                         let crowded = worlds.as_deref() == Some("crowded");
                         let make = |seed: u64| {
@@ -549,7 +487,10 @@ mod cli {
                             )?
                         };
                         let family = if crowded { "crowded" } else { "random" };
-                        (trials, shoal::trials::title_of_worlds(family, first, count))
+                        let title = shoal::trials::title_of_worlds(family, first, count);
+                        let identity =
+                            shoal::shard::identity(&format!("{family} worlds"), &make(first)?);
+                        (trials, title, identity)
                     } else {
                         let s = pick.load()?;
                         let trials = if run_count == 0 {
@@ -558,7 +499,7 @@ mod cli {
                             run_batch(&s, run_first, run_count, threads, &mut progress)?
                         };
                         let title = shoal::trials::title_of_seeds(&s, first, seeds);
-                        (trials, title)
+                        (trials, title, shoal::shard::identity("seeds", &s))
                     };
                     if jsonl {
                         let (k, n) = shard.map_or((1, 1), |s| (s.k, s.n));
@@ -568,6 +509,8 @@ mod cli {
                             count: batch.1,
                             shard: k,
                             of: n,
+                            identity,
+                            check: None,
                         };
                         let mut text = shoal::shard::header_line(&header) + "\n";
                         for t in &trials {

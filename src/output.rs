@@ -4,6 +4,7 @@
 //! standard output keeps its first write error ([`Out`]), so a full disk or a closed pipe is a
 //! message and a non-zero exit, never a silent success.
 
+use shoal::mission::{Stepper, World};
 use shoal::Error;
 use std::fs::File;
 use std::io::{BufWriter, StdoutLock, Write};
@@ -103,6 +104,68 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
         })
     };
     matches!((real(a), real(b)), (Some(x), Some(y)) if x == y)
+}
+
+/// Most bytes a trace may take (1 GiB): larger ones are refused up front, naming `--every`.
+pub const MAX_TRACE_BYTES: u64 = 1 << 30;
+/// About the bytes of one trace row (the paper's run and 1,000 AUVs both write 63–68).
+pub const TRACE_ROW_BYTES: u64 = 64;
+
+/// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
+/// flat however long the run), whole or not at all ([`Whole`]). Refused up front when
+/// the run could write more than [`MAX_TRACE_BYTES`] (every AUV, every traced tick up to
+/// `max_ticks`), and stopped with the same message should it get there.
+pub fn run_traced(
+    world: &mut World,
+    path: &std::path::Path,
+    every: u64,
+    force: bool,
+) -> Result<(), Error> {
+    use shoal::trace::{rows as trace_rows, HEADER as TRACE_HEADER};
+    let (n, ticks) = (world.agents() as u64, u64::from(world.params().max_ticks));
+    let bytes_at_most = |every: u64| n * (ticks / every + 2) * TRACE_ROW_BYTES;
+    let too_large = |what: &str| {
+        let mut need = (n * ticks * TRACE_ROW_BYTES)
+            .div_ceil(MAX_TRACE_BYTES)
+            .max(every + 1);
+        while bytes_at_most(need) > MAX_TRACE_BYTES && need < ticks {
+            need += 1;
+        }
+        Error::field(
+            "--trace",
+            format!(
+                "{what} {n} AUVs × up to {} traced ticks × about {TRACE_ROW_BYTES} bytes a row, more than the {} MiB a trace may take: pass --every {need} or more (or a smaller max_ticks)",
+                ticks / every + 2,
+                MAX_TRACE_BYTES >> 20
+            ),
+        )
+    };
+    if bytes_at_most(every) > MAX_TRACE_BYTES {
+        return Err(too_large("the trace could take"));
+    }
+    let mut file = Whole::create(path, force)?;
+    let mut rows = String::from(TRACE_HEADER);
+    trace_rows(world, &mut rows);
+    let mut st = Stepper::new();
+    let mut traced = world.tick();
+    while !world.is_done() {
+        st.step(world);
+        // (The step that ends a run by timeout does not advance the tick.)
+        let due = world.tick() % every == 0 || world.is_done();
+        if due && world.tick() != traced {
+            trace_rows(world, &mut rows);
+            traced = world.tick();
+        }
+        if rows.len() > 1 << 16 || world.is_done() {
+            file.write(rows.as_bytes())?;
+            rows.clear();
+            if file.written() > MAX_TRACE_BYTES {
+                return Err(too_large("the trace passed its cap:"));
+            }
+        }
+    }
+    file.write(rows.as_bytes())?;
+    file.finish()
 }
 
 /// Standard output that keeps its first write error for [`Out::done`].

@@ -1,7 +1,8 @@
 //! Trials beyond one machine: a batch of seeds (or random worlds) cut into N shards that run as
 //! separate processes anywhere (a Slurm job array, a Kubernetes Indexed Job, `deploy/`), each
-//! writing JSON lines (`shoal trials … --shard K/N --format jsonl`): a header naming the batch, then
-//! one line per run with every number at full precision. `shoal merge FILES…` reads the shards
+//! writing JSON lines (`shoal trials … --shard K/N --format jsonl`): a header naming the batch and
+//! what defines it ([`identity`]), then one line per run with every number at full precision, each
+//! line with its checksum. `shoal merge FILES…` reads the shards
 //! back, checks that together they are the whole batch exactly once, and gives the statistics of
 //! the unsharded run bit for bit (each run is independent and deterministic, and the statistics
 //! are computed from the runs in seed order).
@@ -11,8 +12,10 @@
 
 use crate::error::{read_json, Error};
 use crate::mission::{Outcome, Reason};
+use crate::scenario::Scenario;
 use crate::trials::{check_batch, Trial};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// Most shards a batch is cut into.
 pub const MAX_SHARDS: u64 = 100_000;
@@ -69,6 +72,80 @@ pub struct Header {
     pub shard: u64,
     /// How many shards the batch was cut into.
     pub of: u64,
+    /// What defines the batch, by name ([`identity`]): shards that differ in any of it are not
+    /// one batch.
+    pub identity: BTreeMap<String, String>,
+    /// The line's checksum ([`checked`]), so an edited header is found.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub check: Option<String>,
+}
+
+/// What defines a batch of runs of scenario `s` (`batch`: `"seeds"`, or the worlds' family with
+/// `s` its first world), by name, for [`merge`] to compare: the scenario's name, tracker, shape,
+/// N, vehicle and every parameter, a hash of the whole scenario (its seed left out for a batch of
+/// seeds: each run has its own), and the engine's version.
+pub fn identity(batch: &str, s: &Scenario) -> BTreeMap<String, String> {
+    let mut whole = s.clone();
+    if batch == "seeds" {
+        whole.seed = 0;
+    }
+    let hash = fnv_hex(whole.to_json().as_bytes());
+    let params = serde_json::to_string(&s.params).unwrap_or_default();
+    [
+        ("batch", batch.to_string()),
+        ("scenario", s.name.clone()),
+        ("scenario_hash", hash),
+        ("tracker", s.tracker.name().to_string()),
+        ("shape", s.shape.name().to_string()),
+        ("agents", s.agents.to_string()),
+        (
+            "vehicle",
+            serde_json::to_string(&s.vehicle).unwrap_or_default(),
+        ),
+        ("params", params),
+        ("engine", env!("CARGO_PKG_VERSION").to_string()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect()
+}
+
+/// FNV-1a (64 bits) of `bytes`, as 16 hex digits.
+fn fnv_hex(bytes: &[u8]) -> String {
+    let h = bytes.iter().fold(crate::mission::FNV_OFFSET, |h, b| {
+        crate::mission::fnv(h, u64::from(*b))
+    });
+    format!("{h:016x}")
+}
+
+/// A JSON line with its checksum: `text` (an object, without `check`) with `"check"` added, the
+/// FNV-1a hash of `text` itself.
+fn checked(text: String) -> String {
+    let check = fnv_hex(text.as_bytes());
+    match text.strip_suffix('}') {
+        Some(body) if body.len() > 1 => format!("{body},\"check\":\"{check}\"}}"),
+        _ => text,
+    }
+}
+
+/// `line` without its checksum when the checksum holds; refused, naming `at`, when it is missing or
+/// does not (the line was edited, or written by another build).
+fn unchecked(line: &str, at: &str) -> Result<String, Error> {
+    let bad = |why: &str| Error::field(at.to_string(), why.to_string());
+    let (body, rest) = line
+        .trim_end()
+        .rsplit_once(",\"check\":\"")
+        .ok_or_else(|| {
+            bad("has no checksum: a shard line is written by `shoal trials --format jsonl`")
+        })?;
+    let check = rest.strip_suffix("\"}").unwrap_or("");
+    let body = format!("{body}}}");
+    if fnv_hex(body.as_bytes()) != check {
+        return Err(bad(
+            "does not match its checksum: the line was edited after it was written",
+        ));
+    }
+    Ok(body)
 }
 
 /// One run as a line.
@@ -97,13 +174,24 @@ fn back(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::INFINITY)
 }
 
-/// The header as a JSON line.
+/// The header as a JSON line, with its checksum.
 pub fn header_line(h: &Header) -> String {
-    serde_json::to_string(h).unwrap_or_default()
+    checked(
+        serde_json::to_string(&Header {
+            check: None,
+            ..h.clone()
+        })
+        .unwrap_or_default(),
+    )
 }
 
-/// A run as a JSON line.
+/// A run as a JSON line, with its checksum.
 pub fn trial_line(t: &Trial) -> String {
+    checked(plain_line(t))
+}
+
+/// A run as a JSON line, without a checksum (what the results hash reads).
+fn plain_line(t: &Trial) -> String {
     serde_json::to_string(&Line {
         seed: t.seed,
         outcome: t.outcome.name().into(),
@@ -161,17 +249,43 @@ fn trial(l: Line, at: &str) -> Result<Trial, Error> {
 pub fn results_hash(trials: &[Trial]) -> u64 {
     let mut h = crate::mission::FNV_OFFSET;
     for t in trials {
-        for b in trial_line(t).bytes().chain([b'\n']) {
+        for b in plain_line(t).bytes().chain([b'\n']) {
             h = crate::mission::fnv(h, u64::from(b));
         }
     }
     h
 }
 
+/// `Ok` when header `h` is of the batch of the first file's header `b`; else what differs, in
+/// words: the first part of the identity that does (the readable parts before the scenario's
+/// hash, which differs with any of them), or the seeds, the runs or the shards.
+fn same_batch(b: &Header, h: &Header) -> Result<(), String> {
+    let mut parts: Vec<_> = b.identity.iter().collect();
+    parts.sort_by_key(|(k, _)| *k == "scenario_hash");
+    if let Some((k, v)) = (parts.into_iter()).find(|(k, v)| h.identity.get(*k) != Some(*v)) {
+        let theirs = h.identity.get(k).map_or("nothing", String::as_str);
+        return Err(format!(
+            "is of another batch than the first file: its {k} is {theirs}, the first file's {v}"
+        ));
+    }
+    if let Some(k) = h.identity.keys().find(|k| !b.identity.contains_key(*k)) {
+        return Err(format!(
+            "is of another batch than the first file: it has {k}, the first file has not"
+        ));
+    }
+    if (&b.title, b.first, b.count, b.of) != (&h.title, h.first, h.count, h.of) {
+        return Err(format!(
+            "is of another batch ({:?}, {} runs from {} in {} shards) than the first file's ({:?}, {} from {} in {})",
+            h.title, h.count, h.first, h.of, b.title, b.count, b.first, b.of
+        ));
+    }
+    Ok(())
+}
+
 /// Reads shard files (`(name, text)`) back into the batch: its header (as shard 1 of it says) and
-/// every run in seed order. Refused, naming the file and line, when a file is not a shard, the
-/// files are of different batches, a shard is missing or given twice, or a seed is missing,
-/// doubled or outside its shard.
+/// every run in seed order. Refused, naming the file and line, when a file is not a shard, a line
+/// does not match its checksum, the files are of different batches (naming what differs), a
+/// shard is missing or given twice, or a seed is missing, doubled or outside its shard.
 pub fn merge(files: &[(String, String)]) -> Result<(Header, Vec<Trial>), Error> {
     let mut batch: Option<Header> = None;
     let mut seen = std::collections::BTreeMap::new();
@@ -187,7 +301,7 @@ pub fn merge(files: &[(String, String)]) -> Result<(Header, Vec<Trial>), Error> 
                 "is empty: a shard file starts with its header line",
             ));
         };
-        let h: Header = read_json(first, "shard header")
+        let h: Header = read_json(&unchecked(first, &format!("{name}:1"))?, "shard header")
             .map_err(|e| Error::field(format!("{name}:1"), e.to_string()))?;
         check_batch(h.first, h.count, "first", "count")
             .map_err(|e| Error::field(format!("{name}:1"), e.to_string()))?;
@@ -198,14 +312,7 @@ pub fn merge(files: &[(String, String)]) -> Result<(Header, Vec<Trial>), Error> 
             ));
         }
         match &batch {
-            Some(b) if (&b.title, b.first, b.count, b.of) != (&h.title, h.first, h.count, h.of) => {
-                return Err(Error::field(
-                    format!("{name}:1"),
-                    format!("is of another batch ({:?}, {} runs from {} in {} shards) than the first file's ({:?}, {} from {} in {})",
-                        h.title, h.count, h.first, h.of, b.title, b.count, b.first, b.of),
-                ));
-            }
-            Some(_) => {}
+            Some(b) => same_batch(b, &h).map_err(|e| Error::field(format!("{name}:1"), e))?,
             None => batch = Some(h.clone()),
         }
         if let Some(other) = seen.insert(h.shard, name.clone()) {
@@ -222,8 +329,8 @@ pub fn merge(files: &[(String, String)]) -> Result<(Header, Vec<Trial>), Error> 
         let mut got = 0u64;
         for (i, l) in lines {
             let at = format!("{name}:{}", i + 1);
-            let line: Line =
-                read_json(l, "run").map_err(|e| Error::field(at.clone(), e.to_string()))?;
+            let line: Line = read_json(&unchecked(l, &at)?, "run")
+                .map_err(|e| Error::field(at.clone(), e.to_string()))?;
             let t = trial(line, &at)?;
             if t.seed != lo + got {
                 return Err(Error::field(

@@ -416,7 +416,7 @@ fn trace_writes_every_auv_at_every_tick_and_shows_no_step_through_a_thin_obstacl
         }
     }
     assert_eq!(report["collisions"], 0);
-    // Every 50th tick, and the last.
+    // Every 50th tick, and the last (over the first trace: forced).
     let o = shoal(&[
         "run",
         "--scenario",
@@ -425,6 +425,7 @@ fn trace_writes_every_auv_at_every_tick_and_shows_no_step_through_a_thin_obstacl
         trace.to_str().unwrap(),
         "--every",
         "50",
+        "--force",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&trace).unwrap();

@@ -1,6 +1,7 @@
 //! Trials beyond one machine: four shards run as separate processes and merged give the
 //! unsharded batch's statistics bit for bit; the slices cover any batch exactly once; a merge of
-//! the wrong files is refused naming the file and line.
+//! the wrong files is refused naming the file and line: shards of batches that differ in anything
+//! that defines them, and edited lines.
 
 use shoal::shard::{merge, trial_line, Shard};
 use shoal::trials::{run_batch, Trial};
@@ -117,6 +118,8 @@ fn a_run_line_reads_back_exactly_and_a_wrong_merge_is_refused_by_name() {
             count: 6,
             shard: k,
             of: n,
+            identity: shoal::shard::identity("seeds", &s),
+            check: None,
         })
     };
     let file = |k: u64, n: u64, ts: &[Trial]| {
@@ -151,8 +154,11 @@ fn a_run_line_reads_back_exactly_and_a_wrong_merge_is_refused_by_name() {
             .contains("shard 1 is also in a")
     );
     assert!(refusal(&[f("a", "not json".into())]).starts_with("a:1:"));
-    let bad_reason = file(1, 1, &ts).replace("\"reason\":\"arrived\"", "\"reason\":\"bored\"");
-    assert!(refusal(&[f("a", bad_reason)]).starts_with("a:2.reason: unknown reason"));
+    // An edited run or header does not match its checksum.
+    let edited = file(1, 1, &ts).replace("\"reason\":\"arrived\"", "\"reason\":\"bored\"");
+    assert!(refusal(&[f("a", edited)]).starts_with("a:2: does not match its checksum"));
+    let edited = file(1, 1, &ts).replacen("\"title\":\"t\"", "\"title\":\"u\"", 1);
+    assert!(refusal(&[f("a", edited)]).starts_with("a:1: does not match its checksum"));
     assert!(refusal(&[f("a", String::new())]).starts_with("a: is empty"));
 }
 
@@ -184,4 +190,82 @@ fn the_slurm_array_script_runs_its_shards_and_they_merge() {
     assert!(merged.status.success());
     let whole = shoal(&["trials", "--json", "--preset", "triangle", "--seeds", "20"]);
     assert_eq!(merged.stdout, whole.stdout);
+}
+
+/// Shards of one batch but for one thing (a parameter, the vehicle, N, the shape, the tracker, the
+/// worlds' family, another file of the same name): merging them is refused, naming what differs.
+#[test]
+fn shards_of_batches_that_differ_are_refused_naming_what_differs() {
+    let d = dir().join("mixed");
+    std::fs::create_dir_all(&d).unwrap();
+    let shard = |name: &str, k: u64, flags: &[&str]| {
+        let mut args = vec!["trials", "--seeds", "4", "--shard"];
+        let ks = format!("{k}/2");
+        args.push(&ks);
+        args.extend(["--format", "jsonl"]);
+        args.extend(flags);
+        let o = shoal(&args);
+        assert!(o.status.success(), "{args:?}");
+        let path = d.join(format!("{name}-{k}.jsonl"));
+        std::fs::write(&path, &o.stdout).unwrap();
+        path.display().to_string()
+    };
+    // Another file named as the preset, with one obstacle moved.
+    let mut other: serde_json::Value =
+        serde_json::from_slice(&shoal(&["scenario", "--preset", "paper"]).stdout).unwrap();
+    other["obstacles"][0]["center"][0] = serde_json::json!(31.0);
+    let other_path = d.join("paper.json");
+    std::fs::write(&other_path, other.to_string()).unwrap();
+    let other_path = other_path.display().to_string();
+    let base = ["--preset", "paper"];
+    let first = shard("base", 1, &base);
+    for (what, flags, names) in [
+        (
+            "param",
+            vec!["--preset", "paper", "--param", "w=0.6"],
+            "params",
+        ),
+        (
+            "vehicle",
+            vec!["--preset", "paper", "--vehicle", "unicycle"],
+            "vehicle",
+        ),
+        (
+            "agents",
+            vec!["--preset", "paper", "--agents", "6"],
+            "agents",
+        ),
+        (
+            "shape",
+            vec!["--preset", "paper", "--shape", "ring"],
+            "shape",
+        ),
+        (
+            "tracker",
+            vec!["--preset", "paper", "--tracker", "som"],
+            "tracker",
+        ),
+        (
+            "file",
+            vec!["--scenario", other_path.as_str()],
+            "scenario_hash",
+        ),
+    ] {
+        let second = shard(what, 2, &flags);
+        let o = shoal(&["merge", &first, &second]);
+        assert_eq!(o.status.code(), Some(2), "{what}");
+        let e = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(
+            e.contains("is of another batch") && e.contains(&format!("its {names} is")),
+            "{what}: {e}"
+        );
+    }
+    // Worlds of two families.
+    let w = |family: &str, k| shard(family, k, &["--worlds", family, "--count", "4"]);
+    let o = shoal(&["merge", &w("random", 1), &w("crowded", 2)]);
+    let e = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(e.contains("its batch is crowded worlds"), "{e}");
+    // The same batch merges.
+    let o = shoal(&["merge", &first, &shard("base", 2, &base)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }

@@ -6,7 +6,7 @@
 use super::js;
 use crate::mission::Stepper;
 use crate::scenario::Scenario;
-use crate::shard::{header_line, merge, results_hash, trial_line, Header};
+use crate::shard::{header_line, identity, merge, results_hash, trial_line, Header};
 use crate::trials::{check_batch, run_scenario, title_of_seeds, title_of_worlds, Stats};
 use wasm_bindgen::prelude::*;
 
@@ -58,9 +58,12 @@ impl TrialRunner {
             0
         };
         check_batch(first, count, "trials.first", "trials.count").map_err(js)?;
-        let title = match &self.scenario {
-            Some(s) => title_of_seeds(s, first, count),
-            None => title_of_worlds("random", first, count),
+        let (title, identity) = match &self.scenario {
+            Some(s) => (title_of_seeds(s, first, count), identity("seeds", s)),
+            None => (
+                title_of_worlds("random", first, count),
+                identity("random worlds", &crate::worlds::random_world(first)),
+            ),
         };
         Ok(header_line(&Header {
             title,
@@ -68,6 +71,8 @@ impl TrialRunner {
             count,
             shard: 1,
             of: 1,
+            identity,
+            check: None,
         }))
     }
 
