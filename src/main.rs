@@ -91,10 +91,10 @@ mod cli {
             #[command(flatten)]
             pick: Pick,
             /// How many seeds, starting at `--first`.
-            #[arg(long, default_value_t = 100)]
+            #[arg(long, default_value_t = 100, conflicts_with = "worlds")]
             seeds: u64,
             /// The first seed.
-            #[arg(long, default_value_t = 1)]
+            #[arg(long, default_value_t = 1, conflicts_with = "worlds")]
             first: u64,
             /// Print one JSON object instead of text.
             #[arg(long)]
@@ -103,11 +103,11 @@ mod cli {
             /// `crowded` (the same worlds with 2 to 1,000 AUVs and clutter at the goal); `--seed`
             /// is the first world's seed, `--count` how many; the other overrides apply to every
             /// world.
-            #[arg(long, value_parser = ["random", "crowded"])]
+            #[arg(long, value_parser = ["random", "crowded"], conflicts_with_all = ["preset", "scenario"])]
             worlds: Option<String>,
-            /// How many worlds (with `--worlds`).
-            #[arg(long, default_value_t = 100)]
-            count: u64,
+            /// How many worlds (with `--worlds`) [default: 100].
+            #[arg(long)]
+            count: Option<u64>,
             /// Run every seed twice, as point masses and as unicycles (`vehicle.rs`), and print
             /// both.
             #[arg(long, conflicts_with = "vehicle")]
@@ -192,9 +192,7 @@ mod cli {
             let Some(path) = &self.scenario else {
                 return Ok(None);
             };
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Error::input(format!("cannot read scenario file {}: {e}", path.display()))
-            })?;
+            let text = output::read_scenario(path)?;
             let is_recording = serde_json::from_str::<serde_json::Value>(&text)
                 .is_ok_and(|v| v.get("edits").is_some());
             if !is_recording {
@@ -225,9 +223,7 @@ mod cli {
         fn load(&self) -> Result<Scenario, Error> {
             let mut s = match (&self.preset, &self.scenario) {
                 (_, Some(path)) => {
-                    let text = std::fs::read_to_string(path).map_err(|e| {
-                        Error::input(format!("cannot read scenario file {}: {e}", path.display()))
-                    })?;
+                    let text = output::read_scenario(path)?;
                     Scenario::from_json(&text)
                         .map_err(|e| Error::input(format!("{}: {e}", path.display())))?
                 }
@@ -259,12 +255,15 @@ mod cli {
                 s.vehicle = shoal::vehicle::Vehicle::from_name(v)?;
                 s.version = shoal::scenario::VERSION;
             }
-            for kv in &self.params {
-                let (k, val) = kv.split_once('=').ok_or_else(|| {
-                    Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
-                })?;
-                s.params = s.params.set(k, val)?;
-            }
+            let changes = (self.params.iter())
+                .map(|kv| {
+                    kv.split_once('=').ok_or_else(|| {
+                        Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            // All at once: the rules between parameters hold for the set, in any order.
+            s.params = s.params.set_all(&changes)?;
             s.validate()
         }
     }
@@ -412,6 +411,13 @@ mod cli {
             } => {
                 let json = json || format.as_deref() == Some("json");
                 let jsonl = format.as_deref() == Some("jsonl");
+                if count.is_some() && worlds.is_none() {
+                    return Err(Error::field(
+                        "--count",
+                        "counts generated worlds, with --worlds: a scenario's seeds are --seeds and --first",
+                    ));
+                }
+                let count = count.unwrap_or(100);
                 if worlds.is_some() {
                     shoal::trials::check_batch(pick.seed.unwrap_or(1), count, "--seed", "--count")?;
                 } else {
@@ -560,6 +566,20 @@ mod cli {
                 start,
             } => {
                 shoal::error::check_count("--steps", steps, 1, max_ticks())?;
+                // The counts before anything is built for them.
+                let most = |n| n as u64;
+                shoal::error::check_count(
+                    "--agents",
+                    agents as u64,
+                    1,
+                    most(shoal::scenario::MAX_AGENTS),
+                )?;
+                shoal::error::check_count(
+                    "--obstacles",
+                    obstacles as u64,
+                    0,
+                    most(shoal::scenario::MAX_OBSTACLES),
+                )?;
                 let s = match name {
                     Some(name) => {
                         let mut s = preset(&name)?;

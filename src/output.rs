@@ -1,4 +1,6 @@
-//! What the CLI writes, whole or not at all: a file goes to a temporary name beside it and is
+//! What the CLI reads and writes. A scenario file is read only when its size is within the cap
+//! ([`read_scenario`]), so a huge file costs nothing before it is refused. Outputs are whole or
+//! not at all: a file goes to a temporary name beside it and is
 //! renamed over its own name only when complete ([`Whole`]), so a reader never finds half a file
 //! under the name and a run stopped part-way (an error, Ctrl-C, SIGTERM) leaves the name as it was;
 //! standard output keeps its first write error ([`Out`]), so a full disk or a closed pipe is a
@@ -166,6 +168,25 @@ pub fn run_traced(
     }
     file.write(rows.as_bytes())?;
     file.finish()
+}
+
+/// A scenario (or recording) file's text, refused by its size before it is read when it is larger
+/// than [`shoal::scenario::MAX_FILE_BYTES`].
+pub fn read_scenario(path: &Path) -> Result<String, Error> {
+    let cannot = |e: std::io::Error| {
+        Error::input(format!("cannot read scenario file {}: {e}", path.display()))
+    };
+    let cap = shoal::scenario::MAX_FILE_BYTES;
+    let size = std::fs::metadata(path).map_err(cannot)?.len();
+    if size > cap {
+        return Err(Error::input(format!(
+            "{}: {} MiB, more than a scenario file may be ({} MiB)",
+            path.display(),
+            size >> 20,
+            cap >> 20
+        )));
+    }
+    std::fs::read_to_string(path).map_err(cannot)
 }
 
 /// Standard output that keeps its first write error for [`Out::done`].

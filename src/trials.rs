@@ -81,9 +81,11 @@ pub fn title_of_seeds(s: &Scenario, first: u64, count: u64) -> String {
     )
 }
 
-/// A batch of generated worlds of a `family` (`random`, `crowded`) in words: `random worlds 1..101`.
+/// A batch of generated worlds of a `family` (`random`, `crowded`) in words: `random worlds 1 to
+/// 100` (both ends run).
 pub fn title_of_worlds(family: &str, first: u64, count: u64) -> String {
-    format!("{family} worlds {first}..{}", first.saturating_add(count))
+    let last = first.saturating_add(count.saturating_sub(1));
+    format!("{family} worlds {first} to {last}")
 }
 
 /// Most runs in one batch (a batch keeps one small record per run).

@@ -221,6 +221,55 @@ fn bad_scenarios_are_refused_with_the_field_named() {
     let mut v = paper_json();
     v["version"] = serde_json::json!(7);
     refused(&v.to_string(), &["version", "must be 1"]);
+    // A negative N is outside N's own range (not "0 or more").
+    let mut v = paper_json();
+    v["agents"] = serde_json::json!(-3);
+    refused(
+        &v.to_string(),
+        &["agents: must be a whole number in [1, 16384], got -3"],
+    );
+}
+
+/// A flag that does not apply is refused with the reason; `--param`s are taken as a set (their
+/// order does not matter) and a broken rule between them names the one given that broke it, with
+/// a bound that can be met.
+#[test]
+fn flags_that_do_not_apply_are_refused_and_params_are_a_set() {
+    for (args, want) in [
+        (
+            &["trials", "--preset", "paper", "--count", "5"][..],
+            "--count",
+        ),
+        (&["trials", "--worlds", "random", "--seeds", "5"], "--seeds"),
+        (&["trials", "--worlds", "random", "--first", "5"], "--first"),
+        (
+            &["trials", "--worlds", "random", "--preset", "paper"],
+            "--preset",
+        ),
+        (
+            &["trials", "--worlds", "crowded", "--scenario", "x.json"],
+            "--scenario",
+        ),
+        (
+            &["run", "--param", "auv_radius=10"],
+            "params.auv_radius: must be below",
+        ),
+        (
+            &["run", "--param", "spacing=0.5"],
+            "params.spacing: must be above",
+        ),
+    ] {
+        let o = shoal(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(want), "{args:?}: {}", stderr(&o));
+    }
+    let run = |a: &str, b: &str| stdout(&shoal(&["run", "--json", "--param", a, "--param", b]));
+    let one = run("spacing=10", "sep_range=6");
+    assert!(one.contains("\"outcome\""), "{one}");
+    assert_eq!(one, run("sep_range=6", "spacing=10"));
+    // Worlds named as run: 1 to 3 for three.
+    let o = stdout(&shoal(&["trials", "--worlds", "random", "--count", "3"]));
+    assert!(o.starts_with("random worlds 1 to 3 "), "{o}");
 }
 
 #[test]

@@ -1,4 +1,5 @@
-//! The CLI's outputs, whole or not at all: a write that fails is a message and a non-zero exit; a
+//! The CLI's inputs and outputs: sizes refused before anything is built for them; outputs whole
+//! or not at all: a write that fails is a message and a non-zero exit; a
 //! trace never writes over an existing file without `--force`, never over its input (through a link
 //! either), is refused up front when it could pass its cap, and leaves no half-written file.
 
@@ -162,4 +163,45 @@ fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
         assert!(n * (ticks / every + 2) * 64 <= 1 << 30, "{e}");
         assert!(names(&d).is_empty(), "nothing written: {:?}", names(&d));
     }
+}
+
+/// Sizes are checked before anything is built for them: counts far past the limits are refused
+/// by name within a small memory limit, and a scenario file past the cap by its size, unread.
+#[test]
+fn sizes_are_refused_before_anything_is_built_for_them() {
+    // Under a 1 GiB address-space limit (the binary itself needs a few MB).
+    let limited = |args: &str| {
+        Command::new("bash")
+            .arg("-c")
+            .arg(format!("ulimit -v 1048576; exec \"$0\" {args}"))
+            .arg(env!("CARGO_BIN_EXE_shoal"))
+            .output()
+            .unwrap()
+    };
+    for (args, want) in [
+        ("bench --obstacles 100000000", "--obstacles"),
+        ("bench --obstacles 1000000000", "--obstacles"),
+        ("bench --agents 1000000000", "--agents"),
+        ("bench --preset paper --agents 1000000000", "--agents"),
+        ("run --agents 1000000000", "agents"),
+        ("trials --agents 1000000000 --seeds 1", "agents"),
+    ] {
+        let o = limited(args);
+        assert_eq!(o.status.code(), Some(2), "{args}: {}", stderr(&o));
+        assert!(stderr(&o).contains(want), "{args}: {}", stderr(&o));
+    }
+    // A sparse file of 100 MiB: refused by its size.
+    let d = folder("size");
+    let big = d.join("big.json");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(100 << 20)
+        .unwrap();
+    let o = limited(&format!("run --scenario {}", big.display()));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("more than a scenario file may be"),
+        "{}",
+        stderr(&o)
+    );
 }

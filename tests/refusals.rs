@@ -56,7 +56,7 @@ fn a_wrong_type_names_the_field_its_range_and_what_it_got() {
             "/agents",
             json!(4.5),
             "agents",
-            "must be a whole number, 0 or more, got 4.5",
+            "must be a whole number in [1, 16384], got 4.5",
         ),
         ("/seed", json!("7"), "seed", "got the string \"7\""),
         ("/goal", json!([1.0]), "goal", ""),

@@ -199,10 +199,13 @@ fn shards_of_batches_that_differ_are_refused_naming_what_differs() {
     let d = dir().join("mixed");
     std::fs::create_dir_all(&d).unwrap();
     let shard = |name: &str, k: u64, flags: &[&str]| {
-        let mut args = vec!["trials", "--seeds", "4", "--shard"];
+        let mut args = vec!["trials", "--shard"];
         let ks = format!("{k}/2");
         args.push(&ks);
         args.extend(["--format", "jsonl"]);
+        if !flags.contains(&"--worlds") {
+            args.extend(["--seeds", "4"]);
+        }
         args.extend(flags);
         let o = shoal(&args);
         assert!(o.status.success(), "{args:?}");

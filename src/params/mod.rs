@@ -6,11 +6,12 @@
 //! in one place, [`TABLE`]: validation, `--param`, the page's controls and the property tests all read
 //! it.
 
+mod rules;
 mod table;
 
 pub use table::{info, Info, Kind, TABLE};
 
-use crate::error::{check_count, check_range, num, Error};
+use crate::error::{check_count, check_range, Error};
 use serde::{Deserialize, Serialize};
 
 /// How AUVs are matched to key points when the virtual formation changes.
@@ -285,6 +286,12 @@ impl Params {
     /// Checks every field against [`TABLE`] and the rules between fields. The message names the
     /// field (as `params.NAME`) and the allowed range.
     pub fn validate(&self) -> Result<(), Error> {
+        self.check_ranges()?;
+        self.check_rules(&[])
+    }
+
+    /// Every field within its range ([`TABLE`]).
+    fn check_ranges(&self) -> Result<(), Error> {
         for i in TABLE {
             let field = format!("params.{}", i.name);
             match i.kind {
@@ -300,39 +307,6 @@ impl Params {
                 }
                 Kind::Switch | Kind::Choice { .. } => {}
             }
-        }
-        // The bound itself is accepted: 1.5 × 0.1 rounds to 0.15000000000000002, and `v_max = 0.15`
-        // must pass (a relative tolerance far below any physical meaning).
-        let bound = MIN_VMAX_OVER_STEP * self.step_len;
-        if self.v_max < bound * (1.0 - 1e-12) {
-            return Err(Error::field(
-                "params.v_max",
-                format!(
-                    "must be at least {MIN_VMAX_OVER_STEP} × step_len = {} m/tick so the AUVs can keep up \
-                     with the key points, got {}",
-                    num(bound),
-                    num(self.v_max)
-                ),
-            ));
-        }
-        if self.k_sep > 0.0 && self.sep_range + 2.0 * self.auv_radius >= self.spacing {
-            return Err(Error::field(
-                "params.sep_range",
-                format!(
-                    "must be below spacing − 2·r_auv = {} m so a formed shape feels no separation, got {}",
-                    self.spacing - 2.0 * self.auv_radius,
-                    self.sep_range
-                ),
-            ));
-        }
-        if self.d_min >= self.influence_distance {
-            return Err(Error::field(
-                "params.d_min",
-                format!(
-                    "must be smaller than influence_distance (Q* = {} m), got {}",
-                    self.influence_distance, self.d_min
-                ),
-            ));
         }
         Ok(())
     }
@@ -356,6 +330,26 @@ impl Params {
     /// parameter. Refused with a message naming `params.NAME` when the name is unknown, the text does
     /// not parse, or the result is invalid (range, or a rule between fields); `self` is unchanged.
     pub fn set(&self, name: &str, text: &str) -> Result<Params, Error> {
+        self.set_all(&[(name, text)])
+    }
+
+    /// These parameters with several changed at once (`(name, text)` as [`Params::set`] takes
+    /// them), the rules between fields checked once all are set: the order they are given in does
+    /// not matter, and a broken rule is blamed on the last given that it involves.
+    pub fn set_all(&self, changes: &[(&str, &str)]) -> Result<Params, Error> {
+        let mut v = serde_json::to_value(self).map_err(|e| Error::input(e.to_string()))?;
+        for (name, text) in changes {
+            v[*name] = Self::value_of(name, text)?;
+        }
+        let p: Params = serde_json::from_value(v).map_err(|e| Error::input(e.to_string()))?;
+        p.check_ranges()?;
+        let set: Vec<&str> = changes.iter().rev().map(|c| c.0).collect();
+        p.check_rules(&set)?;
+        Ok(p)
+    }
+
+    /// The JSON value of parameter `name` from text as a person types it ([`Params::set`]).
+    fn value_of(name: &str, text: &str) -> Result<serde_json::Value, Error> {
         let field = format!("params.{name}");
         let Some(i) = info(name) else {
             return Err(Error::field(
@@ -387,12 +381,7 @@ impl Params {
                 serde_json::Value::from(t)
             }
         };
-        let mut v = serde_json::to_value(self).map_err(|e| Error::field(&*field, e.to_string()))?;
-        v[name] = value;
-        let p: Params =
-            serde_json::from_value(v).map_err(|e| Error::field(&*field, e.to_string()))?;
-        p.validate()?;
-        Ok(p)
+        Ok(value)
     }
 
     /// The switches of guidance added after the scenario format's first files: a file without one

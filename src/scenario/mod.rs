@@ -29,6 +29,10 @@ pub const VERSION: u32 = 2;
 pub const MAX_AGENTS: usize = 16_384;
 /// Most AUVs for the optimal (Hungarian, O(N³)) assignment.
 pub const MAX_OPTIMAL_AGENTS: usize = 512;
+/// The largest scenario or recording file read, bytes (64 MiB): ten times the largest scenario
+/// the limits allow (256 polygons of 256 vertices and 16,384 given starts, pretty-printed, about
+/// 6 MB), so a file is refused by its size before it is parsed.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
 /// Most obstacles in one scenario.
 pub const MAX_OBSTACLES: usize = 256;
 /// Most failures in one run (each failed AUV becomes an obstacle: the same bound).
@@ -160,7 +164,7 @@ impl Scenario {
     /// (separation, route, formation feedback) is off when its switch is absent from the file
     /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        let mut s: Scenario = crate::error::read_json(text, "scenario")?;
+        let mut s: Scenario = crate::error::read_json(text, "scenario").map_err(in_range)?;
         if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
             s.as_before(v.get("params"));
         }
@@ -472,6 +476,20 @@ impl Scenario {
             ),
         ))
     }
+}
+
+/// A type error of a whole-number field with a range of its own, in the words of that range (a
+/// negative N is refused as outside 1 to [`MAX_AGENTS`], not as below 0).
+fn in_range(mut e: Error) -> Error {
+    let range = match e.field.as_deref() {
+        Some("agents") => format!("a whole number in [1, {MAX_AGENTS}]"),
+        Some("version") => format!("1 or {VERSION}"),
+        _ => return e,
+    };
+    if let Some(rest) = e.message.strip_prefix("must be a whole number, 0 or more") {
+        e.message = format!("must be {range}{rest}");
+    }
+    e
 }
 
 /// `Ok` when `p` lies inside the world's rectangle.

@@ -261,6 +261,14 @@ pub fn preset(name: &str) -> Result<Scenario, Error> {
 /// A scenario for the step benchmark: the paper's world with N AUVs and M obstacles (the paper's
 /// ellipse and rectangle first, then circles on a grid away from the start).
 pub fn bench_scenario(agents: usize, obstacles: usize) -> Result<Scenario, Error> {
+    // The counts first: nothing is built for a count the engine refuses.
+    crate::error::check_count("agents", agents as u64, 1, super::MAX_AGENTS as u64)?;
+    crate::error::check_count(
+        "obstacles",
+        obstacles as u64,
+        0,
+        super::MAX_OBSTACLES as u64,
+    )?;
     let mut s = preset("paper")?;
     s.agents = agents;
     s.shape = Shape::Rigid;

@@ -476,16 +476,16 @@ mod tests {
             distance: f64::INFINITY,
             q_star: 8.0,
             corridor: Some(Corridor {
-                width: 146.0,
+                width: 145.5,
                 formation: 145.0,
                 margin: 1.0,
             }),
-            width: 146.0,
+            width: 145.5,
             lanes: 24,
         };
         assert_eq!(
             r.to_string(),
-            "no obstacle near the leader; corridor 146.0 m < formation 145.0 m + margin 1 m → column of 24 lanes"
+            "no obstacle near the leader; corridor 145.5 m < formation 145.0 m + margin 1 m → column of 24 lanes"
         );
         let j = r.to_json();
         assert!(j["obstacle"].is_null() && j["distance"].is_null(), "{j}");

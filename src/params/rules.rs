@@ -1,0 +1,128 @@
+//! The rules between parameters, each refused in the words of the parameter at fault: the one a
+//! person just set when it is one of the rule's ([`Params::check_rules`] is told which were set,
+//! last first), else the one whose bound makes sense. So `--param auv_radius=10` is refused as a
+//! radius too large for the spacing, not as a separation reach below a negative bound.
+
+use super::{Params, MIN_VMAX_OVER_STEP};
+use crate::error::{num, Error};
+
+impl Params {
+    /// Checks the rules between fields, blaming a broken one on the first of `set` (the
+    /// parameters just set, last first) that it involves.
+    pub(super) fn check_rules(&self, set: &[&str]) -> Result<(), Error> {
+        let blame = |involved: &[&'static str], otherwise: &'static str| -> &'static str {
+            (set.iter())
+                .find_map(|s| involved.iter().find(|i| *i == s).copied())
+                .unwrap_or(otherwise)
+        };
+        let refuse = |name: &str, why: String| Err(Error::field(format!("params.{name}"), why));
+        let (v, step) = (self.v_max, self.step_len);
+        // The bound itself is accepted: 1.5 × 0.1 rounds to 0.15000000000000002, and `v_max = 0.15`
+        // must pass (a relative tolerance far below any physical meaning).
+        let bound = MIN_VMAX_OVER_STEP * step;
+        if v < bound * (1.0 - 1e-12) {
+            return match blame(&["v_max", "step_len"], "v_max") {
+                "step_len" => refuse("step_len", format!(
+                    "must be at most v_max / {MIN_VMAX_OVER_STEP} = {} m so the AUVs (v_max = {} m/tick) can keep up with the key points, got {}",
+                    num(v / MIN_VMAX_OVER_STEP), num(v), num(step)
+                )),
+                _ => refuse("v_max", format!(
+                    "must be at least {MIN_VMAX_OVER_STEP} × step_len = {} m/tick so the AUVs can keep up with the key points, got {}",
+                    num(bound), num(v)
+                )),
+            };
+        }
+        let (s, r, reach) = (self.spacing, self.auv_radius, self.sep_range);
+        if self.k_sep > 0.0 && reach + 2.0 * r >= s {
+            let why = "so a formed shape feels no separation";
+            let otherwise = if s - 2.0 * r > 0.0 {
+                "sep_range"
+            } else {
+                "spacing"
+            };
+            let involved = ["sep_range", "auv_radius", "spacing", "k_sep"];
+            return match blame(&involved, otherwise) {
+                "auv_radius" => refuse("auv_radius", format!(
+                    "must be below (spacing − sep_range) / 2 = {} m, so key points spacing = {} m apart leave two hulls and the separation's reach sep_range = {} m between them ({why}), got {}",
+                    num((s - reach) / 2.0), num(s), num(reach), num(r)
+                )),
+                "spacing" => refuse("spacing", format!(
+                    "must be above 2·r_auv + sep_range = {} m (two hulls of r_auv = {} m and the separation's reach sep_range = {} m) {why}, got {}",
+                    num(2.0 * r + reach), num(r), num(reach), num(s)
+                )),
+                "k_sep" => refuse("k_sep", format!(
+                    "cannot be on (> 0) while sep_range + 2·r_auv = {} m is not below spacing = {} m ({why}): lower sep_range or r_auv, or raise spacing",
+                    num(reach + 2.0 * r), num(s)
+                )),
+                _ => refuse("sep_range", format!(
+                    "must be below spacing − 2·r_auv = {} m {why}, got {}",
+                    num(s - 2.0 * r), num(reach)
+                )),
+            };
+        }
+        let (d, q) = (self.d_min, self.influence_distance);
+        if d >= q {
+            return match blame(&["d_min", "influence_distance"], "d_min") {
+                "influence_distance" => refuse(
+                    "influence_distance",
+                    format!(
+                        "must be larger than d_min = {} m (the field's inner distance), got {}",
+                        num(d),
+                        num(q)
+                    ),
+                ),
+                _ => refuse(
+                    "d_min",
+                    format!(
+                        "must be smaller than influence_distance (Q* = {} m), got {}",
+                        num(q),
+                        num(d)
+                    ),
+                ),
+            };
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_broken_rule_is_blamed_on_the_parameter_set_with_a_bound_that_can_be_met() {
+        let p = Params::default();
+        for changes in [
+            &[("auv_radius", "10")][..],
+            &[("spacing", "0.5")],
+            &[("sep_range", "5")],
+            &[("step_len", "5")],
+            &[("v_max", "0.01")],
+            &[("influence_distance", "0.5"), ("d_min", "0.9")],
+            &[("d_min", "0.9"), ("influence_distance", "0.5")],
+        ] {
+            let name = changes[changes.len() - 1].0;
+            let e = p.set_all(changes).unwrap_err();
+            assert_eq!(e.field.as_deref(), Some(&*format!("params.{name}")), "{e}");
+            // The bound it names can be met: it is a positive number.
+            let bound: f64 = (e.message.split(" = ").nth(1))
+                .and_then(|t| t.split(' ').next())
+                .and_then(|t| t.parse().ok())
+                .unwrap_or_else(|| panic!("{e}"));
+            assert!(bound > 0.0, "{e}");
+        }
+        // Given in either order, a spacing and a reach that fit together are taken.
+        let a = p.set_all(&[("spacing", "10"), ("sep_range", "6")]).unwrap();
+        let b = p.set_all(&[("sep_range", "6"), ("spacing", "10")]).unwrap();
+        assert_eq!(a, b);
+        // A file's own parameters: a spacing too small for the hulls blames the spacing.
+        let q = Params {
+            spacing: 0.5,
+            ..Params::default()
+        };
+        assert_eq!(
+            q.validate().unwrap_err().field.as_deref(),
+            Some("params.spacing")
+        );
+    }
+}
