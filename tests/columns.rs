@@ -169,3 +169,54 @@ fn a_thousand_pass_random_gaps() {
         assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
     }
 }
+
+/// A gap slanted to the way (its walls turned 0.2 to 0.7 rad): the column has no more lanes than
+/// the gap's own width holds (measured across the gap, not across the heading, where it looks wider
+/// by 1 / cos of the slant), and the run arrives without a touch.
+#[test]
+fn a_slanted_gap_gets_no_more_lanes_than_its_width_holds() {
+    let mut wide_enough = 0;
+    for case in 0..16u64 {
+        let mut rng = SimRng::new(7000 + case);
+        let width = rng.range(6.0, 16.0);
+        let slant = rng.range(0.2, 0.7) * if case % 2 == 0 { 1.0 } else { -1.0 };
+        let n = 30 + (rng.uniform() * 70.0) as usize;
+        let mut s = gap_world(width, 3.0, n, Shape::Rigid, case + 1);
+        let (across, wall) = (s.bounds.max.y, s.obstacles[0].center().x);
+        let mid = across / 2.0;
+        let up = Vec2::new(-libm::sin(slant), libm::cos(slant));
+        let long = 2.0 * (mid - width / 2.0) / libm::cos(slant);
+        let c = Vec2::new(wall, mid);
+        s.obstacles = [1.0, -1.0]
+            .map(|side| Obstacle::Rectangle {
+                center: c + up * (side * (width / 2.0 + long / 2.0)),
+                size: Vec2::new(3.0, long),
+                angle: slant,
+            })
+            .to_vec();
+        let p = s.params.clone();
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        let what = format!("case {case}: {n} AUVs, gap {width:.1} m slanted {slant:.2} rad");
+        let through = w
+            .events()
+            .iter()
+            .filter_map(|e| match e.reason {
+                Reason::Collapse { lanes, .. } => Some(lanes),
+                _ => None,
+            })
+            .min()
+            .unwrap_or(0);
+        assert!(
+            through <= 1
+                || needed_width(through, p.spacing, p.auv_radius, p.width_margin) <= 1.01 * width,
+            "{what}: {through} lanes"
+        );
+        if lanes_for(n, width, p.spacing, p.auv_radius, p.width_margin) > 1 {
+            wide_enough += 1;
+        }
+        assert_eq!(w.outcome(), Outcome::Arrived, "{what}");
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
+    }
+    assert!(wide_enough >= 8, "only {wide_enough} gaps hold a column");
+}

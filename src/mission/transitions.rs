@@ -124,7 +124,7 @@ impl World {
                 let lanes = self.formation.shape_now.lanes();
                 if lanes > 1 && near_d <= p.influence_distance && !at_goal {
                     let cap = p.influence_distance.max(self.formation.wing);
-                    let width = self.narrowest_ahead(4, cap);
+                    let width = self.lane_width_ahead(4, cap);
                     if self.lanes_for(width) < lanes {
                         self.collapse(st, (near_j, near_d), None);
                         return;
@@ -148,7 +148,7 @@ impl World {
             self.formation.wing = if wing > q_star { wing } else { 0.0 };
         }
         let cap = q_star.max(self.formation.wing);
-        let width = self.narrowest_ahead(LOOK_QUARTERS, cap);
+        let width = self.lane_width_ahead(LOOK_QUARTERS, cap);
         let lanes = self.lanes_for(width);
         let reason = Reason::Collapse {
             obstacle: self.slots.get(near.0).map(|_| near.0),
@@ -230,17 +230,39 @@ impl World {
     /// The narrowest free width across the leader's heading at `quarters + 1` points a quarter of
     /// Q* apart from the leader key point on (each side capped at `cap`); `2·cap` where none is free.
     fn narrowest_ahead(&self, quarters: usize, cap: f64) -> f64 {
+        self.narrowest_chord_ahead(quarters, cap, &[0.0])
+    }
+
+    /// The width the lanes of a column must fit: as [`World::narrowest_ahead`], the chord at each
+    /// point also tilted every 15° up to ±75° from across the heading, so a gap slanted to the way
+    /// is measured across itself (its width, to within 1 %), not across the heading (its width /
+    /// cos of the slant).
+    fn lane_width_ahead(&self, quarters: usize, cap: f64) -> f64 {
+        let tilts: [f64; 11] =
+            std::array::from_fn(|k| (k as f64 - 5.0) * std::f64::consts::FRAC_PI_6 / 2.0);
+        self.narrowest_chord_ahead(quarters, cap, &tilts)
+    }
+
+    /// The narrowest free chord through `quarters + 1` points a quarter of Q* apart from the leader
+    /// key point on, across the heading turned by each of `tilts` (each side capped at `cap`).
+    fn narrowest_chord_ahead(&self, quarters: usize, cap: f64, tilts: &[f64]) -> f64 {
         let p = self.params();
         let ahead = Vec2::from_heading(self.formation.heading);
-        let side = ahead.perp();
         let mut width = f64::INFINITY;
         for k in 0..=quarters {
             let o = self.formation.leader_key + ahead * (p.influence_distance * k as f64 / 4.0);
             if clearance_at(&self.slots, o) <= 0.0 {
                 continue;
             }
-            let w = ray(&self.slots, o, side, cap) + ray(&self.slots, o, -side, cap);
-            width = width.min(w);
+            for &t in tilts {
+                let side = if t == 0.0 {
+                    ahead.perp()
+                } else {
+                    Vec2::from_heading(self.formation.heading + t).perp()
+                };
+                let w = ray(&self.slots, o, side, cap) + ray(&self.slots, o, -side, cap);
+                width = width.min(w);
+            }
         }
         if width.is_finite() {
             width
