@@ -153,8 +153,13 @@ pub fn step(
                 .and_then(|g| g.near(x, apf::near_reach(p, u.length())));
             let out = apf::commanded_step(obstacles, among, x, raw, u, p, |want| {
                 let cmd = if sea.aware { want - u } else { want };
-                sea.vehicle
-                    .track(cmd.clamp_norm(p.v_max), &mut h, &mut s, p.v_max)
+                sea.vehicle.track(
+                    cmd.clamp_norm(p.v_max),
+                    x.distance(t),
+                    &mut h,
+                    &mut s,
+                    p.v_max,
+                )
             });
             if unicycle {
                 // The guard may have stopped it short: its speed is at most what it made good.

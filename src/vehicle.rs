@@ -114,20 +114,38 @@ impl Vehicle {
         Ok(())
     }
 
-    /// The motion for the command `cmd` (already within `v_max`), updating the heading and speed.
-    pub fn track(&self, cmd: Vec2, heading: &mut f64, speed: &mut f64, v_max: f64) -> Vec2 {
+    /// The motion for the command `cmd` (already within `v_max`) towards a point `reach` away (the
+    /// key point), updating the heading and speed.
+    ///
+    /// A unicycle also holds its speed to what lets it turn onto the point (ours): a point `reach`
+    /// away and `δ` off the heading lies on the circle through the vehicle tangent to its heading,
+    /// of radius `reach / (2·|sin δ|)`; faster than `turn_rate` times that radius the vehicle
+    /// cannot turn onto it and circles the point instead of reaching it. Heading straight for the
+    /// point (δ = 0) nothing holds it back, so it keeps up with a key point that moves.
+    pub fn track(
+        &self,
+        cmd: Vec2,
+        reach: f64,
+        heading: &mut f64,
+        speed: &mut f64,
+        v_max: f64,
+    ) -> Vec2 {
         let Vehicle::Unicycle { turn_rate, accel } = *self else {
             return cmd;
         };
         let want = cmd.length();
-        let mut left = 0.0;
+        let (mut left, mut onto) = (0.0, f64::INFINITY);
         if want > 0.0 {
             let delta = wrap_angle(cmd.heading() - *heading);
             let turn = delta.clamp(-turn_rate, turn_rate);
             *heading = wrap_angle(*heading + turn);
             left = delta - turn;
+            let off = libm::fabs(libm::sin(delta));
+            if off > 0.0 {
+                onto = turn_rate * reach / (2.0 * off);
+            }
         }
-        let target = want * libm::cos(left).max(0.0);
+        let target = (want * libm::cos(left).max(0.0)).min(onto);
         *speed = (*speed + (target - *speed).clamp(-accel, accel)).clamp(0.0, v_max);
         Vec2::from_heading(*heading) * *speed
     }
@@ -152,19 +170,37 @@ mod tests {
         let v = Vehicle::UNICYCLE;
         let (mut h, mut s) = (0.0, 0.0);
         // Asked to go straight back: it turns at its rate and does not drive off the wrong way.
-        let m = v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);
+        let m = v.track(Vec2::new(-0.5, 0.0), 50.0, &mut h, &mut s, 0.5);
         assert!((h.abs() - 0.25).abs() < 1e-12 && s == 0.0 && m == Vec2::ZERO);
         let mut last = s;
         for _ in 0..40 {
-            v.track(Vec2::new(-0.5, 0.0), &mut h, &mut s, 0.5);
+            v.track(Vec2::new(-0.5, 0.0), 50.0, &mut h, &mut s, 0.5);
             assert!(s - last <= 0.05 + 1e-12 && s <= 0.5);
             last = s;
         }
         assert!((h.abs() - std::f64::consts::PI).abs() < 1e-9 && (s - 0.5).abs() < 1e-12);
         assert_eq!(
-            Vehicle::PointMass.track(Vec2::new(0.1, 0.2), &mut h, &mut s, 0.5),
+            Vehicle::PointMass.track(Vec2::new(0.1, 0.2), 1.0, &mut h, &mut s, 0.5),
             Vec2::new(0.1, 0.2)
         );
+    }
+
+    #[test]
+    fn a_unicycle_slows_to_turn_onto_a_near_point_and_keeps_its_speed_heading_straight_for_it() {
+        let v = Vehicle::UNICYCLE;
+        // 1 m away, 0.3 rad off: on a circle of radius 1 / (2 sin 0.3) m, which 0.25 rad a tick
+        // holds only at 0.25 / (2 sin 0.3) m/tick.
+        let (mut h, mut s) = (0.0, 0.5);
+        for _ in 0..20 {
+            v.track(Vec2::from_heading(0.3) * 0.5, 1.0, &mut h, &mut s, 0.5);
+            h = 0.0; // (the point stays as far off)
+        }
+        let want = 0.25 / (2.0 * libm::sin(0.3));
+        assert!((s - want).abs() < 1e-12, "{s} against {want}");
+        // Straight ahead, however near: full speed.
+        let (mut h, mut s) = (0.0, 0.5);
+        v.track(Vec2::new(0.5, 0.0), 0.01, &mut h, &mut s, 0.5);
+        assert_eq!(s, 0.5);
     }
 
     #[test]

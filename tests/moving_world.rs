@@ -549,3 +549,58 @@ fn a_touch_on_the_way_is_never_a_success_and_the_report_agrees_with_itself() {
     assert_eq!(stats.arrived_unsafe, unsafe_arrivals);
     assert_eq!(stats.success_rate, safe as f64 / trials.len() as f64);
 }
+
+/// Unicycles in random worlds (every layout, 2 to 32 AUVs) arrive at the point mass's rate, form
+/// without circling their key points (forming takes them about as long), and never touch; and on
+/// the presets no seed ends in a stall the turning made.
+#[test]
+fn unicycles_arrive_at_the_point_masss_rate_and_form_without_circling() {
+    let batch = |vehicle: Vehicle| {
+        shoal::trials::run_many(
+            3001,
+            150,
+            2,
+            |_| {},
+            |seed| {
+                let mut s = shoal::worlds::random_world(seed);
+                s.version = 2;
+                s.vehicle = vehicle;
+                Ok(s)
+            },
+        )
+        .unwrap()
+    };
+    let (uni, mass) = (batch(Vehicle::UNICYCLE), batch(Vehicle::PointMass));
+    let arrived =
+        |ts: &[shoal::trials::Trial]| ts.iter().filter(|t| t.outcome == Outcome::Arrived).count();
+    let (a, b) = (arrived(&uni), arrived(&mass));
+    assert!(
+        a * 100 >= 97 * uni.len() && a + 3 >= b,
+        "unicycles {a}, point masses {b} of 150"
+    );
+    let median = |ts: &[shoal::trials::Trial]| {
+        let mut v: Vec<u64> = ts.iter().map(|t| t.form_ticks).collect();
+        v.sort_unstable();
+        v[v.len() / 2]
+    };
+    let (fu, fm) = (median(&uni), median(&mass));
+    assert!(
+        fu <= 2 * fm + 60,
+        "forming: unicycles {fu} ticks, point masses {fm}"
+    );
+    assert!(uni.iter().all(|t| t.collisions + t.auv_contacts == 0));
+    for name in ["paper", "slalom", "triangle"] {
+        let mut s = preset(name).unwrap();
+        s.version = 2;
+        s.vehicle = Vehicle::UNICYCLE;
+        let ts = shoal::trials::run_batch(&s, 1, 60, 2, |_| {}).unwrap();
+        let stalled: Vec<u64> = (ts.iter())
+            .filter(|t| t.outcome != Outcome::Arrived)
+            .map(|t| t.seed)
+            .collect();
+        assert!(
+            stalled.is_empty(),
+            "{name}: seeds {stalled:?} did not arrive"
+        );
+    }
+}
