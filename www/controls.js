@@ -297,6 +297,13 @@ function wireSharing() {
   $('import-json').addEventListener('change', async (ev) => {
     const f = ev.target.files[0];
     if (!f) return;
+    // Refused by its size before it is read (the CLI's cap too).
+    const cap = app.LIMITS.file_bytes;
+    if (f.size > cap) {
+      ev.target.value = '';
+      say(`Import refused, the running scenario stays: ${f.name} is ${(f.size / 2 ** 20).toFixed(0)} MiB, more than a scenario file may be (${cap / 2 ** 20} MiB).`);
+      return;
+    }
     const text = await f.text();
     ev.target.value = '';
     let open = null;

@@ -50,6 +50,7 @@ pub fn limits() -> serde_json::Value {
         "obstacles": MAX_OBSTACLES,
         "polygon_vertices": MAX_POLYGON_VERTICES,
         "shape_points": MAX_CUSTOM_OFFSETS,
+        "file_bytes": crate::scenario::MAX_FILE_BYTES,
     })
 }
 

@@ -3,7 +3,7 @@
 // target/page-shots/ for a person to look at.
 import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, mkdtempSync } from 'node:fs';
+import { readFileSync, mkdtempSync, openSync, closeSync, truncateSync, rmSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { randomBytes } from 'node:crypto';
@@ -138,6 +138,15 @@ test('a bad scenario import shows a message and keeps the running scenario', asy
   assert.match(await page.locator('#message').textContent(), /params\.v_max/);
   await page.locator('#import-json').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"version": 1,') });
   await page.waitForFunction(() => /JSON/.test(document.getElementById('message').textContent));
+  assert.deepEqual(await sharedScenario(), s);
+  // A file past the cap is refused by its size, unread.
+  const cap = await page.evaluate(async () => (await import('./engine.js')).app.LIMITS.file_bytes);
+  const huge = `${tmpdir()}/shoal-huge-${process.pid}.json`;
+  closeSync(openSync(huge, 'w'));
+  truncateSync(huge, cap + 1); // a sparse file: nothing written
+  await page.locator('#import-json').setInputFiles(huge);
+  rmSync(huge);
+  await page.waitForFunction(() => /more than a scenario file may be/.test(document.getElementById('message').textContent));
   assert.deepEqual(await sharedScenario(), s);
 });
 
