@@ -268,3 +268,38 @@ fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
         assert_eq!(w.collisions() + w.auv_contacts(), 0, "{what}");
     }
 }
+
+/// A wall from the top edge down to just above the bottom one, the gap at the edge a little wider
+/// than the line needs, in a world grown large for hundreds of AUVs (its planning grid coarse): a
+/// run may stall there, never end `unreachable` naming a gap as wide as the line needs.
+#[test]
+fn unreachable_is_never_said_of_a_gap_the_line_fits() {
+    let mut rng = SimRng::new(77);
+    for case in 0..4 {
+        let mut s = preset("paper").unwrap();
+        s.params = shoal::Params::default();
+        s.params.max_ticks = 1200;
+        let need = 2.0 * (s.params.auv_radius + s.params.route_margin);
+        let gap = need + rng.range(0.02, 0.3);
+        s.obstacles = vec![Obstacle::Rectangle {
+            center: Vec2::new(50.0, 0.5 * (60.0 + gap)),
+            size: Vec2::new(2.0, 60.0 - gap),
+            angle: 0.0,
+        }];
+        s.set_agents(200 + (rng.uniform() * 200.0) as usize);
+        let mut w = World::new(s).unwrap();
+        Stepper::new().run_to_end(&mut w);
+        if let Reason::Unreachable {
+            gap: named,
+            need: line,
+            ..
+        } = w.events().last().unwrap().reason
+        {
+            assert!(
+                named < line,
+                "case {case}: gap {gap:.2} m drawn, {named:.2} m named, the line needs {line:.2} m"
+            );
+        }
+        assert_eq!(w.collisions() + w.auv_contacts(), 0, "case {case}");
+    }
+}

@@ -108,7 +108,8 @@ impl World {
 
     /// Ends the run `unreachable` when there is no route for the line from the start either (the
     /// field may have pushed the leader into a pocket that a route from the start avoids), naming the
-    /// widest way's narrowest gap. Returns whether it did.
+    /// widest way's narrowest gap, and that gap is narrower than the line (else the grid missed a
+    /// way with little to spare, and the run goes on). Returns whether it did.
     fn end_if_unreachable(&mut self, st: &mut Stepper, bounds: Bounds) -> bool {
         if self.probe(st, self.setup.start.leader, bounds) != Err(NoRoute::Blocked) {
             return false;
@@ -118,6 +119,12 @@ impl World {
         let h = (0.25 * need).max(0.1);
         let gap =
             widest_gap(&self.slots, bounds, from, to, h).unwrap_or_else(|| route::Gap::none(from));
+        if gap.half >= need {
+            // The widest way is wide enough: the planner's grid (coarse in a large world) missed
+            // a way with little to spare. Not unreachable: the field goes on, and the stall
+            // monitor with it.
+            return false;
+        }
         let reason = Reason::Unreachable {
             need: 2.0 * need,
             gap: 2.0 * gap.half.max(0.0),
