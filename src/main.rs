@@ -188,13 +188,18 @@ mod cli {
         /// A recording (a run with its edits, the page's Export run or a link's JSON) given as
         /// `--scenario`, run to its end as recorded; `None` for a plain scenario file. A recording
         /// takes no override and no trace (it is the run as it was made).
-        fn recording(&self, traced: bool) -> Result<Option<World>, Error> {
-            let Some(path) = &self.scenario else {
+        fn recording(&self, traced: bool, text: Option<&str>) -> Result<Option<World>, Error> {
+            let (Some(path), Some(text)) = (&self.scenario, text) else {
                 return Ok(None);
             };
-            let text = output::read_scenario(path)?;
-            let is_recording = serde_json::from_str::<serde_json::Value>(&text)
-                .is_ok_and(|v| v.get("edits").is_some());
+            /// Whether a file has `edits` (every other member skipped unread).
+            #[derive(serde::Deserialize)]
+            struct HasEdits {
+                #[serde(default)]
+                edits: Option<serde::de::IgnoredAny>,
+            }
+            let is_recording =
+                serde_json::from_str::<HasEdits>(text).is_ok_and(|h| h.edits.is_some());
             if !is_recording {
                 return Ok(None);
             }
@@ -211,7 +216,7 @@ mod cli {
                     format!("{} is a recording (a run with its edits): it runs as recorded, without overrides or --trace", path.display()),
                 ));
             }
-            let mut s = shoal::Session::open(&text)
+            let mut s = shoal::Session::open(text)
                 .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
             while s.step(10_000) > 0 {}
             if let Some(why) = s.replay_refused() {
@@ -220,15 +225,25 @@ mod cli {
             Ok(Some(s.world().clone()))
         }
 
+        /// The `--scenario` file's text, read once (a pipe can be read only once).
+        fn text(&self) -> Result<Option<String>, Error> {
+            self.scenario
+                .as_deref()
+                .map(output::read_scenario)
+                .transpose()
+        }
+
         fn load(&self) -> Result<Scenario, Error> {
-            let mut s = match (&self.preset, &self.scenario) {
-                (_, Some(path)) => {
-                    let text = output::read_scenario(path)?;
-                    Scenario::from_json(&text)
-                        .map_err(|e| Error::input(format!("{}: {e}", path.display())))?
-                }
-                (Some(name), None) => preset(name)?,
-                (None, None) => preset("paper")?,
+            self.load_from(self.text()?.as_deref())
+        }
+
+        /// The scenario, from the `--scenario` file's `text` when there is one.
+        fn load_from(&self, text: Option<&str>) -> Result<Scenario, Error> {
+            let mut s = match (&self.preset, &self.scenario, text) {
+                (_, Some(path), Some(text)) => Scenario::from_json(text)
+                    .map_err(|e| Error::input(format!("{}: {e}", path.display())))?,
+                (Some(name), _, _) => preset(name)?,
+                _ => preset("paper")?,
             };
             self.apply(&mut s)?;
             Ok(s)
@@ -287,10 +302,11 @@ mod cli {
                 every,
                 force,
             } => {
-                let world = match pick.recording(trace.is_some())? {
+                let text = pick.text()?;
+                let world = match pick.recording(trace.is_some(), text.as_deref())? {
                     Some(world) => world,
                     None => {
-                        let mut world = World::new(pick.load()?)?;
+                        let mut world = World::new(pick.load_from(text.as_deref())?)?;
                         match trace {
                             Some(path) => {
                                 if let Some(input) = &pick.scenario {
@@ -593,7 +609,7 @@ mod cli {
                 let mut world = World::new(s)?;
                 if start {
                     out.put(&(bench_start(&world) + "\n"));
-                    return Ok(());
+                    return out.done();
                 }
                 let mut stepper = Stepper::new();
                 // Warm up the scratch buffers, then time.

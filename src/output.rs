@@ -22,14 +22,24 @@ pub struct Whole {
 }
 
 impl Whole {
-    /// Starts writing `path`. Without `force`, an existing path (a file, a directory or a link to
-    /// either) is refused, naming the flag that allows it.
+    /// Starts writing `path`. Without `force`, an existing file (or a link) is refused, naming the
+    /// flag that allows it; a folder, a pipe or a device always is.
     pub fn create(path: &Path, force: bool) -> Result<Whole, Error> {
-        if !force && path.symlink_metadata().is_ok() {
-            return Err(Error::input(format!(
-                "{} exists: pass --force to write over it",
-                path.display()
-            )));
+        if let Ok(m) = path.symlink_metadata() {
+            // A folder, a pipe or a device is never replaced by a file, forced or not.
+            let kind = m.file_type();
+            if !kind.is_file() && !kind.is_symlink() {
+                return Err(Error::input(format!(
+                    "{} is not a file (a folder, a pipe or a device): a trace is written to a file",
+                    path.display()
+                )));
+            }
+            if !force {
+                return Err(Error::input(format!(
+                    "{} exists: pass --force to write over it",
+                    path.display()
+                )));
+            }
         }
         let name = path
             .file_name()
@@ -110,8 +120,10 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 
 /// Most bytes a trace may take (1 GiB): larger ones are refused up front, naming `--every`.
 pub const MAX_TRACE_BYTES: u64 = 1 << 30;
-/// About the bytes of one trace row (the paper's run and 1,000 AUVs both write 63–68).
-pub const TRACE_ROW_BYTES: u64 = 64;
+/// The bytes of one trace row the up-front estimate counts: more than rows take in worlds of
+/// ordinary size and far from the origin alike (the paper's 68 on average, a world 10 km out
+/// about 73).
+pub const TRACE_ROW_BYTES: u64 = 80;
 
 /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays
 /// flat however long the run), whole or not at all ([`Whole`]). Refused up front when
@@ -162,7 +174,15 @@ pub fn run_traced(
             file.write(rows.as_bytes())?;
             rows.clear();
             if file.written() > MAX_TRACE_BYTES {
-                return Err(too_large("the trace passed its cap:"));
+                return Err(Error::field(
+                    "--trace",
+                    format!(
+                        "the trace passed the {} MiB a trace may take at tick {} (its rows longer than the {TRACE_ROW_BYTES} bytes the estimate counts): pass --every {} or more",
+                        MAX_TRACE_BYTES >> 20,
+                        world.tick(),
+                        2 * every
+                    ),
+                ));
             }
         }
     }
@@ -176,17 +196,29 @@ pub fn read_scenario(path: &Path) -> Result<String, Error> {
     let cannot = |e: std::io::Error| {
         Error::input(format!("cannot read scenario file {}: {e}", path.display()))
     };
+    use std::io::Read;
     let cap = shoal::scenario::MAX_FILE_BYTES;
+    let too_large = || {
+        Error::input(format!(
+            "{}: larger than a scenario file may be ({} MiB)",
+            path.display(),
+            cap >> 20
+        ))
+    };
     let size = std::fs::metadata(path).map_err(cannot)?.len();
     if size > cap {
-        return Err(Error::input(format!(
-            "{}: {} MiB, more than a scenario file may be ({} MiB)",
-            path.display(),
-            size >> 20,
-            cap >> 20
-        )));
+        return Err(too_large());
     }
-    std::fs::read_to_string(path).map_err(cannot)
+    // (A pipe or a device has no size to ask: it is read up to the cap and no further.)
+    let mut text = String::new();
+    let file = File::open(path).map_err(cannot)?;
+    file.take(cap + 1)
+        .read_to_string(&mut text)
+        .map_err(cannot)?;
+    if text.len() as u64 > cap {
+        return Err(too_large());
+    }
+    Ok(text)
 }
 
 /// Standard output that keeps its first write error for [`Out::done`].

@@ -47,6 +47,7 @@ fn a_full_disk_is_an_error_for_every_command_that_prints() {
         &["presets"],
         &["params"],
         &["trials", "--preset", "paper", "--seeds", "2"],
+        &["bench", "--start"],
     ];
     for args in cases {
         let o = Command::new(env!("CARGO_BIN_EXE_shoal"))
@@ -121,8 +122,62 @@ fn a_trace_never_writes_over_a_file_without_force_nor_ever_over_its_input() {
     assert!(text.ends_with('\n'));
     let rows = text.lines().count() - 1;
     assert_eq!(rows % 4, 0, "four AUVs a tick");
+    // A folder or a pipe is never replaced, forced or not, and nothing is run for it.
+    let pipe = d.join("pipe");
+    assert!(Command::new("mkfifo")
+        .arg(&pipe)
+        .status()
+        .unwrap()
+        .success());
+    for to in [d.join("x"), pipe] {
+        let o = shoal(&[
+            "run",
+            "--scenario",
+            s,
+            "--trace",
+            to.to_str().unwrap(),
+            "--force",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", to.display());
+        assert!(stderr(&o).contains("is not a file"), "{}", stderr(&o));
+    }
+    assert!(d.join("x").is_dir());
     // No temporary file is left beside them.
-    assert_eq!(names(&d), ["link.csv", "s.json", "t.csv", "x"]);
+    assert_eq!(names(&d), ["link.csv", "pipe", "s.json", "t.csv", "x"]);
+}
+
+/// A scenario given through a pipe is read once, and a pipe that does not end is read up to the
+/// cap and refused.
+#[test]
+fn a_piped_scenario_is_read_once_and_an_endless_one_is_refused_at_the_cap() {
+    let printed = shoal(&["scenario", "--preset", "paper"]).stdout;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_shoal"))
+        .args(["run", "--scenario", "/dev/stdin", "--json"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child.stdin.take().unwrap().write_all(&printed).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let from_pipe: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let direct: serde_json::Value =
+        serde_json::from_slice(&shoal(&["run", "--preset", "paper", "--json"]).stdout).unwrap();
+    assert_eq!(from_pipe["hash"], direct["hash"]);
+    let o = Command::new("bash")
+        .arg("-c")
+        .arg("ulimit -v 1048576; exec \"$0\" run --scenario /dev/zero")
+        .arg(env!("CARGO_BIN_EXE_shoal"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("larger than a scenario file may be"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
@@ -200,7 +255,7 @@ fn sizes_are_refused_before_anything_is_built_for_them() {
     let o = limited(&format!("run --scenario {}", big.display()));
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("more than a scenario file may be"),
+        stderr(&o).contains("larger than a scenario file may be"),
         "{}",
         stderr(&o)
     );

@@ -301,7 +301,7 @@ function wireSharing() {
     const cap = app.LIMITS.file_bytes;
     if (f.size > cap) {
       ev.target.value = '';
-      say(`Import refused, the running scenario stays: ${f.name} is ${(f.size / 2 ** 20).toFixed(0)} MiB, more than a scenario file may be (${cap / 2 ** 20} MiB).`);
+      say(`Import refused, the running scenario stays: ${f.name} is larger than a scenario file may be (${cap / 2 ** 20} MiB).`);
       return;
     }
     const text = await f.text();

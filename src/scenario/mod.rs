@@ -29,10 +29,11 @@ pub const VERSION: u32 = 2;
 pub const MAX_AGENTS: usize = 16_384;
 /// Most AUVs for the optimal (Hungarian, O(N³)) assignment.
 pub const MAX_OPTIMAL_AGENTS: usize = 512;
-/// The largest scenario or recording file read, bytes (64 MiB): ten times the largest scenario
-/// the limits allow (256 polygons of 256 vertices and 16,384 given starts, pretty-printed, about
-/// 6 MB), so a file is refused by its size before it is parsed.
-pub const MAX_FILE_BYTES: u64 = 64 << 20;
+/// The largest scenario or recording file read, bytes (16 MiB): about three times the largest
+/// scenario the limits allow (256 polygons of 256 vertices and 16,384 given starts,
+/// pretty-printed, about 6 MB), so a file is refused by its size before it is parsed, and what
+/// parsing one can take stays bounded.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Most obstacles in one scenario.
 pub const MAX_OBSTACLES: usize = 256;
 /// Most failures in one run (each failed AUV becomes an obstacle: the same bound).

@@ -146,7 +146,7 @@ test('a bad scenario import shows a message and keeps the running scenario', asy
   truncateSync(huge, cap + 1); // a sparse file: nothing written
   await page.locator('#import-json').setInputFiles(huge);
   rmSync(huge);
-  await page.waitForFunction(() => /more than a scenario file may be/.test(document.getElementById('message').textContent));
+  await page.waitForFunction(() => /larger than a scenario file may be/.test(document.getElementById('message').textContent));
   assert.deepEqual(await sharedScenario(), s);
 });
 
