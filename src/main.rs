@@ -15,16 +15,19 @@
 mod bench;
 #[cfg(not(target_arch = "wasm32"))]
 mod output;
+#[cfg(not(target_arch = "wasm32"))]
+mod pick;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
     use crate::output;
-    use clap::{Args, Parser, Subcommand};
+    use crate::pick::Pick;
+    use clap::{Parser, Subcommand};
     use shoal::mission::{Stepper, World};
     use shoal::report::Summary;
-    use shoal::scenario::{preset, Scenario, Tracker, PRESETS};
+    use shoal::scenario::{preset, PRESETS};
     use shoal::trials::{run_batch, Stats};
-    use shoal::{Error, Shape};
+    use shoal::Error;
     use std::io::IsTerminal;
     use std::time::Instant;
 
@@ -152,135 +155,6 @@ mod cli {
             #[arg(long)]
             start: bool,
         },
-    }
-
-    #[derive(Args, Clone)]
-    struct Pick {
-        /// A built-in scenario (see `shoal presets`).
-        #[arg(long, conflicts_with = "scenario")]
-        preset: Option<String>,
-        /// A scenario file (JSON, the format `shoal scenario` prints).
-        #[arg(long)]
-        scenario: Option<std::path::PathBuf>,
-        /// Override the seed.
-        #[arg(long)]
-        seed: Option<u64>,
-        /// Override the tracker: pso, som or som-exclusive.
-        #[arg(long)]
-        tracker: Option<String>,
-        /// Override the shape: rigid, triangle, line, wedge, diamond, square, echelon, ring.
-        #[arg(long)]
-        shape: Option<String>,
-        /// Override the number of AUVs (the start box grows to hold them, 3·r_auv apart).
-        #[arg(long)]
-        agents: Option<usize>,
-        /// Override a parameter, e.g. `--param w=0.7298 --param vortex=true` (repeatable; names as
-        /// in the scenario file's `params`).
-        #[arg(long = "param", value_name = "NAME=VALUE")]
-        params: Vec<String>,
-        /// Override the vehicle model: point-mass (the paper's) or unicycle (turn and acceleration
-        /// limits).
-        #[arg(long)]
-        vehicle: Option<String>,
-    }
-
-    impl Pick {
-        /// A recording (a run with its edits, the page's Export run or a link's JSON) given as
-        /// `--scenario`, run to its end as recorded; `None` for a plain scenario file. A recording
-        /// takes no override and no trace (it is the run as it was made).
-        fn recording(&self, traced: bool, text: Option<&str>) -> Result<Option<World>, Error> {
-            let (Some(path), Some(text)) = (&self.scenario, text) else {
-                return Ok(None);
-            };
-            /// Whether a file has `edits` (every other member skipped unread).
-            #[derive(serde::Deserialize)]
-            struct HasEdits {
-                #[serde(default)]
-                edits: Option<serde::de::IgnoredAny>,
-            }
-            let is_recording =
-                serde_json::from_str::<HasEdits>(text).is_ok_and(|h| h.edits.is_some());
-            if !is_recording {
-                return Ok(None);
-            }
-            let overridden = self.seed.is_some()
-                || self.tracker.is_some()
-                || self.shape.is_some()
-                || self.agents.is_some()
-                || self.vehicle.is_some()
-                || !self.params.is_empty()
-                || traced;
-            if overridden {
-                return Err(Error::field(
-                    "--scenario",
-                    format!("{} is a recording (a run with its edits): it runs as recorded, without overrides or --trace", path.display()),
-                ));
-            }
-            let mut s = shoal::Session::open(text)
-                .map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-            while s.step(10_000) > 0 {}
-            if let Some(why) = s.replay_refused() {
-                eprintln!("shoal: {}: {why}", path.display());
-            }
-            Ok(Some(s.world().clone()))
-        }
-
-        /// The `--scenario` file's text, read once (a pipe can be read only once).
-        fn text(&self) -> Result<Option<String>, Error> {
-            self.scenario
-                .as_deref()
-                .map(output::read_scenario)
-                .transpose()
-        }
-
-        fn load(&self) -> Result<Scenario, Error> {
-            self.load_from(self.text()?.as_deref())
-        }
-
-        /// The scenario, from the `--scenario` file's `text` when there is one.
-        fn load_from(&self, text: Option<&str>) -> Result<Scenario, Error> {
-            let mut s = match (&self.preset, &self.scenario, text) {
-                (_, Some(path), Some(text)) => Scenario::from_json(text)
-                    .map_err(|e| Error::input(format!("{}: {e}", path.display())))?,
-                (Some(name), _, _) => preset(name)?,
-                _ => preset("paper")?,
-            };
-            self.apply(&mut s)?;
-            Ok(s)
-        }
-
-        /// The overrides (seed, tracker, shape, N, parameters) on a scenario, validated.
-        fn apply(&self, s: &mut Scenario) -> Result<(), Error> {
-            if let Some(seed) = self.seed {
-                s.seed = seed;
-            }
-            if let Some(t) = &self.tracker {
-                s.tracker = Tracker::from_name(t)?;
-            }
-            if let Some(name) = &self.shape {
-                s.shape = Shape::from_name(name)?;
-            }
-            if let Some(n) = self.agents {
-                // Random starts for N; the run grows the start box and the world when they do not
-                // hold them, and its start event says so (`Scenario::fit`).
-                s.agents = n;
-                s.start.positions = None;
-            }
-            if let Some(v) = &self.vehicle {
-                s.vehicle = shoal::vehicle::Vehicle::from_name(v)?;
-                s.version = shoal::scenario::VERSION;
-            }
-            let changes = (self.params.iter())
-                .map(|kv| {
-                    kv.split_once('=').ok_or_else(|| {
-                        Error::field("--param", format!("expected NAME=VALUE, got {kv:?}"))
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            // All at once: the rules between parameters hold for the set, in any order.
-            s.params = s.params.set_all(&changes)?;
-            s.validate()
-        }
     }
 
     /// Most ticks `--steps` and `--every` take: the largest `max_ticks` (the parameter table's).
@@ -427,6 +301,12 @@ mod cli {
             } => {
                 let json = json || format.as_deref() == Some("json");
                 let jsonl = format.as_deref() == Some("jsonl");
+                if pick.seed.is_some() && worlds.is_none() {
+                    return Err(Error::field(
+                        "--seed",
+                        "a batch of seeds runs --first and the --seeds after it; --seed is the first world's, with --worlds",
+                    ));
+                }
                 if count.is_some() && worlds.is_none() {
                     return Err(Error::field(
                         "--count",
@@ -510,8 +390,11 @@ mod cli {
                         };
                         let family = if crowded { "crowded" } else { "random" };
                         let title = shoal::trials::title_of_worlds(family, first, count);
-                        let identity =
-                            shoal::shard::identity(&format!("{family} worlds"), &make(first)?);
+                        let identity = shoal::shard::identity_of_worlds(
+                            family,
+                            &make(first)?,
+                            &pick.overrides(),
+                        );
                         (trials, title, identity)
                     } else {
                         let s = pick.load()?;

@@ -110,6 +110,19 @@ pub fn identity(batch: &str, s: &Scenario) -> BTreeMap<String, String> {
     .collect()
 }
 
+/// What defines a batch of generated worlds of a `family` ([`identity`] of its first world) and
+/// the overrides given for every world, in words (`"none"` when none): an override may leave the
+/// first world as it was and change the others.
+pub fn identity_of_worlds(
+    family: &str,
+    first: &Scenario,
+    overrides: &str,
+) -> BTreeMap<String, String> {
+    let mut id = identity(&format!("{family} worlds"), first);
+    id.insert("overrides".into(), overrides.to_string());
+    id
+}
+
 /// FNV-1a (64 bits) of `bytes`, as 16 hex digits.
 fn fnv_hex(bytes: &[u8]) -> String {
     let h = bytes.iter().fold(crate::mission::FNV_OFFSET, |h, b| {

@@ -258,6 +258,11 @@ fn flags_that_do_not_apply_are_refused_and_params_are_a_set() {
             &["run", "--param", "spacing=0.5"],
             "params.spacing: must be above",
         ),
+        (
+            &["run", "--param", "w=0.6", "--param", "w=0.7"],
+            "w is given twice",
+        ),
+        (&["trials", "--preset", "paper", "--seed", "7"], "--seed"),
     ] {
         let o = shoal(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");

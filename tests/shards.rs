@@ -268,6 +268,16 @@ fn shards_of_batches_that_differ_are_refused_naming_what_differs() {
     let o = shoal(&["merge", &w("random", 1), &w("crowded", 2)]);
     let e = String::from_utf8_lossy(&o.stderr).into_owned();
     assert!(e.contains("its batch is crowded worlds"), "{e}");
+    // An override of every world, though the first world is as it would be without it.
+    let plain = w("random", 1);
+    let diamond = shard(
+        "diamond",
+        2,
+        &["--worlds", "random", "--count", "4", "--shape", "diamond"],
+    );
+    let o = shoal(&["merge", &plain, &diamond]);
+    let e = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(e.contains("its overrides is shape diamond"), "{e}");
     // The same batch merges.
     let o = shoal(&["merge", &first, &shard("base", 2, &base)]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -10,10 +10,13 @@ impl Params {
     /// Checks the rules between fields, blaming a broken one on the first of `set` (the
     /// parameters just set, last first) that it involves.
     pub(super) fn check_rules(&self, set: &[&str]) -> Result<(), Error> {
-        let blame = |involved: &[&'static str], otherwise: &'static str| -> &'static str {
-            (set.iter())
-                .find_map(|s| involved.iter().find(|i| *i == s).copied())
-                .unwrap_or(otherwise)
+        // The parameter to blame among a rule's `involved` (each with whether its bound can be met):
+        // the first set that can, else the first that can, else the first.
+        let blame = |involved: &[(&'static str, bool)]| -> &'static str {
+            let can = |name: &str| involved.iter().find(|(i, ok)| *i == name && *ok);
+            (set.iter().find_map(|s| can(s)))
+                .or_else(|| involved.iter().find(|(_, ok)| *ok))
+                .map_or(involved[0].0, |(i, _)| i)
         };
         let refuse = |name: &str, why: String| Err(Error::field(format!("params.{name}"), why));
         let (v, step) = (self.v_max, self.step_len);
@@ -21,7 +24,11 @@ impl Params {
         // must pass (a relative tolerance far below any physical meaning).
         let bound = MIN_VMAX_OVER_STEP * step;
         if v < bound * (1.0 - 1e-12) {
-            return match blame(&["v_max", "step_len"], "v_max") {
+            let ok = [
+                ("v_max", bound <= range("v_max").1),
+                ("step_len", v / MIN_VMAX_OVER_STEP >= range("step_len").0),
+            ];
+            return match blame(&ok) {
                 "step_len" => refuse("step_len", format!(
                     "must be at most v_max / {MIN_VMAX_OVER_STEP} = {} m so the AUVs (v_max = {} m/tick) can keep up with the key points, got {}",
                     num(v / MIN_VMAX_OVER_STEP), num(v), num(step)
@@ -35,13 +42,13 @@ impl Params {
         let (s, r, reach) = (self.spacing, self.auv_radius, self.sep_range);
         if self.k_sep > 0.0 && reach + 2.0 * r >= s {
             let why = "so a formed shape feels no separation";
-            let otherwise = if s - 2.0 * r > 0.0 {
-                "sep_range"
-            } else {
-                "spacing"
-            };
-            let involved = ["sep_range", "auv_radius", "spacing", "k_sep"];
-            return match blame(&involved, otherwise) {
+            let ok = [
+                ("sep_range", s - 2.0 * r > range("sep_range").0),
+                ("auv_radius", (s - reach) / 2.0 > range("auv_radius").0),
+                ("spacing", 2.0 * r + reach < range("spacing").1),
+                ("k_sep", true),
+            ];
+            return match blame(&ok) {
                 "auv_radius" => refuse("auv_radius", format!(
                     "must be below (spacing − sep_range) / 2 = {} m, so key points spacing = {} m apart leave two hulls and the separation's reach sep_range = {} m between them ({why}), got {}",
                     num((s - reach) / 2.0), num(s), num(reach), num(r)
@@ -62,7 +69,11 @@ impl Params {
         }
         let (d, q) = (self.d_min, self.influence_distance);
         if d >= q {
-            return match blame(&["d_min", "influence_distance"], "d_min") {
+            let ok = [
+                ("d_min", q > range("d_min").0),
+                ("influence_distance", d < range("influence_distance").1),
+            ];
+            return match blame(&ok) {
                 "influence_distance" => refuse(
                     "influence_distance",
                     format!(
@@ -82,6 +93,14 @@ impl Params {
             };
         }
         Ok(())
+    }
+}
+
+/// The range `[lo, hi]` the parameter table allows `name` (unbounded for one it does not hold).
+fn range(name: &str) -> (f64, f64) {
+    match super::info(name).map(|i| i.kind) {
+        Some(super::Kind::Real { lo, hi } | super::Kind::MaybeReal { lo, hi }) => (lo, hi),
+        _ => (f64::NEG_INFINITY, f64::INFINITY),
     }
 }
 
@@ -110,6 +129,30 @@ mod tests {
                 .and_then(|t| t.parse().ok())
                 .unwrap_or_else(|| panic!("{e}"));
             assert!(bound > 0.0, "{e}");
+        }
+        // Two given, the last one's bound out of reach: the other is blamed, with a bound that can
+        // be met, in either order.
+        for pair in [
+            [("spacing", "0.1"), ("auv_radius", "0.01")],
+            [("auv_radius", "5"), ("sep_range", "0.01")],
+            [("spacing", "0.5"), ("sep_range", "0.01")],
+            [("v_max", "0.001"), ("step_len", "0.1")],
+        ] {
+            for changes in [pair, [pair[1], pair[0]]] {
+                let e = p.set_all(&changes).unwrap_err();
+                let name = e
+                    .field
+                    .as_deref()
+                    .unwrap()
+                    .trim_start_matches("params.")
+                    .to_string();
+                let bound: f64 = (e.message.split(" = ").nth(1))
+                    .and_then(|t| t.split(' ').next())
+                    .and_then(|t| t.parse().ok())
+                    .unwrap_or_else(|| panic!("{e}"));
+                let (lo, hi) = range(&name);
+                assert!(bound > lo && bound < hi, "{changes:?}: {e}");
+            }
         }
         // Given in either order, a spacing and a reach that fit together are taken.
         let a = p.set_all(&[("spacing", "10"), ("sep_range", "6")]).unwrap();

@@ -6,7 +6,9 @@
 use super::js;
 use crate::mission::Stepper;
 use crate::scenario::Scenario;
-use crate::shard::{header_line, identity, merge, results_hash, trial_line, Header};
+use crate::shard::{
+    header_line, identity, identity_of_worlds, merge, results_hash, trial_line, Header,
+};
 use crate::trials::{check_batch, run_scenario, title_of_seeds, title_of_worlds, Stats};
 use wasm_bindgen::prelude::*;
 
@@ -62,7 +64,7 @@ impl TrialRunner {
             Some(s) => (title_of_seeds(s, first, count), identity("seeds", s)),
             None => (
                 title_of_worlds("random", first, count),
-                identity("random worlds", &crate::worlds::random_world(first)),
+                identity_of_worlds("random", &crate::worlds::random_world(first), "none"),
             ),
         };
         Ok(header_line(&Header {
