@@ -25,6 +25,7 @@
 
 pub mod apf;
 pub mod assignment;
+pub mod bounded;
 pub mod budget;
 pub mod current;
 pub mod error;

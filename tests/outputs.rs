@@ -245,6 +245,36 @@ fn sizes_are_refused_before_anything_is_built_for_them() {
         assert_eq!(o.status.code(), Some(2), "{args}: {}", stderr(&o));
         assert!(stderr(&o).contains(want), "{args}: {}", stderr(&o));
     }
+    // A file under the cap whose list is far past its bound (150,000 motions, 13 MB): refused at
+    // the element past the bound, in a quarter of the memory the whole file would take to parse.
+    let d0 = folder("lists");
+    let mut v: serde_json::Value = serde_json::from_slice(
+        &Command::new(env!("CARGO_BIN_EXE_shoal"))
+            .args(["scenario", "--preset", "moving-obstacles"])
+            .output()
+            .unwrap()
+            .stdout,
+    )
+    .unwrap();
+    let one = v["motions"][0].clone();
+    v["motions"] = serde_json::Value::Array(vec![one; 150_000]);
+    let many = d0.join("motions.json");
+    std::fs::write(&many, v.to_string()).unwrap();
+    let o = Command::new("bash")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v 262144; exec \"$0\" run --scenario {}",
+            many.display()
+        ))
+        .arg(env!("CARGO_BIN_EXE_shoal"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("motions[256]: must have at most 256 items"),
+        "{}",
+        stderr(&o)
+    );
     // A sparse file of 100 MiB: refused by its size.
     let d = folder("size");
     let big = d.join("big.json");

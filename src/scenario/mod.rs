@@ -90,7 +90,11 @@ pub struct Start {
     /// Half width and half height of that box, m.
     pub area_half: Vec2,
     /// Explicit start positions, one per AUV, instead of random ones.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::bounded::positions"
+    )]
     pub positions: Option<Vec<Vec2>>,
 }
 
@@ -126,7 +130,7 @@ pub struct Scenario {
     /// The goal of the leader key point, m.
     pub goal: Vec2,
     /// The obstacles.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::bounded::obstacles")]
     pub obstacles: Vec<Obstacle>,
     /// The world rectangle (drawing, and where obstacles and the goal may be placed).
     pub bounds: Bounds,
@@ -142,10 +146,18 @@ pub struct Scenario {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub current: Option<Current>,
     /// Obstacles that move (version 2), each naming its index in `obstacles`.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "crate::bounded::per_obstacle"
+    )]
     pub motions: Vec<Motion>,
     /// AUVs that fail, and when (version 2).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "crate::bounded::per_obstacle"
+    )]
     pub failures: Vec<Failure>,
     /// The vehicle model (version 2; absent: the paper's point mass).
     #[serde(default, skip_serializing_if = "Vehicle::is_point_mass")]
@@ -166,9 +178,7 @@ impl Scenario {
     /// ([`Params::as_before`]), so an old share link reopens the same run.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
         let mut s: Scenario = crate::error::read_json(text, "scenario").map_err(in_range)?;
-        if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
-            s.as_before(v.get("params"));
-        }
+        s.as_before(given_params(text).as_ref());
         s.validate()?;
         Ok(s)
     }
@@ -477,6 +487,17 @@ impl Scenario {
             ),
         ))
     }
+}
+
+/// The `params` a scenario file gives, as written (every other member skipped unread): which
+/// parameters it sets ([`Scenario::as_before`]).
+fn given_params(text: &str) -> Option<serde_json::Value> {
+    #[derive(Deserialize)]
+    struct Given {
+        #[serde(default)]
+        params: Option<serde_json::Value>,
+    }
+    serde_json::from_str::<Given>(text).ok()?.params
 }
 
 /// A type error of a whole-number field with a range of its own, in the words of that range (a

@@ -41,14 +41,33 @@ pub struct Recording {
     /// The scenario at tick 0.
     pub scenario: Scenario,
     /// The edits in tick order.
+    #[serde(deserialize_with = "logged")]
     pub edits: Vec<Logged>,
+}
+
+/// A recording's edits, read with their bound ([`MAX_LOGGED`]).
+fn logged<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<Logged>, D::Error> {
+    crate::bounded::at_most(d, MAX_LOGGED)
 }
 
 impl Recording {
     /// Reads a recording, or a plain scenario file (a recording with no edits).
     pub fn from_json(text: &str) -> Result<Recording, Error> {
-        let v = serde_json::from_str::<serde_json::Value>(text).ok();
-        let Some(v) = v.filter(|v| v.get("edits").is_some()) else {
+        /// What a recording's text gives beside its edits (every other member skipped unread).
+        #[derive(serde::Deserialize)]
+        struct Given {
+            #[serde(default)]
+            edits: Option<serde::de::IgnoredAny>,
+            #[serde(default)]
+            scenario: Option<GivenScenario>,
+        }
+        #[derive(serde::Deserialize)]
+        struct GivenScenario {
+            #[serde(default)]
+            params: Option<serde_json::Value>,
+        }
+        let given = serde_json::from_str::<Given>(text).ok();
+        let Some(given) = given.filter(|g| g.edits.is_some()) else {
             return Ok(Recording {
                 scenario: Scenario::from_json(text)?,
                 edits: Vec::new(),
@@ -56,7 +75,7 @@ impl Recording {
         };
         let mut r: Recording = read_json(text, "recording")?;
         r.scenario
-            .as_before(v.get("scenario").and_then(|s| s.get("params")));
+            .as_before(given.scenario.and_then(|s| s.params).as_ref());
         r.scenario.validate().map_err(|e| Error {
             field: Some(
                 e.field
