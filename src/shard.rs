@@ -75,7 +75,7 @@ pub struct Header {
     /// What defines the batch, by name ([`identity`]): shards that differ in any of it are not
     /// one batch.
     pub identity: BTreeMap<String, String>,
-    /// The line's checksum ([`checked`]), so an edited header is found.
+    /// The line's checksum (an FNV-1a hash of the rest of the line), so an edited header is found.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub check: Option<String>,
 }

@@ -12,7 +12,7 @@ impl Scenario {
     /// of free water, away from the goal), then the world grows to hold the box and the formation
     /// at the start and at the goal ([`Scenario::grow_for_formation`]), keeping the world as drawn
     /// in `drawn`, and its old edge a wall beside the obstacles that stand at it
-    /// ([`Scenario::keep_edge_walls`]). Every run starts from a scenario fitted so
+    /// (`Scenario::keep_edge_walls`). Every run starts from a scenario fitted so
     /// ([`crate::mission::World::new`]); a scenario that fits is left as it is (the presets all
     /// fit). Returns how many walls it added.
     pub fn fit(&mut self) -> usize {
