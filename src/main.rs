@@ -121,7 +121,7 @@ mod cli {
             shard: Option<String>,
             /// What to print: `text` (the statistics), `json` (the same as one JSON object, as
             /// `--json`), or `jsonl` (a header line, then one JSON line per run, for `shoal merge`).
-            #[arg(long, value_parser = ["text", "json", "jsonl"], conflicts_with_all = ["json", "compare_vehicles"])]
+            #[arg(long, value_parser = ["text", "json", "jsonl"], conflicts_with = "json")]
             format: Option<String>,
         },
         /// Join the JSON-lines files of a batch's shards (`trials --shard K/N --format jsonl`)
@@ -139,9 +139,9 @@ mod cli {
             /// Number of AUVs.
             #[arg(long, default_value_t = 64)]
             agents: usize,
-            /// Number of obstacles (the paper's two, then circles).
-            #[arg(long, default_value_t = 2)]
-            obstacles: usize,
+            /// Number of obstacles (the paper's two, then circles) [default: 2]; not with `--preset`.
+            #[arg(long, conflicts_with = "preset")]
+            obstacles: Option<usize>,
             /// Ticks to time.
             #[arg(long, default_value_t = 2000)]
             steps: u64,
@@ -301,6 +301,12 @@ mod cli {
             } => {
                 let json = json || format.as_deref() == Some("json");
                 let jsonl = format.as_deref() == Some("jsonl");
+                if jsonl && compare_vehicles {
+                    return Err(Error::field(
+                        "--format",
+                        "jsonl is one batch's shard file; --compare-vehicles runs two (print them as text or json)",
+                    ));
+                }
                 if pick.seed.is_some() && worlds.is_none() {
                     return Err(Error::field(
                         "--seed",
@@ -465,6 +471,7 @@ mod cli {
                 start,
             } => {
                 shoal::error::check_count("--steps", steps, 1, max_ticks())?;
+                let obstacles = obstacles.unwrap_or(2);
                 // The counts before anything is built for them.
                 let most = |n| n as u64;
                 shoal::error::check_count(

@@ -263,6 +263,23 @@ fn flags_that_do_not_apply_are_refused_and_params_are_a_set() {
             "w is given twice",
         ),
         (&["trials", "--preset", "paper", "--seed", "7"], "--seed"),
+        (
+            &["bench", "--preset", "paper", "--obstacles", "20"],
+            "--obstacles",
+        ),
+        (
+            &[
+                "trials",
+                "--preset",
+                "paper",
+                "--seeds",
+                "2",
+                "--compare-vehicles",
+                "--format",
+                "jsonl",
+            ],
+            "--format",
+        ),
     ] {
         let o = shoal(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
