@@ -121,8 +121,8 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 /// Most bytes a trace may take (1 GiB): larger ones are refused up front, naming `--every`.
 pub const MAX_TRACE_BYTES: u64 = 1 << 30;
 /// The bytes of one trace row the up-front estimate counts: more than rows take in worlds of
-/// ordinary size and far from the origin alike (the paper's 68 on average, a world 10 km out
-/// about 73).
+/// ordinary size (docs/PERFORMANCE.md's runs write fewer), with room for coordinates with more
+/// digits far from the origin.
 pub const TRACE_ROW_BYTES: u64 = 80;
 
 /// Runs to the end, writing the trajectory trace to `path` as it goes (buffered: memory stays

@@ -4,18 +4,11 @@
 //! either), is refused up front when it could pass its cap, and leaves no half-written file.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
-fn shoal(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shoal"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+#[path = "common/cli.rs"]
+mod cli;
+use cli::{limited, shoal, stderr};
 
 /// A fresh folder of this test's own.
 fn folder(name: &str) -> PathBuf {
@@ -166,12 +159,7 @@ fn a_piped_scenario_is_read_once_and_an_endless_one_is_refused_at_the_cap() {
     let direct: serde_json::Value =
         serde_json::from_slice(&shoal(&["run", "--preset", "paper", "--json"]).stdout).unwrap();
     assert_eq!(from_pipe["hash"], direct["hash"]);
-    let o = Command::new("bash")
-        .arg("-c")
-        .arg("ulimit -v 1048576; exec \"$0\" run --scenario /dev/zero")
-        .arg(env!("CARGO_BIN_EXE_shoal"))
-        .output()
-        .unwrap();
+    let o = limited("run --scenario /dev/zero", 1 << 20);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("larger than a scenario file may be"),
@@ -183,8 +171,8 @@ fn a_piped_scenario_is_read_once_and_an_endless_one_is_refused_at_the_cap() {
 #[test]
 fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
     let d = folder("cap");
-    // Random N and max_ticks: refused exactly when N × (max_ticks / every + 2) rows of about 64
-    // bytes could pass 1 GiB, and then nothing is written; the `--every` it names is enough.
+    // Random N and max_ticks: refused when N × (max_ticks / every + 2) rows of 80 bytes (the
+    // estimate's) could pass 1 GiB, and then nothing is written; the `--every` it names is enough.
     let mut rng = shoal::rng::SimRng::new(5);
     for case in 0..6 {
         let n = 200 + (rng.uniform() * 3000.0) as u64;
@@ -204,7 +192,7 @@ fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
             "--every",
             "1",
         ];
-        assert!(n * (ticks + 2) * 64 > 1 << 30);
+        assert!(n * (ticks + 2) * 80 > 1 << 30);
         let o = shoal(&args);
         assert_eq!(o.status.code(), Some(2), "{n} AUVs, {ticks} ticks");
         let e = stderr(&o);
@@ -215,7 +203,7 @@ fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
             .and_then(|r| r.split(' ').next())
             .and_then(|k| k.parse().ok())
             .unwrap_or_else(|| panic!("{e}"));
-        assert!(n * (ticks / every + 2) * 64 <= 1 << 30, "{e}");
+        assert!(n * (ticks / every + 2) * 80 <= 1 << 30, "{e}");
         assert!(names(&d).is_empty(), "nothing written: {:?}", names(&d));
     }
 }
@@ -225,14 +213,7 @@ fn a_trace_that_could_pass_its_cap_is_refused_up_front_naming_every() {
 #[test]
 fn sizes_are_refused_before_anything_is_built_for_them() {
     // Under a 1 GiB address-space limit (the binary itself needs a few MB).
-    let limited = |args: &str| {
-        Command::new("bash")
-            .arg("-c")
-            .arg(format!("ulimit -v 1048576; exec \"$0\" {args}"))
-            .arg(env!("CARGO_BIN_EXE_shoal"))
-            .output()
-            .unwrap()
-    };
+    let within_1gib = |args: &str| limited(args, 1 << 20);
     for (args, want) in [
         ("bench --obstacles 100000000", "--obstacles"),
         ("bench --obstacles 1000000000", "--obstacles"),
@@ -241,34 +222,21 @@ fn sizes_are_refused_before_anything_is_built_for_them() {
         ("run --agents 1000000000", "agents"),
         ("trials --agents 1000000000 --seeds 1", "agents"),
     ] {
-        let o = limited(args);
+        let o = within_1gib(args);
         assert_eq!(o.status.code(), Some(2), "{args}: {}", stderr(&o));
         assert!(stderr(&o).contains(want), "{args}: {}", stderr(&o));
     }
     // A file under the cap whose list is far past its bound (150,000 motions, 13 MB): refused at
     // the element past the bound, in a quarter of the memory the whole file would take to parse.
     let d0 = folder("lists");
-    let mut v: serde_json::Value = serde_json::from_slice(
-        &Command::new(env!("CARGO_BIN_EXE_shoal"))
-            .args(["scenario", "--preset", "moving-obstacles"])
-            .output()
-            .unwrap()
-            .stdout,
-    )
-    .unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_slice(&shoal(&["scenario", "--preset", "moving-obstacles"]).stdout)
+            .unwrap();
     let one = v["motions"][0].clone();
     v["motions"] = serde_json::Value::Array(vec![one; 150_000]);
     let many = d0.join("motions.json");
     std::fs::write(&many, v.to_string()).unwrap();
-    let o = Command::new("bash")
-        .arg("-c")
-        .arg(format!(
-            "ulimit -v 262144; exec \"$0\" run --scenario {}",
-            many.display()
-        ))
-        .arg(env!("CARGO_BIN_EXE_shoal"))
-        .output()
-        .unwrap();
+    let o = limited(&format!("run --scenario {}", many.display()), 1 << 18);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("motions[256]: must have at most 256 items"),
@@ -282,7 +250,7 @@ fn sizes_are_refused_before_anything_is_built_for_them() {
         .unwrap()
         .set_len(100 << 20)
         .unwrap();
-    let o = limited(&format!("run --scenario {}", big.display()));
+    let o = within_1gib(&format!("run --scenario {}", big.display()));
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("larger than a scenario file may be"),

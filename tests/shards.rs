@@ -5,14 +5,10 @@
 
 use shoal::shard::{merge, trial_line, Shard};
 use shoal::trials::{run_batch, Trial};
+#[path = "common/cli.rs"]
+mod cli;
+use cli::shoal;
 use std::process::Command;
-
-fn shoal(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_shoal"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn dir() -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("shoal-shards-{}", std::process::id()));
