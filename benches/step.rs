@@ -161,7 +161,7 @@ fn queue(c: &mut Criterion) {
         b.iter(|| {
             let mut v: Vec<Vec2> = (0..n).map(step).collect();
             let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
-            g.compute(&before, &p);
+            g.compute(&before, &p, p.sep_range);
             let none: &[shoal::obstacle::Prepared] = &[];
             g.guard(&before, &mut x, &mut v, none, None, &p, &[], &[]);
             x

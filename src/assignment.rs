@@ -1,5 +1,6 @@
-//! Optimal one-to-one assignment of AUVs to key points (the Hungarian method, Kuhn–Munkres with
-//! potentials, O(n³)), minimising the sum of squared distances (docs/METHOD.md §2).
+//! One-to-one assignment of AUVs to key points: optimal (the Hungarian method, Kuhn–Munkres with
+//! potentials, O(n³)), minimising the sum of squared distances (docs/METHOD.md §2), and banded
+//! (O(N log N), near with near, for swarms of any size).
 
 use crate::geometry::Vec2;
 
@@ -88,6 +89,35 @@ impl Hungarian {
             }
         }
     }
+}
+
+/// Pairs `points` with `slots` (both in the formation's frame, +x ahead, +y to the left), near with
+/// near: both are cut, front to back, into ⌈√N⌉ bands of the same sizes, and within a band paired
+/// left to right. Writes into `from[k]` the point given slot k (a permutation of `0..N`; ties go by
+/// index, so the pairing repeats).
+pub fn banded(points: &[Vec2], slots: &[Vec2], from: &mut Vec<usize>) {
+    let n = points.len().min(slots.len());
+    from.clear();
+    from.extend(0..n);
+    if n < 2 {
+        return;
+    }
+    let front_first = |v: &[Vec2], a: &usize, b: &usize| v[*b].x.total_cmp(&v[*a].x).then(a.cmp(b));
+    let left_first = |v: &[Vec2], a: &usize, b: &usize| v[*b].y.total_cmp(&v[*a].y).then(a.cmp(b));
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|a, b| front_first(slots, a, b));
+    from.sort_by(|a, b| front_first(points, a, b));
+    let bands = (1..=n).find(|k| k * k >= n).unwrap_or(1);
+    let size = n.div_ceil(bands);
+    let mut paired = vec![0; n];
+    for (band_slots, band_points) in order.chunks_mut(size).zip(from.chunks_mut(size)) {
+        band_slots.sort_by(|a, b| left_first(slots, a, b));
+        band_points.sort_by(|a, b| left_first(points, a, b));
+        for (&slot, &point) in band_slots.iter().zip(band_points.iter()) {
+            paired[slot] = point;
+        }
+    }
+    *from = paired;
 }
 
 #[cfg(test)]

@@ -258,8 +258,8 @@ mod cli {
                     shoal::figures::all(seed)?
                 };
                 let paper = paper.into_iter().map(|(name, svg)| (name.to_string(), svg));
-                let spacing = shoal::Params::default().spacing;
-                for (name, svg) in paper.chain(shoal::figures::families(spacing)) {
+                let p = shoal::Params::default();
+                for (name, svg) in paper.chain(shoal::figures::families(&p)) {
                     let path = dir.join(name);
                     output::write_whole(&path, svg.as_bytes(), true)?;
                     out.put(&format!("wrote {}\n", path.display()));

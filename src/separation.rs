@@ -9,7 +9,10 @@
 //!
 //! the shape of formula (3), measured between hulls. It is added to each AUV's command like the
 //! obstacle repulsion, before the `v_max` clamp and the obstacle guard. Key points are `spacing`
-//! apart, and `R_sep < spacing − 2·r_auv` is required, so a formed shape feels none of it.
+//! apart, and `R_sep < spacing − 2·r_auv` is required, so a formed shape feels none of it. A filled
+//! shape's key points are closer (the fill's pitch, `2·r_auv + g_f`): its reach shrinks with the
+//! hull gap between key points, `R_sep · g_f / (spacing − 2·r_auv)` ([`Params::sep_reach`]), so it too feels
+//! none.
 //!
 //! Then the **pair guard**, after every AUV has moved, in two passes like the obstacle guard's:
 //!
@@ -68,12 +71,12 @@ pub struct Separation {
 pub const HOLD_TICKS: u16 = 20;
 
 /// The centre distance below which a pair is close enough to matter this tick: to the separation
-/// velocity (`2·r_auv + R_sep`) or to the pair guard (`2·r_auv + e_min + 2·v_max`: no two AUVs
+/// velocity (`2·r_auv + reach`) or to the pair guard (`2·r_auv + e_min + 2·v_max`: no two AUVs
 /// farther apart can come within `e_min` in one step). Zero when both are off.
-fn pair_cut(p: &Params) -> f64 {
+fn pair_cut(p: &Params, reach: f64) -> f64 {
     let two_r = 2.0 * p.auv_radius;
-    let sep = if p.k_sep > 0.0 {
-        two_r + p.sep_range
+    let sep = if p.k_sep > 0.0 && reach > 0.0 {
+        two_r + reach
     } else {
         0.0
     };
@@ -95,20 +98,31 @@ impl Separation {
         Separation::default()
     }
 
+    /// The pairs [`Separation::compute`] found close at the start of the last tick (closer than its
+    /// cut-off; none once [`Separation::contacts`] searched afresh).
+    pub fn near_pairs(&self) -> &[Pair] {
+        if self.cut > 0.0 {
+            self.grid.pairs()
+        } else {
+            &[]
+        }
+    }
+
     /// Finds the pairs close at the start of the tick, at `positions`, and computes
-    /// [`Separation::push`] from them. [`Separation::guard`] then works on these pairs: call this
-    /// first, with the positions the guard gets as `before`.
-    pub fn compute(&mut self, positions: &[Vec2], p: &Params) {
+    /// [`Separation::push`] from them, pushing apart within `reach` (the hull gap, [`Params::sep_reach`]).
+    /// [`Separation::guard`] then works on these pairs: call this first, with the positions the
+    /// guard gets as `before`.
+    pub fn compute(&mut self, positions: &[Vec2], p: &Params, reach: f64) {
         let n = positions.len();
         self.push.clear();
         self.push.resize(n, Vec2::ZERO);
-        self.cut = pair_cut(p);
+        self.cut = pair_cut(p, reach);
         self.grid.find(positions, self.cut);
-        if p.k_sep == 0.0 || n < 2 {
+        if p.k_sep == 0.0 || n < 2 || reach <= 0.0 {
             return;
         }
         let two_r = 2.0 * p.auv_radius;
-        let cut = two_r + p.sep_range;
+        let cut = two_r + reach;
         let cut2 = cut * cut;
         for &Pair { i, j, d2 } in self.grid.pairs() {
             if d2 >= cut2 {
@@ -117,7 +131,7 @@ impl Separation {
             let (i, j) = (i as usize, j as usize);
             let d = d2.sqrt();
             let e = (d - two_r).max(p.sep_min_gap);
-            let mag = p.k_sep * (1.0 / e - 1.0 / p.sep_range);
+            let mag = p.k_sep * (1.0 / e - 1.0 / reach);
             if mag > 0.0 {
                 // Coincident AUVs push apart along +x / −x (by index), never along NaN.
                 let dir = if d > 0.0 {
@@ -466,15 +480,15 @@ mod tests {
         let p = on();
         let mut g = Separation::new();
         let close = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
-        g.compute(&close, &p);
+        g.compute(&close, &p, p.sep_range);
         assert!(g.push[0].x < 0.0 && g.push[1].x > 0.0);
         assert_eq!(g.push[0], -g.push[1]);
         assert!(g.push[0].length() <= p.v_max);
         let on_top = [Vec2::new(3.0, 3.0), Vec2::new(3.0, 3.0)];
-        g.compute(&on_top, &p);
+        g.compute(&on_top, &p, p.sep_range);
         assert!(g.push.iter().all(|v| v.is_finite() && v.length() > 0.0));
         let formed = [Vec2::ZERO, Vec2::new(-p.spacing, 0.0)];
-        g.compute(&formed, &p);
+        g.compute(&formed, &p, p.sep_range);
         assert_eq!(g.push, [Vec2::ZERO; 2]);
     }
 
@@ -485,7 +499,7 @@ mod tests {
         let before = [Vec2::new(0.0, 0.0), Vec2::new(1.2, 0.0)];
         let mut x = [Vec2::new(0.2, 0.0), Vec2::new(1.0, 0.0)];
         let mut v = [Vec2::new(0.2, 0.0), Vec2::new(-0.2, 0.0)];
-        g.compute(&before, &p);
+        g.compute(&before, &p, p.sep_range);
         free(&mut g, &before, &mut x, &mut v, &p, &[]);
         let gap = x[0].distance(x[1]) - 2.0 * p.auv_radius;
         assert!(gap >= p.sep_min_gap, "gap {gap}");
@@ -499,7 +513,7 @@ mod tests {
         // Moving apart is never shortened.
         let mut x = [Vec2::new(-0.2, 0.0), Vec2::new(1.4, 0.0)];
         let mut v = [Vec2::new(-0.2, 0.0), Vec2::new(0.2, 0.0)];
-        g.compute(&before, &p);
+        g.compute(&before, &p, p.sep_range);
         free(&mut g, &before, &mut x, &mut v, &p, &[]);
         assert_eq!(g.shortened().count(), 0, "moving apart is never shortened");
     }
@@ -524,7 +538,7 @@ mod tests {
                     .map(|k| (goal[k] - x[k]).clamp_norm(p.v_max))
                     .collect();
                 let mut next: Vec<Vec2> = (0..2).map(|k| x[k] + v[k]).collect();
-                g.compute(&before, &p);
+                g.compute(&before, &p, p.sep_range);
                 free(&mut g, &before, &mut next, &mut v, &p, &held);
                 if counted {
                     held.resize(2, 0);
@@ -563,7 +577,7 @@ mod tests {
             };
             let mut v: Vec<Vec2> = (0..=len).map(step).collect();
             let mut x: Vec<Vec2> = (0..=len).map(|k| before[k] + v[k]).collect();
-            g.compute(&before, &p);
+            g.compute(&before, &p, p.sep_range);
             free(&mut g, &before, &mut x, &mut v, &p, &[]);
             assert_eq!(
                 x[len],
@@ -615,7 +629,7 @@ mod tests {
                 .collect();
             let wanted = v.clone();
             let mut x: Vec<Vec2> = (0..n).map(|k| before[k] + v[k]).collect();
-            g.compute(&before, &p);
+            g.compute(&before, &p, p.sep_range);
             free(&mut g, &before, &mut x, &mut v, &p, &[]);
             let reach = guard_cut(&p);
             for i in 0..n {
@@ -664,7 +678,7 @@ mod tests {
                 .iter()
                 .map(|x| *x + Vec2::new(rng.range(-reach, reach), rng.range(-reach, reach)))
                 .collect();
-            g.compute(&before, &p);
+            g.compute(&before, &p, p.sep_range);
             let mut best = f64::INFINITY;
             for i in 0..n {
                 for j in i + 1..n {

@@ -228,8 +228,7 @@ pub fn crowded_world(seed: u64) -> Scenario {
     s.obstacles
         .retain(|o| !covers_box(c, h, o, &Prepared::new(o)));
     let mut offsets = Vec::new();
-    s.shape
-        .offsets_into(s.agents, s.params.spacing, &mut offsets);
+    s.shape.offsets_into(s.agents, s.pitch(), &mut offsets);
     let heading = s.initial_heading();
     for _ in 0..count(&mut rng, 1, 4) {
         let k = count(&mut rng, 1, s.agents.max(2) - 1).min(s.agents - 1);
@@ -265,8 +264,7 @@ fn place(
     let box_corner = s.start.area_half + Vec2::splat(2.0 * r + 1.0);
     // Room for the formation at the goal: its whole shape, with Q* around it.
     let mut offsets = Vec::new();
-    s.shape
-        .offsets_into(s.agents, s.params.spacing, &mut offsets);
+    s.shape.offsets_into(s.agents, s.pitch(), &mut offsets);
     let extent = offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
     let room = extent + r + s.params.influence_distance;
     for _ in 0..32 {

@@ -60,7 +60,7 @@ fn a_gap_is_passed_by_the_widest_column_it_holds() {
         let n = 5 + (rng.uniform() * 60.0) as usize;
         let shape = Shape::from_name(SHAPE_NAMES[(rng.uniform() * 8.0) as usize % 8]).unwrap();
         let s = gap_world(width, depth, n, shape.clone(), case + 1);
-        let p = s.params.clone();
+        let (p, pitch) = (s.params.clone(), s.pitch());
         let mut w = World::new(s).unwrap();
         Stepper::new().run_to_end(&mut w);
         let what = format!(
@@ -88,14 +88,14 @@ fn a_gap_is_passed_by_the_widest_column_it_holds() {
             .min_by_key(|c| c.0);
         let Some((lanes, measured)) = narrowest else {
             // No switch: only the line, or a formation that fits the gap whole, goes through as it is.
-            let wide = needed_width(2, p.spacing, p.auv_radius, p.width_margin);
+            let wide = needed_width(2, pitch, p.auv_radius, p.width_margin);
             assert!(shape == Shape::Line || width > wide, "{what}: no column");
             continue;
         };
         lanes_seen.insert(lanes);
-        let fit = lanes_for(n, width, p.spacing, p.auv_radius, p.width_margin);
+        let fit = lanes_for(n, width, pitch, p.auv_radius, p.width_margin);
         assert!(
-            lanes == 1 || needed_width(lanes, p.spacing, p.auv_radius, p.width_margin) <= width,
+            lanes == 1 || needed_width(lanes, pitch, p.auv_radius, p.width_margin) <= width,
             "{what}: {lanes} lanes do not fit"
         );
         assert!(lanes + 1 >= fit, "{what}: {lanes} lanes where {fit} fit");
@@ -194,7 +194,7 @@ fn a_slanted_gap_gets_no_more_lanes_than_its_width_holds() {
                 angle: slant,
             })
             .to_vec();
-        let p = s.params.clone();
+        let (p, pitch) = (s.params.clone(), s.pitch());
         let mut w = World::new(s).unwrap();
         Stepper::new().run_to_end(&mut w);
         let what = format!("case {case}: {n} AUVs, gap {width:.1} m slanted {slant:.2} rad");
@@ -209,10 +209,10 @@ fn a_slanted_gap_gets_no_more_lanes_than_its_width_holds() {
             .unwrap_or(0);
         assert!(
             through <= 1
-                || needed_width(through, p.spacing, p.auv_radius, p.width_margin) <= 1.01 * width,
+                || needed_width(through, pitch, p.auv_radius, p.width_margin) <= 1.01 * width,
             "{what}: {through} lanes"
         );
-        if lanes_for(n, width, p.spacing, p.auv_radius, p.width_margin) > 1 {
+        if lanes_for(n, width, pitch, p.auv_radius, p.width_margin) > 1 {
             wide_enough += 1;
         }
         assert_eq!(w.outcome(), Outcome::Arrived, "{what}");

@@ -210,6 +210,8 @@ fn a_wall_drawn_to_the_edge_still_closes_the_way_when_the_world_grows() {
     for case in 0..8 {
         let mut s = preset("paper").unwrap();
         s.params = shoal::Params::default();
+        // Filled at the paper's spacing: formations of hundreds wider than the world as drawn.
+        s.params.fill_gap = s.params.spacing - 2.0 * s.params.auv_radius;
         s.shape = shoal::formation::Shape::from_name(names[case % names.len()]).unwrap();
         let (lo, hi) = (s.bounds.min.y, s.bounds.max.y);
         let x = rng.range(45.0, 55.0);

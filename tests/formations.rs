@@ -1,10 +1,13 @@
 //! The shapes for any N (docs/METHOD.md §2): every shape's family, from one AUV to the engine's
 //! limit, is N distinct key points at least a spacing apart with the leader at the origin; every
 //! shape but the line is compact (no key point farther from the centroid than 1.5·s·√N); a filled
-//! shape's dashed lines join lattice neighbours, one spacing apart, into one connected framework.
+//! shape's dashed lines join lattice neighbours, one spacing apart, into one connected framework. In
+//! metres at the default parameters, a filled shape's farthest AUV is within 1.5·(3·r_auv)·√N of
+//! the centroid.
 
 use proptest::prelude::*;
 use shoal::formation::{Shape, SHAPE_NAMES};
+use shoal::params::Params;
 use shoal::scenario::MAX_AGENTS;
 use shoal::Vec2;
 
@@ -80,6 +83,18 @@ fn check(shape: &Shape, n: usize) {
     );
     if *shape != Shape::Line {
         assert!(spread(&o) <= 1.5, "{name} n={n}: spread {:.3}", spread(&o));
+        // In metres at the default parameters: the farthest key point from the centroid within
+        // 1.5·s·√N, s = 3·r_auv once the shape fills (its pitch 2·r_auv + g_f), and s = the paper's
+        // spacing while it is its outline (the paper's own 4 AUVs are 4 m apart).
+        let p = Params::default();
+        let pitch = shape.pitch(n, p.spacing, p.fill_spacing());
+        let s = if shape.fills(n) {
+            3.0 * p.auv_radius
+        } else {
+            p.spacing
+        };
+        let far = spread(&o) * pitch;
+        assert!(far <= 1.5 * s, "{name} n={n}: {far:.3}·√N m > 1.5·{s}·√N");
     }
 }
 
@@ -229,8 +244,7 @@ fn the_papers_shapes_are_unchanged_at_four() {
 #[test]
 fn the_shape_pictures_in_the_docs_are_current() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/shapes");
-    let spacing = shoal::Params::default().spacing;
-    for (name, svg) in shoal::figures::families(spacing) {
+    for (name, svg) in shoal::figures::families(&shoal::Params::default()) {
         let kept = std::fs::read_to_string(dir.join(&name)).unwrap_or_default();
         assert!(
             kept == svg,

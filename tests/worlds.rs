@@ -185,8 +185,8 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
             .unwrap();
         assert_eq!(t.outcome, Outcome::Arrived, "world {seed}");
     }
-    // World 1250: an AUV has no way to its key point at the goal; the run stops, naming it.
-    let mut w = World::new(shoal::worlds::random_world(1250)).unwrap();
+    // World 670: an AUV has no way to its key point at the goal; the run stops, naming it.
+    let mut w = World::new(shoal::worlds::random_world(670)).unwrap();
     Stepper::new().run_to_end(&mut w);
     assert_eq!(w.outcome(), Outcome::Stalled);
     let Reason::LeftBehind { auv, error, tries } = w.events().last().unwrap().reason else {
@@ -246,7 +246,7 @@ fn a_larger_swarm_gets_a_start_box_that_holds_it() {
         let grew = s.bounds.max - s.bounds.min != paper.bounds.max - paper.bounds.min;
         assert!(grew || !(2.0 * h.x > 100.0 || 2.0 * h.y > 60.0), "{n}");
         let mut o = Vec::new();
-        s.shape.offsets_into(n, s.params.spacing, &mut o);
+        s.shape.offsets_into(n, s.pitch(), &mut o);
         let heading = s.initial_heading();
         for k in &o {
             for (at, turn) in [

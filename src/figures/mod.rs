@@ -79,8 +79,8 @@ pub fn fig1(s: &Scenario) -> Result<String, Error> {
         (Shape::Rigid, (b - a).length() - 2.0),
     ];
     for (shape, t) in stops {
-        let k = key_points_at(&shape, s.agents, p.spacing, along(t), heading);
-        scene::push_formation(&mut sc, &view, &shape.edges(k.len(), p.spacing), &k);
+        let k = key_points_at(&shape, s.agents, s.pitch(), along(t), heading);
+        scene::push_formation(&mut sc, &view, &shape.edges(k.len(), s.pitch()), &k);
     }
     scene::push_vehicles(&mut sc, &view, w.positions(), None, p.auv_radius, true);
     scene::push_goal(&mut sc, &view, b);
@@ -115,8 +115,8 @@ pub fn fig2(s: &Scenario) -> Result<String, Error> {
         let mut view = View::fit(bounds, (W - 40.0) / 3.0 - 30.0, 220.0, 10.0);
         view.ox += x0;
         view.oy += 20.0;
-        let kp = key_points_at(shape, s.agents, p.spacing, Vec2::ZERO, 0.0);
-        scene::push_formation(&mut sc, &view, &shape.edges(kp.len(), p.spacing), &kp);
+        let kp = key_points_at(shape, s.agents, s.pitch(), Vec2::ZERO, 0.0);
+        scene::push_formation(&mut sc, &view, &shape.edges(kp.len(), s.pitch()), &kp);
         scene::push_vehicles(&mut sc, &view, &kp, None, p.auv_radius, true);
         sc.text(
             Vec2::new(x0 + (W - 40.0) / 6.0 - 15.0, 262.0),
@@ -171,7 +171,7 @@ pub fn fig3_scene(s: &Scenario) -> Result<Scene, Error> {
         scene::push_formation(
             &mut sc,
             &view,
-            &e.shape.edges(e.key_points.len(), p.spacing),
+            &e.shape.edges(e.key_points.len(), s.pitch()),
             &e.key_points,
         );
         scene::push_vehicles(&mut sc, &view, &e.positions, None, p.auv_radius, false);

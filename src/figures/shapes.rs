@@ -4,6 +4,7 @@
 
 use crate::formation::{Shape, SHAPE_NAMES};
 use crate::geometry::{Bounds, Vec2};
+use crate::params::Params;
 use crate::scene::{self, Anchor, Scene};
 use crate::svg::to_svg;
 
@@ -13,12 +14,14 @@ pub const FAMILY_SIZES: [usize; 4] = [4, 16, 100, 1000];
 const W: f64 = 900.0;
 const H: f64 = 270.0;
 
-/// One shape's family at `spacing` (m) as an SVG document.
-pub fn family(shape: &Shape, spacing: f64) -> String {
+/// One shape's family with parameters `p` (each N at its pitch: `spacing` for the outline, the
+/// fill's spacing past it) as an SVG document.
+pub fn family(shape: &Shape, p: &Params) -> String {
     let mut sc = Scene::new(W, H);
     let panel = (W - 40.0) / FAMILY_SIZES.len() as f64;
     let mut offsets = Vec::new();
     for (k, &n) in FAMILY_SIZES.iter().enumerate() {
+        let spacing = shape.pitch(n, p.spacing, p.fill_spacing());
         shape.offsets_into(n, spacing, &mut offsets);
         let (lo, hi) = offsets.iter().fold(
             (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
@@ -53,8 +56,10 @@ pub fn family(shape: &Shape, spacing: f64) -> String {
     sc.text(
         Vec2::new(W / 2.0, H - 14.0),
         format!(
-            "The {} shape at 4, 16, 100 and 1,000 AUVs (spacing {spacing} m, heading to the right, each panel to its own scale)",
-            shape.name()
+            "The {} shape at 4, 16, 100 and 1,000 AUVs (spacing {} m; filled, {} m; heading to the right, each panel to its own scale)",
+            shape.name(),
+            p.spacing,
+            p.fill_spacing()
         ),
         13.0,
         Anchor::Middle,
@@ -63,15 +68,10 @@ pub fn family(shape: &Shape, spacing: f64) -> String {
 }
 
 /// Every built-in shape's family as `(file name, SVG)`.
-pub fn families(spacing: f64) -> Vec<(String, String)> {
+pub fn families(p: &Params) -> Vec<(String, String)> {
     SHAPE_NAMES
         .iter()
         .filter_map(|name| Shape::from_name(name).ok())
-        .map(|shape| {
-            (
-                format!("shape-{}.svg", shape.name()),
-                family(&shape, spacing),
-            )
-        })
+        .map(|shape| (format!("shape-{}.svg", shape.name()), family(&shape, p)))
         .collect()
 }

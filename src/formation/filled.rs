@@ -8,9 +8,9 @@
 //! | --- | --- |
 //! | `rigid` | a regular hexagon, its front edge across the heading with the leader at its middle: the lattice's own shape, every cell a triangle |
 //! | `triangle` | the equilateral triangle, apex at the leader: row k holds k + 1 AUVs |
-//! | `wedge` | a chevron: two arms at ±45° behind the leader, each as thick (straight back) as 0.4 of its length |
+//! | `wedge` | a chevron: two arms at ±45° behind the leader, each as thick (straight back) as 0.6 of its length |
 //! | `diamond` | the square turned 45°, front corner at the leader |
-//! | `echelon` | the wedge's right arm alone, 0.5 of its length thick |
+//! | `echelon` | the wedge's right arm alone, as thick as its length: the most compact parallelogram with a 45° side |
 //! | `ring` | concentric rings at radii s, 2s, …, K·s about a centre K·s behind the leader, ring k holding ⌊2πk⌋ AUVs; filled from the outer ring (the leader's) in, the innermost one used holding the rest, evenly spread |
 //! | `custom` | the given offsets, then the lattice sites (anchored at the leader) nearest the offsets' centroid that are at least one spacing from every offset |
 
@@ -49,7 +49,7 @@ const DIAMOND: &[Piece] = &[&[
     Vec2::new(-H, -H),
 ]];
 
-const WEDGE_THICK: f64 = 0.4;
+const WEDGE_THICK: f64 = 0.6;
 const LEFT_ARM: Piece = &[
     Vec2::new(0.0, 0.0),
     Vec2::new(-H, H),
@@ -64,7 +64,7 @@ const RIGHT_ARM: Piece = &[
 ];
 const WEDGE: &[Piece] = &[LEFT_ARM, RIGHT_ARM];
 
-const ECHELON_THICK: f64 = 0.5;
+const ECHELON_THICK: f64 = 1.0;
 const ECHELON: &[Piece] = &[&[
     Vec2::new(0.0, 0.0),
     Vec2::new(-ECHELON_THICK, 0.0),

@@ -3,11 +3,14 @@
 //!
 //! A shape is a list of offsets `o_k` (+x ahead, +y to the left); key point 0 is the leader's and
 //! sits at the origin. Key point k is at `Tar_k = Tar_0 + R(psi)·o_k`. Every shape is built from one
-//! length, the `spacing` s. Each shape is a family over N: up to its outline's size
-//! ([`Shape::outline_size`]) the rule below; past it the shape **fills**, as the part of a hexagonal
-//! lattice of spacing s that its outline, grown about the leader, holds first (`fill.rs`, and the
-//! outlines in `filled.rs`), so its extent grows as √N: no key point lies farther than 1.5·s·√N from
-//! the centroid (`tests/formations.rs`, every N to the engine's limit). The hexagonal lattice, not a
+//! length, its pitch ([`Shape::pitch`]). Each shape is a family over N: up to its outline's size
+//! ([`Shape::outline_size`]) the rule below at the paper's `spacing` s; past it the shape **fills**,
+//! as the part of a hexagonal lattice that its outline, grown about the leader, holds first
+//! (`fill.rs`, and the outlines in `filled.rs`), at the fill's pitch `2·r_auv + g_f` (hulls `g_f`
+//! apart, 2 m at the defaults), so its extent grows as √N: no key point lies farther than
+//! 1.5·pitch·√N from the centroid, nor, at the defaults, farther than 1.5·(3·r_auv)·√N
+//! (`tests/formations.rs`, every N to the engine's limit). Past its outline the square's grid is at
+//! the fill's pitch too. The hexagonal lattice, not a
 //! square one: it packs 15 % more AUVs in an area at the same spacing, every site has six neighbours
 //! exactly s away, and its cells are triangles, so a filled shape's dashed lines are a rigid
 //! framework as the paper's quadrilateral with its diagonal is.
@@ -20,7 +23,7 @@
 //! | `column` | any N | k lanes s apart behind the leader, rows s apart (`column.rs`): the shape that passes a gap wider than the line needs. One lane is the line. Not on the menu: the mission picks k from the gap. |
 //! | `wedge` | 7 | A V with the leader at its tip: arms at ±45° behind it, odd k left, even k right, neighbours s apart along each arm. |
 //! | `diamond` | 8 | The outline of a square turned 45° (a rhombus), front vertex at the leader, side m·s with m = ⌈N/4⌉, on 4m lattice points; corners first (front, left, right, back), then edge points from the back forwards. |
-//! | `square` | any N | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). Already filled. |
+//! | `square` | 9 | A grid of c = ⌈√N⌉ columns, rows behind the leader's row; the leader at the centre of the front row (for even c, just left of it). Past 9 the same grid at the fill's pitch. |
 //! | `echelon` | 5 | A diagonal behind and to the right: o_k = (−k, −k)·s/√2. |
 //! | `ring` | 12 | N points on a circle of radius max(s, N·s/2π) that passes through the leader, the circle's centre straight behind it. Filled: concentric rings. |
 //! | `custom` | its offsets | The given offsets, shifted so the first is the leader's; with more AUVs than offsets the lattice grows round them. |
@@ -161,8 +164,9 @@ impl Shape {
             Shape::Diamond => 8,
             Shape::Echelon => 5,
             Shape::Ring => 12,
+            Shape::Square => 9,
             Shape::Custom(o) => o.len(),
-            Shape::Line | Shape::Column(_) | Shape::Square => usize::MAX,
+            Shape::Line | Shape::Column(_) => usize::MAX,
         }
     }
 
@@ -194,10 +198,27 @@ impl Shape {
         n > self.outline_size()
     }
 
+    /// Whether `n` key points of this shape are a part of the hexagonal lattice (`fill.rs`): filled,
+    /// and not the square, whose grid is already filled.
+    fn on_lattice(&self, n: usize) -> bool {
+        self.fills(n) && *self != Shape::Square
+    }
+
+    /// The spacing of `n` key points of this shape: `spacing` (s) up to its outline's size, `fill`
+    /// (the fill's spacing, `2·r_auv + g_f`) past it. A formation keeps its resting shape's pitch in
+    /// every shape it takes (the passing column too).
+    pub fn pitch(&self, n: usize, spacing: f64, fill: f64) -> f64 {
+        if self.fills(n) {
+            fill
+        } else {
+            spacing
+        }
+    }
+
     /// [`Shape::offsets_into`] and [`Shape::edges`] at once: a filled shape's lattice is worked out
     /// once for both.
     pub fn layout_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) -> Vec<(usize, usize)> {
-        if self.fills(n) {
+        if self.on_lattice(n) {
             let layout = filled::layout(self, n, spacing);
             out.clear();
             out.extend(layout.offsets);
@@ -210,7 +231,7 @@ impl Shape {
     /// Writes the `n` offsets of this shape for `spacing` into `out` (cleared first).
     pub fn offsets_into(&self, n: usize, spacing: f64, out: &mut Vec<Vec2>) {
         out.clear();
-        if self.fills(n) {
+        if self.on_lattice(n) {
             out.extend(filled::layout(self, n, spacing).offsets);
             return;
         }
@@ -311,7 +332,7 @@ impl Shape {
     /// The dashed lines drawn between `n` key points at `spacing` (pairs of slots, the smaller
     /// first). Only custom offsets filled round depend on the spacing.
     pub fn edges(&self, n: usize, spacing: f64) -> Vec<(usize, usize)> {
-        if self.fills(n) {
+        if self.on_lattice(n) {
             return filled::layout(self, n, spacing).edges;
         }
         let mut e = Vec::new();

@@ -45,7 +45,8 @@ const PLACED_AT_MOST: usize = 256;
 /// past the formation's edge, and the leader holding there, the places once found are kept.
 const SEARCH_SPACINGS: i64 = 8;
 
-/// The farthest the search at the goal reaches, in spacings (its boxes grow as its square).
+/// The farthest the search at the goal reaches, in the paper's spacings `s` (a filled shape's
+/// pitch is finer: its search takes more of its own; the boxes grow as the square of them).
 const SETTLING_SPACINGS: i64 = 32;
 
 /// How far the leader key point may move (in spacings) and the heading turn (rad) before the
@@ -164,6 +165,7 @@ impl World {
         let room_made = settling && !self.formation.shape_now.is_column();
         let moving = self.slots.iter().any(|o| o.body().moved != Vec2::ZERO);
         let p = &self.setup.params;
+        let pitch = self.setup.pitch();
         let f = &mut self.formation;
         // (Worked out only when used: kept points cost no bisection.)
         let need_of = || {
@@ -183,7 +185,7 @@ impl World {
             && !moving
             && m.settling == settling
             && m.live == f.live
-            && m.leader.distance(f.leader_key) <= MEMO_SPACINGS * p.spacing
+            && m.leader.distance(f.leader_key) <= MEMO_SPACINGS * pitch
             && crate::geometry::wrap_angle(f.heading - m.heading).abs() <= MEMO_TURN
         {
             for &(k, off) in &m.offsets {
@@ -233,7 +235,8 @@ impl World {
             let place = Place {
                 slots: &self.slots,
                 need,
-                s: p.spacing,
+                s: pitch,
+                spacing: p.spacing,
                 settling: room_made,
                 inside,
             };
@@ -306,7 +309,9 @@ fn sight(slots: &[Slot], a: Vec2, hull: f64) -> f64 {
 struct Place<'a> {
     slots: &'a [Slot],
     need: f64,
+    /// The key points' spacing (the formation's pitch), and the paper's spacing `s`.
     s: f64,
+    spacing: f64,
     settling: bool,
     inside: crate::geometry::Bounds,
 }
@@ -338,7 +343,7 @@ fn relocate(
     let reach_max = if place.settling {
         SEARCH_SPACINGS
             .max(((hi - lo).length() / s).ceil() as i64 + 2)
-            .min(SETTLING_SPACINGS)
+            .min((SETTLING_SPACINGS as f64 * place.spacing / s).ceil() as i64)
     } else {
         SEARCH_SPACINGS
     };

@@ -352,10 +352,10 @@ impl World {
     pub fn set_params(&mut self, p: Params) -> Result<(), Error> {
         p.validate()?;
         p.check_agents(self.agents())?;
-        let spacing_changed = p.spacing != self.params().spacing;
+        let pitch = self.setup.pitch();
         self.setup.params = p;
-        if spacing_changed {
-            self.formation.respace(self.setup.params.spacing);
+        if self.setup.pitch() != pitch {
+            self.formation.respace(self.setup.pitch());
         }
         self.guidance.restart_window(self.setup.params.stall_window);
         Ok(())

@@ -6,6 +6,7 @@ use super::clear::ClearMemo;
 use super::passage::Passage;
 use super::step::Stepper;
 use super::world::World;
+use crate::assignment::banded;
 use crate::formation::Shape;
 use crate::geometry::{smoothstep, Planar, Vec2};
 use crate::params::{Assignment, Params};
@@ -66,7 +67,7 @@ impl Formation {
         let n = s.agents;
         let p = &s.params;
         let mut offsets_to = Vec::with_capacity(n);
-        let edges = s.shape.layout_into(n, p.spacing, &mut offsets_to);
+        let edges = s.shape.layout_into(n, s.pitch(), &mut offsets_to);
         Formation {
             leader_key: s.start.leader,
             heading: s.initial_heading(),
@@ -79,7 +80,7 @@ impl Formation {
             edges: edges.into(),
             morph_start: 0,
             past_dir: (s.goal - s.start.leader).unit_or_zero(),
-            trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, p))),
+            trail: Trail::new(TRAIL_CAPACITY.min(trail_need(n, s.pitch(), p))),
             passage: Passage::default(),
             cleared: 0,
             clear_memo: ClearMemo::default(),
@@ -240,9 +241,9 @@ impl Trail {
     }
 }
 
-/// The trail's length in points: enough for N·spacing of path at `step_len` a tick, and more.
-fn trail_need(n: usize, p: &Params) -> usize {
-    let need = (n as f64 * p.spacing / p.step_len.max(1e-3)) as usize + 16;
+/// The trail's length in points: enough for N·pitch of path at `step_len` a tick, and more.
+fn trail_need(n: usize, pitch: f64, p: &Params) -> usize {
+    let need = (n as f64 * pitch / p.step_len.max(1e-3)) as usize + 16;
     need.max(16)
 }
 
@@ -305,7 +306,7 @@ impl World {
         let is_live = |i: usize| !failed.get(i).copied().unwrap_or(false);
         f.offsets_now(self.tick, p.morph_ticks, &mut st.points);
         f.offsets_from.clone_from(&st.points);
-        let edges = shape.layout_into(n, p.spacing, &mut st.offsets);
+        let edges = shape.layout_into(n, self.setup.pitch(), &mut st.offsets);
         // The followers: every live AUV but the leader, by index.
         st.order.clear();
         st.order
@@ -354,6 +355,21 @@ impl World {
             for (rank, &i) in st.order.iter().enumerate() {
                 f.slot_of[i] = rank + 1;
             }
+        } else if self.setup.shape.fills(n) {
+            // A filled shape's AUVs have traded key points (`exchange.rs`): the followers take the
+            // new slots near with near, from where they are.
+            let (c, s) = (libm::cos(f.heading), libm::sin(f.heading));
+            st.points.clear();
+            st.points.extend(
+                (st.order.iter())
+                    .map(|&i| (self.swarm.positions[i] - f.leader_key).rotate_cs(c, -s)),
+            );
+            let mut from = std::mem::take(&mut st.assigned);
+            banded(&st.points, &st.offsets[1..n], &mut from);
+            for (slot, &k) in from.iter().enumerate() {
+                f.slot_of[st.order[k]] = slot + 1;
+            }
+            st.assigned = from;
         } else {
             for (rank, &i) in st.order.iter().enumerate() {
                 f.slot_of[i] = rank + 1;

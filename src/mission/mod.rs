@@ -32,7 +32,7 @@
 //! world), `step` (one tick), `transitions` (the phase switches), `escape` (stall detection and the
 //! virtual sub-goal), `guide` (a route when the field fails, detours for AUVs left behind, the
 //! formation waiting for them, unreachable worlds), `formation` (key points, shape switches, the
-//! trail), `obstacles` (the obstacle slots and the queries over them), `starts` (random starts), `points` (a grid of points), `clear` (key points moved out of obstacles), `passage` (AUVs still behind the
+//! trail), `obstacles` (the obstacle slots and the queries over them), `starts` (random starts), `points` (a grid of points), `clear` (key points moved out of obstacles), `exchange` (neighbours of a filled shape trading key points), `passage` (AUVs still behind the
 //! obstacles when the shape is restored file through along the leader's path), `reason` (why each event
 //! happened), and beyond the paper `moving` (moving obstacles and the current each tick) and
 //! `failure` (an AUV that fails, a new leader).
@@ -40,6 +40,7 @@
 mod clear;
 mod edit;
 mod escape;
+mod exchange;
 mod failure;
 mod formation;
 mod guide;

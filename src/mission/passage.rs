@@ -48,6 +48,26 @@ impl Passage {
         x.dot(self.dir) - r > self.support
     }
 
+    /// Marks in `out` (`n` long, cleared first) the AUVs in the passage.
+    pub fn mark(&self, n: usize, out: &mut Vec<bool>) {
+        out.clear();
+        out.resize(n, false);
+        for &i in self.waiting.iter().chain(&self.walking) {
+            if let Some(m) = out.get_mut(i) {
+                *m = true;
+            }
+        }
+    }
+
+    /// Gives AUV `from`'s place in the passage to AUV `to` (the key-point exchange).
+    pub fn hand_over(&mut self, from: usize, to: usize) {
+        for i in self.waiting.iter_mut().chain(&mut self.walking) {
+            if *i == from {
+                *i = to;
+            }
+        }
+    }
+
     /// Whether anyone is still filing through.
     pub fn is_empty(&self) -> bool {
         self.waiting.is_empty() && self.walking.is_empty()
@@ -95,7 +115,7 @@ impl World {
     /// line's order (by slot, before the switch), and the leader's path back from the gate.
     pub(super) fn open_passage(&mut self) {
         let r = self.params().auv_radius;
-        let s = self.params().spacing;
+        let s = self.setup.pitch();
         let dir = self.formation.past_dir;
         let support = self
             .slots
@@ -148,7 +168,7 @@ impl World {
     /// is, until it does or reaches the leader key point.
     pub(super) fn passage_targets(&mut self) {
         let r = self.params().auv_radius;
-        let s = self.params().spacing;
+        let s = self.setup.pitch();
         let (positions, failed) = (&self.swarm.positions, &self.swarm.failed);
         let slots = &self.slots;
         let f = &mut self.formation;

@@ -3,6 +3,7 @@
 
 use super::obstacles::Slot;
 use super::points::PointGrid;
+use crate::assignment::banded;
 use crate::geometry::{Planar, Vec2};
 use crate::rng::SimRng;
 use crate::scenario::Scenario;
@@ -74,8 +75,7 @@ pub(super) fn random_starts(s: &Scenario, slots: &[Slot], rng: &mut SimRng) -> V
 pub(super) const MATCHED_FROM: usize = 13;
 
 /// Renumbers `starts` so that start i lies towards slot i's place at `offsets` (the leader's frame,
-/// heading `heading` from `leader`): the slots and the starts are both cut, front to back, into
-/// ⌈√N⌉ bands of the same sizes, and within a band paired left to right. The AUVs are alike, so this
+/// heading `heading` from `leader`), by [`crate::assignment::banded`]. The AUVs are alike, so this
 /// only names them; it keeps fixed assignment's paths from crossing the whole swarm (a random
 /// numbering sends each AUV through the crowd to a random slot, and the crowd jams).
 pub(super) fn match_to_slots(starts: &mut [Vec2], offsets: &[Vec2], leader: Vec2, heading: f64) {
@@ -84,27 +84,13 @@ pub(super) fn match_to_slots(starts: &mut [Vec2], offsets: &[Vec2], leader: Vec2
         return;
     }
     let (c, s) = (libm::cos(heading), libm::sin(heading));
-    // A start in the leader's frame.
-    let local = |p: Vec2| (p - leader).rotate_cs(c, -s);
-    let frame: Vec<Vec2> = starts[..n].iter().map(|p| local(*p)).collect();
-    let mut slots: Vec<usize> = (0..n).collect();
-    let mut from: Vec<usize> = (0..n).collect();
-    let front_first =
-        |pts: &[Vec2], a: &usize, b: &usize| pts[*b].x.total_cmp(&pts[*a].x).then(a.cmp(b));
-    slots.sort_by(|a, b| front_first(offsets, a, b));
-    from.sort_by(|a, b| front_first(&frame, a, b));
-    let bands = (1..=n).find(|k| k * k >= n).unwrap_or(1);
-    let size = n.div_ceil(bands);
-    let left_first =
-        |pts: &[Vec2], a: &usize, b: &usize| pts[*b].y.total_cmp(&pts[*a].y).then(a.cmp(b));
-    let mut renumbered = starts[..n].to_vec();
-    for (band_slots, band_from) in slots.chunks_mut(size).zip(from.chunks_mut(size)) {
-        band_slots.sort_by(|a, b| left_first(offsets, a, b));
-        band_from.sort_by(|a, b| left_first(&frame, a, b));
-        for (&slot, &start) in band_slots.iter().zip(band_from.iter()) {
-            renumbered[slot] = starts[start];
-        }
-    }
+    let frame: Vec<Vec2> = starts[..n]
+        .iter()
+        .map(|p| (*p - leader).rotate_cs(c, -s))
+        .collect();
+    let mut from = Vec::new();
+    banded(&frame, &offsets[..n], &mut from);
+    let renumbered: Vec<Vec2> = from.iter().map(|&k| starts[k]).collect();
     starts[..n].copy_from_slice(&renumbered);
 }
 

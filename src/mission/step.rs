@@ -46,6 +46,8 @@ pub struct Stepper {
     /// heading for many ticks, and its key points need no new trigonometry.
     turned: Option<(u64, f64, f64)>,
     separation: Separation,
+    /// Which AUVs are in the passage (scratch of the key-point exchange).
+    filing: Vec<bool>,
     pub(super) planner: Planner,
 }
 
@@ -145,8 +147,11 @@ impl Stepper {
         }
         self.previous.clear();
         self.previous.extend_from_slice(&w.swarm.positions);
+        let reach = p.sep_reach(w.setup.pitch());
+        self.separation.compute(&w.swarm.positions, p, reach);
+        w.exchange_key_points(&self.separation, &mut self.filing);
+        let p = &w.setup.params;
         let s = &mut w.swarm;
-        self.separation.compute(&s.positions, p);
         match w.setup.tracker {
             Tracker::Pso => {
                 let inertia = p.inertia(w.tick - w.phase_start);

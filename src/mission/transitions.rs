@@ -166,15 +166,15 @@ impl World {
     /// The most lanes of the live AUVs that fit a free `width` (`formation::lanes_for`).
     fn lanes_for(&self, width: f64) -> usize {
         let p = self.params();
-        formation::lanes_for(self.live(), width, p.spacing, p.auv_radius, p.width_margin)
+        let pitch = self.setup.pitch();
+        formation::lanes_for(self.live(), width, pitch, p.auv_radius, p.width_margin)
     }
 
     /// The corridor ahead against the width the scenario's shape needs (width-aware switch).
     fn corridor_need(&self, st: &mut Stepper) -> Corridor {
         let p = self.params();
-        self.setup
-            .shape
-            .offsets_into(self.live(), p.spacing, &mut st.points);
+        let pitch = self.setup.pitch();
+        (self.setup.shape).offsets_into(self.live(), pitch, &mut st.points);
         Corridor {
             width: self.corridor_width(),
             formation: formation::width(&st.points) + 2.0 * p.auv_radius,

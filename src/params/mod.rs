@@ -40,6 +40,9 @@ pub struct Params {
     // --- Virtual formation (§1.2, formula 4)
     /// Distance between neighbouring key points, m. Every shape is built from it.
     pub spacing: f64,
+    /// Hull gap between neighbouring key points of a filled shape (one past its outline's size),
+    /// `g_f`, m: those key points are `2·r_auv + g_f` apart, the fill's spacing.
+    pub fill_gap: f64,
     /// Distance the leader key point advances per tick, `step` of formula (4), m/tick.
     pub step_len: f64,
     /// Low-pass gain `a` of the formation heading: `psi += a·wrap(new − psi)`.
@@ -158,6 +161,7 @@ impl Default for Params {
             auv_radius: 0.5,
             v_max: 0.25,
             spacing: 4.0,
+            fill_gap: 1.0,
             step_len: 0.1,
             heading_gain: 0.3,
             morph_ticks: 0,
@@ -230,12 +234,28 @@ pub const SAFE_ENVELOPE: &[(&str, f64, f64)] = &[
 pub const MIN_VMAX_OVER_STEP: f64 = 1.5;
 
 impl Params {
+    /// The spacing of a filled shape's key points, `2·r_auv + g_f`, m.
+    pub fn fill_spacing(&self) -> f64 {
+        2.0 * self.auv_radius + self.fill_gap
+    }
+
+    /// The separation's reach for key points `pitch` apart: `R_sep` at the paper's spacing, and in
+    /// proportion to the hull gap between key points when they are closer, m.
+    pub fn sep_reach(&self, pitch: f64) -> f64 {
+        let gap = self.spacing - 2.0 * self.auv_radius;
+        if pitch >= self.spacing || gap <= 0.0 {
+            return self.sep_range;
+        }
+        self.sep_range * (pitch - 2.0 * self.auv_radius).max(0.0) / gap
+    }
+
     /// The value of a numeric field by name (for the range table).
     pub fn get(&self, field: &str) -> Option<f64> {
         Some(match field {
             "auv_radius" => self.auv_radius,
             "v_max" => self.v_max,
             "spacing" => self.spacing,
+            "fill_gap" => self.fill_gap,
             "step_len" => self.step_len,
             "heading_gain" => self.heading_gain,
             "w" => self.w,

@@ -67,6 +67,7 @@ impl Params {
                 )),
             };
         }
+        self.check_fill_gap(set)?;
         let (d, q) = (self.d_min, self.influence_distance);
         if d >= q {
             let ok = [
@@ -96,6 +97,37 @@ impl Params {
     }
 }
 
+impl Params {
+    /// A filled shape's hulls are `g_f` apart; the pair guard keeps `e_min`: the lattice must hold
+    /// more than the guard's gap, or its AUVs could never sit on their key points.
+    fn check_fill_gap(&self, set: &[&str]) -> Result<(), Error> {
+        let (g, e) = (self.fill_gap, self.sep_min_gap);
+        if g > e {
+            return Ok(());
+        }
+        let why = "so the AUVs of a filled shape can sit on their key points outside the pair guard's gap";
+        let blamed = set.iter().find(|s| ["fill_gap", "sep_min_gap"].contains(s));
+        if blamed == Some(&"sep_min_gap") && g > range("sep_min_gap").0 {
+            return Err(Error::field(
+                "params.sep_min_gap",
+                format!(
+                    "must be below fill_gap = {} m {why}, got {}",
+                    num(g),
+                    num(e)
+                ),
+            ));
+        }
+        Err(Error::field(
+            "params.fill_gap",
+            format!(
+                "must be above sep_min_gap = {} m {why}, got {}",
+                num(e),
+                num(g)
+            ),
+        ))
+    }
+}
+
 /// The range `[lo, hi]` the parameter table allows `name` (unbounded for one it does not hold).
 fn range(name: &str) -> (f64, f64) {
     match super::info(name).map(|i| i.kind) {
@@ -119,6 +151,8 @@ mod tests {
             &[("v_max", "0.01")],
             &[("influence_distance", "0.5"), ("d_min", "0.9")],
             &[("d_min", "0.9"), ("influence_distance", "0.5")],
+            &[("fill_gap", "0.01")],
+            &[("sep_min_gap", "0.6"), ("fill_gap", "0.5")],
         ] {
             let name = changes[changes.len() - 1].0;
             let e = p.set_all(changes).unwrap_err();

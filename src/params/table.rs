@@ -173,6 +173,16 @@ pub const TABLE: &[Info] = &[
     )
     .slider(1.0, 10.0, 0.1),
     real(
+        "fill_gap",
+        "g_f",
+        "hull gap between neighbours of a filled shape (key points 2·r_auv + g_f apart)",
+        "the filled shapes' lattice",
+        "m",
+        0.001,
+        100.0,
+    )
+    .slider(0.1, 5.0, 0.05),
+    real(
         "step_len",
         "step",
         "key-point step per tick",

@@ -139,8 +139,7 @@ impl Scenario {
     pub fn grow_for_formation(&mut self) {
         let n = self.agents;
         let mut offsets = Vec::new();
-        self.shape
-            .offsets_into(n, self.params.spacing, &mut offsets);
+        self.shape.offsets_into(n, self.pitch(), &mut offsets);
         let heading = self.initial_heading();
         let (c, s) = (libm::cos(heading), libm::sin(heading));
         let spare = Vec2::splat(self.params.auv_radius);

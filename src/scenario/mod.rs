@@ -199,6 +199,14 @@ impl Scenario {
         self.fit();
     }
 
+    /// The spacing of this scenario's key points ([`Shape::pitch`]): the paper's `spacing` while
+    /// the shape is its outline, the fill's `2·r_auv + g_f` past it. Every shape the formation takes
+    /// keeps it.
+    pub fn pitch(&self) -> f64 {
+        let p = &self.params;
+        (self.shape).pitch(self.agents, p.spacing, p.fill_spacing())
+    }
+
     /// The formation heading at the start: `start.heading`, or towards the goal (+x when the goal is
     /// the start).
     pub fn initial_heading(&self) -> f64 {
@@ -424,7 +432,7 @@ impl Scenario {
         let p = &self.params;
         let mut offsets = Vec::new();
         self.shape
-            .offsets_into(self.agents, p.spacing, &mut offsets);
+            .offsets_into(self.agents, self.pitch(), &mut offsets);
         let apart = 2.0 * p.auv_radius + p.sep_min_gap;
         overlapping(&offsets, apart).map_or(Ok(()), |(i, j, d)| {
             Err(Error::field(

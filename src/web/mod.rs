@@ -303,7 +303,7 @@ impl Playground {
     pub fn shape_preview(&self) -> Vec<f64> {
         let s = self.s.scenario();
         let mut o = Vec::new();
-        s.shape.offsets_into(s.agents, s.params.spacing, &mut o);
+        s.shape.offsets_into(s.agents, s.pitch(), &mut o);
         o.iter().flat_map(|p| [p.x, p.y]).collect()
     }
 
