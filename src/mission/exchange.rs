@@ -4,28 +4,29 @@
 //! Past its outline's size a shape is a lattice whose key points are only `2·r_auv + g_f` apart:
 //! an AUV whose key point lies inside the formed part of the lattice cannot reach it through its
 //! neighbours, and with fixed assignment it would press against them for ever. The AUVs are alike,
-//! so two neighbours (a pair the separation finds close at the start of the tick) trade key points when that shortens
-//! their summed squared distances to them,
+//! so two neighbours (a pair the separation finds close at the start of the tick) trade key points
+//! when that shortens their summed squared distances to them (`k_i` AUV i's key point),
 //!
 //! ```text
-//! |x_i − t_i|² + |x_j − t_j|² − |x_i − t_j|² − |x_j − t_i|²  >  s_f² / 4
+//! |x_i − k_i|² + |x_j − k_j|² − |x_i − k_j|² − |x_j − k_i|²  >  s_f² / 4
 //! ```
 //!
-//! (`s_f` the fill's pitch; the bound keeps two AUVs that are both nearly on their key points from
-//! trading back and forth), when one of them is more than `s_f` from its key point (one nearer has
-//! nothing between it and its key point: AUVs settling beside an obstacle, pushed off their key
-//! points by its field, never trade). A formed neighbour in the way takes over the key point behind it and
-//! steps on, and the blocked AUV takes the one it stood on: the empty key point travels out to the
-//! AUV that wants it. A formation moving as one (every AUV the same lag behind its key point) never
-//! gains by a trade, so the shape holds. Each must see the key point it takes (a straight way clear
-//! of every obstacle by its hull): near an obstacle, a key point behind it is far, however near it
-//! looks. Distances are to key points (not to the passage's or a
-//! detour's targets). The leader keeps slot 0; a failed AUV and one on a detour of its own keep
+//! (`s_f` the fill's pitch: two AUVs both nearly on their key points do not trade back and forth),
+//! when the one farther from its key point is more than `s_f` from it (one nearer has nothing
+//! between it and its key point: AUVs settling beside an obstacle, pushed off their key points by
+//! its field, never trade) and the pair guard shortened its last step (it is walled off, not on its
+//! way: a swarm on the move does not reshuffle), and when each sees the key point it takes (a
+//! straight way clear of every obstacle by its hull: near an obstacle, a key point behind it is far,
+//! however near it looks).
+//!
+//! A formed neighbour in the way takes over the key point behind it and steps on, and the blocked
+//! AUV takes the one it stood on: the empty key point travels out to the AUV that wants it. A
+//! formation moving as one (every AUV the same lag behind its key point) never gains by a trade, so
+//! the shape holds. The leader keeps slot 0; a failed AUV and one on a detour of its own keep
 //! theirs, and two in the passage's file keep their order in it. One in the file trades with one
 //! out of it that it is beside (a formed AUV in the gap, corking it) by handing over its place in
 //! the file: it takes the key point it stands by, and the other files on through the gap for the
-//! far one. Each trade is one swap of `slot_of`, in the pairs'
-//! fixed order, so runs repeat.
+//! far one. Each trade is one swap of `slot_of`, in the pairs' fixed order, so runs repeat.
 
 use super::obstacles::sees;
 use super::world::World;
@@ -59,10 +60,13 @@ impl World {
             }
             let (x, f) = (&self.swarm.positions, &mut self.formation);
             let (ki, kj) = (f.key_points[f.slot_of[i]], f.key_points[f.slot_of[j]]);
-            // Only an AUV more than a pitch from its key point (kept from it: one within a pitch
-            // has nothing between them) starts a trade; AUVs settling by an obstacle never trade.
+            // Only an AUV more than a pitch from its key point (one within a pitch has nothing
+            // between them) and held back by the pair guard (walled off, not on its way) starts a
+            // trade; AUVs settling by an obstacle never trade.
             let (ei, ej) = (x[i].distance_squared(ki), x[j].distance_squared(kj));
-            if ei.max(ej) <= pitch * pitch {
+            let far = if ei >= ej { i } else { j };
+            let held = self.swarm.held.get(far).is_some_and(|h| *h > 0);
+            if ei.max(ej) <= pitch * pitch || !held {
                 continue;
             }
             let gain = x[i].distance_squared(ki) + x[j].distance_squared(kj)
