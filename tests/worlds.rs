@@ -185,8 +185,8 @@ fn an_auv_squeezed_into_a_pocket_gets_out_and_one_that_cannot_is_named() {
             .unwrap();
         assert_eq!(t.outcome, Outcome::Arrived, "world {seed}");
     }
-    // World 670: an AUV has no way to its key point at the goal; the run stops, naming it.
-    let mut w = World::new(shoal::worlds::random_world(670)).unwrap();
+    // Crowded world 6: an AUV has no way to its key point at the goal; the run stops, naming it.
+    let mut w = World::new(shoal::worlds::crowded_world(6)).unwrap();
     Stepper::new().run_to_end(&mut w);
     assert_eq!(w.outcome(), Outcome::Stalled);
     let Reason::LeftBehind { auv, error, tries } = w.events().last().unwrap().reason else {

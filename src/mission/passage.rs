@@ -214,10 +214,18 @@ impl World {
             .sort_by(|&a, &b| along(b).total_cmp(&along(a)));
         // One not past with a straight way to its key point (beside the obstacles, not behind
         // them) heads for it while it has that way, and keeps no place in the file meanwhile.
+        // Its place in the file, or, when that is out of its sight (the file's way bends round an
+        // obstacle between them), a spacing on along the lane from where it is.
         let mut j = 0;
         for &i in &f.passage.waiting {
             if !sees(slots, positions[i], f.targets[i], r) {
-                f.targets[i] = f.passage.at(f.passage.gate + j as f64 * s);
+                let place = f.passage.at(f.passage.gate + j as f64 * s);
+                f.targets[i] = if sees(slots, positions[i], place, r) {
+                    place
+                } else {
+                    let arc = Passage::arc_near_in(&f.passage.lane, positions[i]);
+                    f.passage.at((arc - s).max(f.passage.gate))
+                };
                 j += 1;
             }
         }
