@@ -51,6 +51,7 @@ impl World {
             .mark(self.swarm.positions.len(), filing);
         let pitch = self.setup.pitch();
         let least = 0.25 * pitch * pitch;
+        let r = self.setup.params.auv_radius;
         let mut traded = 0;
         for q in near.near_pairs() {
             let (i, j) = (q.i as usize, q.j as usize);
@@ -69,13 +70,10 @@ impl World {
             if ei.max(ej) <= pitch * pitch || !held {
                 continue;
             }
-            let gain = x[i].distance_squared(ki) + x[j].distance_squared(kj)
-                - x[i].distance_squared(kj)
-                - x[j].distance_squared(ki);
+            let gain = ei + ej - x[i].distance_squared(kj) - x[j].distance_squared(ki);
             // Straight-line distances mean nothing through an obstacle: each must see (a way
             // clear by its hull) the key point it takes; one that takes the place of an AUV in
             // the passage's file is led by the file instead.
-            let r = self.setup.params.auv_radius;
             let takes = |k: usize, key| filing[k] || sees(&self.slots, x[k], key, r);
             if gain <= least || !takes(i, kj) || !takes(j, ki) {
                 continue;
